@@ -1,0 +1,103 @@
+#include "vtkSDFBend.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeUtilities.h"
+#include "vtkSDFShared.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkSDFBend);
+
+// Packed layout: rate 0, region min 1-3, region max 4-6, Lipschitz constant 7.
+namespace
+{
+constexpr int LoAt = 1;
+constexpr int HiAt = 4;
+constexpr int LipschitzAt = 7;
+}
+
+vtkSDFBend::vtkSDFBend()
+{
+  this->AddParameter("rate", 0.0, ANY);
+}
+
+void vtkSDFBend::ComputeDerivedValues(std::vector<float>& packed)
+{
+  const float k = packed[0];
+  double cb[6] = { -100, 100, -100, 100, -100, 100 };
+  if (this->Children.empty() || !this->Children[0]->ComputeBounds(cb))
+  {
+    vtkErrorMacro(<< "bend needs a bounded child; using a 200-unit region");
+  }
+  // The map keeps the distance from the Z axis, so the bent child stays within the
+  // cylinder through the child's farthest corner.
+  float rho = 0.0f;
+  for (int i = 0; i < 8; ++i)
+  {
+    glm::vec3 q = sdftrace::BoxCorner(cb, i);
+    rho = std::max(rho, std::sqrt(q.x * q.x + q.y * q.y));
+  }
+  const float pad = 1e-3f * std::max(rho, static_cast<float>(cb[5] - cb[4])) + 1e-5f;
+  rho += pad;
+  packed.push_back(-rho);
+  packed.push_back(-rho);
+  packed.push_back(static_cast<float>(cb[4]) - pad);
+  packed.push_back(rho);
+  packed.push_back(rho);
+  packed.push_back(static_cast<float>(cb[5]) + pad);
+  // Over the square region the largest distance from the axis is at its corners.
+  const float rmax = rho * std::sqrt(2.0f);
+  const float childLipschitz =
+    this->Children.empty() ? 1.0f : static_cast<float>(this->Children[0]->GetLipschitz());
+  packed.push_back((1.0f + std::abs(k) * rmax) * childLipschitz);
+}
+
+double vtkSDFBend::GetLipschitz()
+{
+  this->Update();
+  return this->PackedFloat(LipschitzAt);
+}
+
+glm::vec3 vtkSDFBend::MapPoint(const glm::vec3& p) const
+{
+  using namespace sdftrace::glsl;
+  return sdfBendZ(clamp(p, this->PackedVec3(LoAt), this->PackedVec3(HiAt)), this->PackedFloat(0));
+}
+
+float vtkSDFBend::MapDistance(float d, const glm::vec3& p) const
+{
+  using namespace sdftrace::glsl;
+  return sdfClampToRegion(
+    d, p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), this->PackedFloat(LipschitzAt));
+}
+
+std::string vtkSDFBend::PointGLSL(vtkSDFGLSLWriter* w, int o)
+{
+  return "  vec3 q = sdfBendZ(clamp(p, " + w->UniformVec3(o + LoAt) + ", " +
+    w->UniformVec3(o + HiAt) + "), " + w->Uniform(o) + ");\n";
+}
+
+std::string vtkSDFBend::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
+{
+  return "sdfClampToRegion(d, p, " + w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) +
+    ", " + w->Uniform(o + LipschitzAt) + ")";
+}
+
+bool vtkSDFBend::ComputeBounds(double b[6])
+{
+  this->Update();
+  if (this->Children.empty())
+  {
+    return false;
+  }
+  sdftrace::SetBox(b, this->PackedVec3(LoAt), this->PackedVec3(HiAt));
+  return true;
+}
+
+void vtkSDFBend::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
+}

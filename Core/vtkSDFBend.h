@@ -1,0 +1,54 @@
+/**
+ * @class   vtkSDFBend
+ * @brief   Bends its child in the XY plane: the child is rotated about Z by the angle
+ *          `rate` * x (rotate the result for other planes).
+ *
+ * The domain map q = R(-k x) (x, y) has a Jacobian of norm at most 1 + |k| rho, rho the
+ * distance from the Z axis. rho is bounded over the region the child's bounds give, the
+ * node is clamped to that region (sdfClampToRegion), and its value is a distance bound
+ * with Lipschitz constant (1 + |k| rho_max) times the child's (seed item 8).
+ *
+ * One child. Parameter: `rate` (float, radians per unit length, default 0).
+ * JSON: `{"type": "bend", "rate": 0.2, "child": {"type": "box", "size": [4, 0.5, 0.5]}}`
+ */
+#ifndef vtkSDFBend_h
+#define vtkSDFBend_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFUnaryNode.h"
+
+class SDFTRACECORE_EXPORT vtkSDFBend : public vtkSDFUnaryNode
+{
+public:
+  static vtkSDFBend* New();
+  vtkTypeMacro(vtkSDFBend, vtkSDFUnaryNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetNodeType() override { return "bend"; }
+  bool ComputeBounds(double bounds[6]) override;
+  double GetLipschitz() override;
+
+  ///@{
+  /** Typed access to the parameter. */
+  void SetRate(double v) { this->SetParameter("rate", v); }
+  double GetRate() { return this->GetParameter("rate"); }
+  ///@}
+
+protected:
+  vtkSDFBend();
+  ~vtkSDFBend() override = default;
+
+#ifndef __VTK_WRAP__
+  glm::vec3 MapPoint(const glm::vec3& p) const override;
+  float MapDistance(float d, const glm::vec3& p) const override;
+#endif
+  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
+  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
+  void ComputeDerivedValues(std::vector<float>& packed) override;
+
+private:
+  vtkSDFBend(const vtkSDFBend&) = delete;
+  void operator=(const vtkSDFBend&) = delete;
+};
+
+#endif

@@ -1,0 +1,52 @@
+/**
+ * @class   vtkSDFBlend
+ * @brief   Linear blend (1 - factor) * a + factor * b of two children, the seed's time-varying box/torus morph (a bound).
+ *
+ * Children: exactly two. Parameter `factor` (unit interval, default 0.5).
+ * JSON: `{"type": "blend", "factor": "sin(t)*0.5+0.5", "children": [{"type": "roundedBox", "size": [6, 3, 3], "radius": 0.5}, {"type": "torus", "majorRadius": 5, "minorRadius": 3}]}`
+ * The operator is written once in Shaders/sdf/sdfOperators.glsl (sdfBlend, sdfBlendC).
+ */
+#ifndef vtkSDFBlend_h
+#define vtkSDFBlend_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFNode.h"
+
+class SDFTRACECORE_EXPORT vtkSDFBlend : public vtkSDFNode
+{
+public:
+  static vtkSDFBlend* New();
+  vtkTypeMacro(vtkSDFBlend, vtkSDFNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetNodeType() override { return "blend"; }
+  double GetLipschitz() override;
+  bool ComputeBounds(double bounds[6]) override;
+  int GetMinimumNumberOfChildren() override { return 2; }
+  int GetMaximumNumberOfChildren() override { return 2; }
+
+  ///@{
+  /** Typed access to the `factor` parameter. */
+  void SetFactor(double v) { this->SetParameter("factor", v); }
+  double GetFactor() { return this->GetParameter("factor"); }
+  ///@}
+
+#ifndef __VTK_WRAP__
+  float Evaluate(const glm::vec3& p) const override;
+#endif
+
+protected:
+  vtkSDFBlend();
+  ~vtkSDFBlend() override = default;
+#ifndef __VTK_WRAP__
+  glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+#endif
+  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
+    std::string& floatBody, std::string& colorBody) override;
+
+private:
+  vtkSDFBlend(const vtkSDFBlend&) = delete;
+  void operator=(const vtkSDFBlend&) = delete;
+};
+
+#endif

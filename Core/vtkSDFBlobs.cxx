@@ -1,0 +1,159 @@
+#include "vtkSDFBlobs.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeUtilities.h"
+#include "vtkSDFShared.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkSDFBlobs);
+
+// Packed layout: threshold 0, centres 1 .. 3n, then region min (3), region max (3),
+// Lipschitz constant (1).
+
+vtkSDFBlobs::vtkSDFBlobs()
+{
+  this->AddParameter("threshold", -1.0, ANY);
+}
+
+int vtkSDFBlobs::AddCenter(double x, double y, double z)
+{
+  const std::string name = "center" + std::to_string(this->NumberOfCenters);
+  this->AddParameter(name.c_str(), x, y, z, ANY);
+  this->Modified();
+  return this->NumberOfCenters++;
+}
+
+int vtkSDFBlobs::GetNumberOfCenters()
+{
+  return this->NumberOfCenters;
+}
+
+void vtkSDFBlobs::SetCenter(int i, double x, double y, double z)
+{
+  const std::string name = "center" + std::to_string(i);
+  this->SetParameter(name.c_str(), x, y, z);
+}
+
+void vtkSDFBlobs::GetCenter(int i, double c[3])
+{
+  const std::string name = "center" + std::to_string(i);
+  for (int k = 0; k < 3; ++k)
+  {
+    c[k] = this->GetParameter(name.c_str(), k);
+  }
+}
+
+void vtkSDFBlobs::ComputeDerivedValues(std::vector<float>& packed)
+{
+  const int n = this->NumberOfCenters;
+  float t = packed[0];
+  if (!(t < 0.0f))
+  {
+    vtkErrorMacro(<< "blobs.threshold must be negative (got " << t << "): no surface");
+    t = -1e-6f;
+  }
+  if (n == 0)
+  {
+    vtkErrorMacro(<< "blobs needs at least one centre");
+  }
+  // Every point farther than sqrt(n |T|) from all centres is outside.
+  const float reach = std::sqrt(std::max(n, 1) * -t);
+  glm::vec3 lo(std::numeric_limits<float>::max());
+  glm::vec3 hi(-std::numeric_limits<float>::max());
+  for (int i = 0; i < std::max(n, 1); ++i)
+  {
+    glm::vec3 c = n ? glm::vec3(packed[1 + 3 * i], packed[2 + 3 * i], packed[3 + 3 * i])
+                    : glm::vec3(0.0f);
+    lo = glm::min(lo, c);
+    hi = glm::max(hi, c);
+  }
+  const float pad = reach * 1.001f + 1e-5f;
+  lo -= glm::vec3(pad);
+  hi += glm::vec3(pad);
+  double region[6];
+  sdftrace::SetBox(region, lo, hi);
+  // |grad g| <= 2 r_min and r_min <= |p - s_i| for each i; a convex distance is largest
+  // at the region's corners.
+  float bestReach = std::numeric_limits<float>::max();
+  for (int i = 0; i < n; ++i)
+  {
+    glm::vec3 c(packed[1 + 3 * i], packed[2 + 3 * i], packed[3 + 3 * i]);
+    float far = 0.0f;
+    for (int k = 0; k < 8; ++k)
+    {
+      far = std::max(far, glm::length(sdftrace::BoxCorner(region, k) - c));
+    }
+    bestReach = std::min(bestReach, far);
+  }
+  if (n == 0)
+  {
+    bestReach = 1.0f;
+  }
+  packed.insert(packed.end(), { lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, 2.0f * bestReach });
+}
+
+double vtkSDFBlobs::GetLipschitz()
+{
+  this->Update();
+  return this->PackedFloat(1 + 3 * this->NumberOfCenters + 6);
+}
+
+float vtkSDFBlobs::Evaluate(const glm::vec3& p) const
+{
+  using namespace sdftrace::glsl;
+  const int n = this->NumberOfCenters;
+  const int r = 1 + 3 * n;
+  const vec3 lo = this->PackedVec3(r);
+  const vec3 hi = this->PackedVec3(r + 3);
+  const vec3 pc = clamp(p, lo, hi);
+  float s = 0.0f;
+  for (int i = 0; i < n; ++i)
+  {
+    s += sdfBlobTerm(pc, this->PackedVec3(1 + 3 * i));
+  }
+  const float d = 1.0f / std::max(s, 1e-30f) + this->PackedFloat(0);
+  return sdfClampToRegion(d, p, lo, hi, this->PackedFloat(r + 6));
+}
+
+void vtkSDFBlobs::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
+  std::string& floatBody, std::string&)
+{
+  const int n = this->NumberOfCenters;
+  const int r = o + 1 + 3 * n;
+  const std::string lo = w->UniformVec3(r);
+  const std::string hi = w->UniformVec3(r + 3);
+  const std::string first = std::to_string(o + 1);
+  floatBody = "  vec3 pc = clamp(p, " + lo + ", " + hi +
+    ");\n"
+    "  float s = 0.0f;\n"
+    "  for (int i = 0; i < " +
+    std::to_string(n) +
+    "; ++i)\n"
+    "  {\n"
+    "    int k = " +
+    first +
+    " + 3 * i;\n"
+    "    s += sdfBlobTerm(pc, vec3(sdfP[k], sdfP[k + 1], sdfP[k + 2]));\n"
+    "  }\n"
+    "  float d = 1.0f / max(s, 1e-30f) + " +
+    w->Uniform(o) + ";\n  return sdfClampToRegion(d, p, " + lo + ", " + hi + ", " +
+    w->Uniform(r + 6) + ");\n";
+}
+
+bool vtkSDFBlobs::ComputeBounds(double b[6])
+{
+  this->Update();
+  const int r = 1 + 3 * this->NumberOfCenters;
+  sdftrace::SetBox(b, this->PackedVec3(r), this->PackedVec3(r + 3));
+  return this->NumberOfCenters > 0;
+}
+
+void vtkSDFBlobs::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfCenters: " << this->NumberOfCenters << "\n";
+}

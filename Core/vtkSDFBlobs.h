@@ -1,0 +1,67 @@
+/**
+ * @class   vtkSDFBlobs
+ * @brief   Field-generator blobs (metaballs) exactly as the seed defines them:
+ *          F(p) = 1 / (sum_i 1 / |p - s_i|^2) + T.
+ *
+ * F is an implicit function, not a distance (seed item 2). With g = 1 / sum(...) one
+ * has |grad g| <= 2 min_i |p - s_i|, so over a bounded region F is Lipschitz with
+ * L = 2 max r_min; the surface lies within sqrt(n |T|) of the centres, the node is
+ * clamped to that region (sdfClampToRegion) and F is traced as a bound with that L
+ * (seed item 7). Two centres moved close together melt into one blob.
+ *
+ * No children. Parameters: `threshold` T (float, must be negative; the surface of one
+ * centre is the sphere of radius sqrt(-T)), and centres `center0`, `center1`, ...
+ * (vec3 each, numbers or time expressions).
+ * JSON: `{"type": "blobs", "threshold": -1, "centers": [[-1, 0, 0], ["0.8*sin(t)", 0, 0]]}`
+ */
+#ifndef vtkSDFBlobs_h
+#define vtkSDFBlobs_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFNode.h"
+
+class SDFTRACECORE_EXPORT vtkSDFBlobs : public vtkSDFNode
+{
+public:
+  static vtkSDFBlobs* New();
+  vtkTypeMacro(vtkSDFBlobs, vtkSDFNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetNodeType() override { return "blobs"; }
+  double GetLipschitz() override;
+  bool ComputeBounds(double bounds[6]) override;
+
+  ///@{
+  /** The threshold T (negative). */
+  void SetThreshold(double v) { this->SetParameter("threshold", v); }
+  double GetThreshold() { return this->GetParameter("threshold"); }
+  ///@}
+
+  ///@{
+  /** Centres; AddCenter returns the new centre's index. */
+  int AddCenter(double x, double y, double z);
+  int GetNumberOfCenters();
+  void SetCenter(int i, double x, double y, double z);
+  void GetCenter(int i, double c[3]);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  float Evaluate(const glm::vec3& p) const override;
+#endif
+
+protected:
+  vtkSDFBlobs();
+  ~vtkSDFBlobs() override = default;
+
+  void ComputeDerivedValues(std::vector<float>& packed) override;
+  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
+    std::string& floatBody, std::string& colorBody) override;
+
+private:
+  vtkSDFBlobs(const vtkSDFBlobs&) = delete;
+  void operator=(const vtkSDFBlobs&) = delete;
+
+  int NumberOfCenters = 0;
+};
+
+#endif

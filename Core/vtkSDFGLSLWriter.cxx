@@ -1,0 +1,127 @@
+#include "vtkSDFGLSLWriter.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSDFNode.h"
+
+#include "sdfDeform.h"
+#include "sdfOperators.h"
+#include "sdfPrimitives.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkSDFGLSLWriter);
+
+vtkSDFGLSLWriter::vtkSDFGLSLWriter() = default;
+
+vtkSDFGLSLWriter::~vtkSDFGLSLWriter()
+{
+  this->Reset();
+}
+
+void vtkSDFGLSLWriter::Reset()
+{
+  for (vtkSDFNode* r : this->Roots)
+  {
+    r->UnRegister(this);
+  }
+  this->Roots.clear();
+  this->Functions.clear();
+  this->NumberOfValues = 0;
+  this->NumberOfFunctions = 0;
+}
+
+bool vtkSDFGLSLWriter::AddScene(vtkSDFNode* root, const char* entry)
+{
+  if (!root || !entry)
+  {
+    vtkErrorMacro(<< "AddScene needs a node and an entry name");
+    return false;
+  }
+  std::string msg;
+  if (!root->Validate(msg))
+  {
+    vtkErrorMacro(<< "Invalid SDF tree: " << msg);
+    return false;
+  }
+  root->Register(this);
+  this->Roots.push_back(root);
+  std::string name = root->EmitGLSL(this);
+  this->AddFunction(std::string("float ") + entry + "(vec3 p) { return " + name + "(p); }\n");
+  this->AddFunction(std::string("vec4 ") + entry + "c(vec3 p) { return " + name + "c(p); }\n");
+  return true;
+}
+
+std::string vtkSDFGLSLWriter::GetLibrarySource()
+{
+  return std::string(sdfPrimitives) + "\n" + sdfOperators + "\n" + sdfDeform + "\n";
+}
+
+std::string vtkSDFGLSLWriter::GetSource()
+{
+  std::ostringstream s;
+  s << "uniform float sdfP[" << this->GetNumberOfUniformValues() << "];\n";
+  s << GetLibrarySource();
+  s << this->Functions;
+  return s.str();
+}
+
+int vtkSDFGLSLWriter::GetNumberOfUniformValues()
+{
+  return std::max(this->NumberOfValues, 1);
+}
+
+void vtkSDFGLSLWriter::CollectUniformValues(std::vector<float>& values)
+{
+  values.clear();
+  for (vtkSDFNode* r : this->Roots)
+  {
+    r->AppendPackedValues(values);
+  }
+  values.resize(static_cast<size_t>(this->GetNumberOfUniformValues()), 0.0f);
+}
+
+int vtkSDFGLSLWriter::Reserve(int count)
+{
+  int offset = this->NumberOfValues;
+  this->NumberOfValues += count;
+  return offset;
+}
+
+std::string vtkSDFGLSLWriter::NewFunctionName()
+{
+  return "sdfN" + std::to_string(this->NumberOfFunctions++);
+}
+
+void vtkSDFGLSLWriter::AddFunction(const std::string& code)
+{
+  this->Functions += code;
+}
+
+std::string vtkSDFGLSLWriter::Uniform(int index)
+{
+  return "sdfP[" + std::to_string(index) + "]";
+}
+
+std::string vtkSDFGLSLWriter::UniformVec3(int index)
+{
+  return "vec3(" + this->Uniform(index) + ", " + this->Uniform(index + 1) + ", " +
+    this->Uniform(index + 2) + ")";
+}
+
+std::string vtkSDFGLSLWriter::UniformMat3(int index)
+{
+  std::string s = "mat3(";
+  for (int i = 0; i < 9; ++i)
+  {
+    s += this->Uniform(index + i) + (i < 8 ? ", " : ")");
+  }
+  return s;
+}
+
+void vtkSDFGLSLWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Trees: " << this->Roots.size() << "\n";
+  os << indent << "UniformValues: " << this->NumberOfValues << "\n";
+  os << indent << "Functions: " << this->NumberOfFunctions << "\n";
+}

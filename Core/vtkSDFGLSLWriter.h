@@ -1,0 +1,78 @@
+/**
+ * @class   vtkSDFGLSLWriter
+ * @brief   Turns SDF node trees into GLSL source for the tracing and particle shaders.
+ *
+ * Every node becomes two functions, `float sdfN<k>(vec3 p)` and `vec4 sdfN<k>c(vec3 p)`
+ * (distance, r, g, b), calling its children's. Parameters are read from one uniform
+ * array `sdfP[]` whose layout is the pre-order concatenation of the nodes' packed values
+ * (vtkSDFNode::AppendPackedValues), so a new parameter value is a new upload of the array
+ * and only a new tree structure changes the source.
+ *
+ * Usage: AddScene(root, "sdfMap") for each tree, then GetSource() for the declarations
+ * (uniform array, shared library from Shaders/sdf, node functions, entry points) and
+ * CollectUniformValues() each frame.
+ */
+#ifndef vtkSDFGLSLWriter_h
+#define vtkSDFGLSLWriter_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkObject.h"
+
+#include <string> // std::string
+#include <vector> // std::vector
+
+class vtkSDFNode;
+
+class SDFTRACECORE_EXPORT vtkSDFGLSLWriter : public vtkObject
+{
+public:
+  static vtkSDFGLSLWriter* New();
+  vtkTypeMacro(vtkSDFGLSLWriter, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Forgets every tree added so far. */
+  void Reset();
+
+  /**
+   * Emits the tree rooted at root and entry points `float <entry>(vec3 p)` and
+   * `vec4 <entry>c(vec3 p)`. Returns false (with an error) for an incomplete tree.
+   */
+  bool AddScene(vtkSDFNode* root, const char* entry);
+
+  /** The GLSL declarations: uniform array, shared library, functions, entry points. */
+  std::string GetSource();
+
+  /** Number of floats in the uniform array (at least 1). */
+  int GetNumberOfUniformValues();
+
+  /** Current values of the uniform array for the trees added, in order. */
+  void CollectUniformValues(std::vector<float>& values);
+
+  /** The shared GLSL/C++ library (primitives, operators, domain maps). */
+  static std::string GetLibrarySource();
+
+  ///@{
+  /** Used by nodes while emitting. */
+  int Reserve(int count);
+  std::string NewFunctionName();
+  void AddFunction(const std::string& code);
+  std::string Uniform(int index);
+  std::string UniformVec3(int index);
+  std::string UniformMat3(int index);
+  ///@}
+
+protected:
+  vtkSDFGLSLWriter();
+  ~vtkSDFGLSLWriter() override;
+
+private:
+  vtkSDFGLSLWriter(const vtkSDFGLSLWriter&) = delete;
+  void operator=(const vtkSDFGLSLWriter&) = delete;
+
+  std::vector<vtkSDFNode*> Roots;
+  std::string Functions;
+  int NumberOfValues = 0;
+  int NumberOfFunctions = 0;
+};
+
+#endif

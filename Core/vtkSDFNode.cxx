@@ -1,0 +1,640 @@
+#include "vtkSDFNode.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkFunctionParser.h"
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+#include <sstream>
+
+// One declared parameter: up to three components, each a number or an expression in t.
+struct vtkSDFNode::Parameter
+{
+  std::string Name;
+  int Size = 1;
+  int Constraint = vtkSDFNode::ANY;
+  double Values[3] = { 0.0, 0.0, 0.0 };
+  std::string Expressions[3];
+  vtkSmartPointer<vtkFunctionParser> Parsers[3];
+};
+
+namespace
+{
+// Keeps vtkFunctionParser's parse errors out of the output window: the node reports
+// one error of its own that names the parameter.
+void SilenceParser(vtkObject*, unsigned long, void*, void*) {}
+
+const char* ConstraintText(int c)
+{
+  switch (c)
+  {
+    case vtkSDFNode::POSITIVE:
+      return "a positive number";
+    case vtkSDFNode::NON_NEGATIVE:
+      return "a non-negative number";
+    case vtkSDFNode::UNIT_INTERVAL:
+      return "a number in [0, 1]";
+    default:
+      return "a finite number";
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSDFNode::vtkSDFNode() = default;
+
+//------------------------------------------------------------------------------
+vtkSDFNode::~vtkSDFNode()
+{
+  this->RemoveAllChildren();
+}
+
+//------------------------------------------------------------------------------
+double vtkSDFNode::EvaluateFunction(double x[3])
+{
+  this->Update();
+  return this->Evaluate(glm::vec3(x[0], x[1], x[2]));
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::EvaluateGradient(double x[3], double g[3])
+{
+  this->Update();
+  // Central differences (seed item 5) with a step relative to the node's size, in
+  // double so the step does not vanish against float rounding near large coordinates.
+  double b[6];
+  double scale = 1.0;
+  if (this->ComputeBounds(b))
+  {
+    scale = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-6 });
+  }
+  const double h = 1e-4 * scale;
+  for (int i = 0; i < 3; ++i)
+  {
+    double a[3] = { x[0], x[1], x[2] };
+    double c[3] = { x[0], x[1], x[2] };
+    a[i] += h;
+    c[i] -= h;
+    g[i] = (this->Evaluate(glm::vec3(a[0], a[1], a[2])) -
+             this->Evaluate(glm::vec3(c[0], c[1], c[2]))) /
+      (2.0 * h);
+  }
+}
+
+//------------------------------------------------------------------------------
+glm::vec4 vtkSDFNode::EvaluateColor(const glm::vec3& p) const
+{
+  if (this->HasColor || this->Children.empty())
+  {
+    glm::vec3 c = this->GetColorVector();
+    return glm::vec4(this->Evaluate(p), c.x, c.y, c.z);
+  }
+  return this->EvaluateChildrenColor(p);
+}
+
+glm::vec4 vtkSDFNode::EvaluateChildrenColor(const glm::vec3& p) const
+{
+  glm::vec3 c = this->GetColorVector();
+  return glm::vec4(this->Evaluate(p), c.x, c.y, c.z);
+}
+
+//------------------------------------------------------------------------------
+glm::vec3 vtkSDFNode::GetColorVector() const
+{
+  return glm::vec3(this->Color[0], this->Color[1], this->Color[2]);
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFNode::GetNumberOfChildren()
+{
+  return static_cast<int>(this->Children.size());
+}
+
+//------------------------------------------------------------------------------
+vtkSDFNode* vtkSDFNode::GetChild(int i)
+{
+  if (i < 0 || i >= this->GetNumberOfChildren())
+  {
+    return nullptr;
+  }
+  return this->Children[static_cast<size_t>(i)];
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::AddChild(vtkSDFNode* child)
+{
+  if (!child)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << ": cannot add a null child");
+    return;
+  }
+  int maxChildren = this->GetMaximumNumberOfChildren();
+  if (maxChildren >= 0 && this->GetNumberOfChildren() >= maxChildren)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << " takes at most " << maxChildren << " children");
+    return;
+  }
+  child->Register(this);
+  this->Children.push_back(child);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::SetChild(int i, vtkSDFNode* child)
+{
+  if (i == this->GetNumberOfChildren())
+  {
+    this->AddChild(child);
+    return;
+  }
+  if (i < 0 || i > this->GetNumberOfChildren() || !child)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << ": invalid child index " << i);
+    return;
+  }
+  child->Register(this);
+  this->Children[static_cast<size_t>(i)]->UnRegister(this);
+  this->Children[static_cast<size_t>(i)] = child;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::RemoveAllChildren()
+{
+  for (vtkSDFNode* c : this->Children)
+  {
+    c->UnRegister(this);
+  }
+  if (!this->Children.empty())
+  {
+    this->Children.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFNode::AddParameter(const char* name, int size, const double* defaults, int constraint)
+{
+  auto p = std::make_unique<Parameter>();
+  p->Name = name;
+  p->Size = size;
+  p->Constraint = constraint;
+  for (int c = 0; c < size; ++c)
+  {
+    p->Values[c] = defaults[c];
+  }
+  this->Parameters.push_back(std::move(p));
+  return static_cast<int>(this->Parameters.size()) - 1;
+}
+
+int vtkSDFNode::AddParameter(const char* name, double value, int constraint)
+{
+  return this->AddParameter(name, 1, &value, constraint);
+}
+
+int vtkSDFNode::AddParameter(const char* name, double v0, double v1, double v2, int constraint)
+{
+  const double v[3] = { v0, v1, v2 };
+  return this->AddParameter(name, 3, v, constraint);
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFNode::GetNumberOfParameters()
+{
+  return static_cast<int>(this->Parameters.size());
+}
+
+const char* vtkSDFNode::GetParameterName(int i)
+{
+  return (i >= 0 && i < this->GetNumberOfParameters())
+    ? this->Parameters[static_cast<size_t>(i)]->Name.c_str()
+    : nullptr;
+}
+
+int vtkSDFNode::GetParameterSize(int i)
+{
+  return (i >= 0 && i < this->GetNumberOfParameters())
+    ? this->Parameters[static_cast<size_t>(i)]->Size
+    : 0;
+}
+
+int vtkSDFNode::FindParameter(const char* name)
+{
+  for (size_t i = 0; name && i < this->Parameters.size(); ++i)
+  {
+    if (this->Parameters[i]->Name == name)
+    {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFNode::CheckValue(int i, double v)
+{
+  const Parameter& p = *this->Parameters[static_cast<size_t>(i)];
+  bool ok = IsValidValue(p.Constraint, v);
+  if (!ok)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << " must be "
+                  << ConstraintText(p.Constraint) << ", got " << v);
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFNode::SetParameterComponent(const char* name, int component, double v)
+{
+  int i = this->FindParameter(name);
+  if (i < 0)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << " has no parameter '" << (name ? name : "") << "'");
+    return false;
+  }
+  Parameter& p = *this->Parameters[static_cast<size_t>(i)];
+  if (component < 0 || component >= p.Size)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << " has " << p.Size
+                  << " components, not " << component + 1);
+    return false;
+  }
+  if (!this->CheckValue(i, v))
+  {
+    return false;
+  }
+  p.Values[component] = v;
+  p.Expressions[component].clear();
+  p.Parsers[component] = nullptr;
+  this->Modified();
+  return true;
+}
+
+bool vtkSDFNode::SetParameter(const char* name, double v)
+{
+  int i = this->FindParameter(name);
+  if (i >= 0 && this->Parameters[static_cast<size_t>(i)]->Size != 1)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << "." << name << " needs "
+                  << this->Parameters[static_cast<size_t>(i)]->Size << " components");
+    return false;
+  }
+  return this->SetParameterComponent(name, 0, v);
+}
+
+bool vtkSDFNode::SetParameter(const char* name, double v0, double v1, double v2)
+{
+  int i = this->FindParameter(name);
+  if (i >= 0 && this->Parameters[static_cast<size_t>(i)]->Size != 3)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << "." << name << " is a scalar");
+    return false;
+  }
+  return this->SetParameterComponent(name, 0, v0) && this->SetParameterComponent(name, 1, v1) &&
+    this->SetParameterComponent(name, 2, v2);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFNode::SetParameterExpression(const char* name, int component, const char* expression)
+{
+  int i = this->FindParameter(name);
+  if (i < 0 || !expression)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << " has no parameter '" << (name ? name : "") << "'");
+    return false;
+  }
+  Parameter& p = *this->Parameters[static_cast<size_t>(i)];
+  if (component < 0 || component >= p.Size)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << " has no component " << component);
+    return false;
+  }
+  auto parser = vtkSmartPointer<vtkFunctionParser>::New();
+  vtkNew<vtkCallbackCommand> silence;
+  silence->SetCallback(SilenceParser);
+  parser->AddObserver(vtkCommand::ErrorEvent, silence);
+  parser->SetFunction(expression);
+  parser->SetScalarVariableValue("t", this->Time);
+  if (!parser->IsScalarResult())
+  {
+    vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << ": '" << expression
+                  << "' is not a scalar expression in t");
+    return false;
+  }
+  double v = parser->GetScalarResult();
+  if (!this->CheckValue(i, v))
+  {
+    return false;
+  }
+  p.Expressions[component] = expression;
+  p.Parsers[component] = parser;
+  p.Values[component] = v;
+  this->Modified();
+  return true;
+}
+
+const char* vtkSDFNode::GetParameterExpression(const char* name, int component)
+{
+  int i = this->FindParameter(name);
+  if (i < 0 || component < 0 || component >= this->Parameters[static_cast<size_t>(i)]->Size)
+  {
+    return "";
+  }
+  return this->Parameters[static_cast<size_t>(i)]->Expressions[component].c_str();
+}
+
+double vtkSDFNode::GetParameter(const char* name, int component)
+{
+  int i = this->FindParameter(name);
+  if (i < 0 || component < 0 || component >= this->Parameters[static_cast<size_t>(i)]->Size)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << " has no parameter '" << (name ? name : "")
+                  << "' component " << component);
+    return 0.0;
+  }
+  return this->Parameters[static_cast<size_t>(i)]->Values[component];
+}
+
+int vtkSDFNode::GetParameterConstraint(int i)
+{
+  return (i >= 0 && i < this->GetNumberOfParameters())
+    ? this->Parameters[static_cast<size_t>(i)]->Constraint
+    : ANY;
+}
+
+bool vtkSDFNode::IsValidValue(int constraint, double v)
+{
+  if (!std::isfinite(v))
+  {
+    return false;
+  }
+  switch (constraint)
+  {
+    case POSITIVE:
+      return v > 0.0;
+    case NON_NEGATIVE:
+      return v >= 0.0;
+    case UNIT_INTERVAL:
+      return v >= 0.0 && v <= 1.0;
+    default:
+      return true;
+  }
+}
+
+const char* vtkSDFNode::GetConstraintDescription(int constraint)
+{
+  return ConstraintText(constraint);
+}
+
+double vtkSDFNode::Value(int i, int c) const
+{
+  return this->Parameters[static_cast<size_t>(i)]->Values[c];
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::SetColor(double r, double g, double b)
+{
+  this->Color[0] = r;
+  this->Color[1] = g;
+  this->Color[2] = b;
+  this->HasColor = true;
+  this->Modified();
+}
+
+void vtkSDFNode::UnsetColor()
+{
+  this->HasColor = false;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::SetTime(double t)
+{
+  for (vtkSDFNode* c : this->Children)
+  {
+    c->SetTime(t);
+  }
+  if (this->Time != t)
+  {
+    this->Time = t;
+    this->EvaluateExpressions();
+  }
+}
+
+void vtkSDFNode::EvaluateExpressions()
+{
+  bool changed = false;
+  for (auto& p : this->Parameters)
+  {
+    for (int c = 0; c < p->Size; ++c)
+    {
+      if (p->Parsers[c])
+      {
+        p->Parsers[c]->SetScalarVariableValue("t", this->Time);
+        double v = p->Parsers[c]->GetScalarResult();
+        // An expression that leaves its domain at some time keeps the last valid value
+        // rather than handing NaN or a negative radius to the tracer.
+        if (std::isfinite(v) && v != p->Values[c])
+        {
+          int index = static_cast<int>(&p - &this->Parameters[0]);
+          if (this->CheckValue(index, v))
+          {
+            p->Values[c] = v;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  if (changed)
+  {
+    this->Modified();
+  }
+}
+
+bool vtkSDFNode::IsTimeDependent()
+{
+  for (auto& p : this->Parameters)
+  {
+    for (int c = 0; c < p->Size; ++c)
+    {
+      if (!p->Expressions[c].empty())
+      {
+        return true;
+      }
+    }
+  }
+  for (vtkSDFNode* c : this->Children)
+  {
+    if (c->IsTimeDependent())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSDFNode::GetStructureKey()
+{
+  std::ostringstream key;
+  key << this->GetNodeType() << "(";
+  this->Update();
+  key << this->Packed.size();
+  for (vtkSDFNode* c : this->Children)
+  {
+    key << "," << c->GetStructureKey();
+  }
+  key << ")";
+  return key.str();
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkSDFNode::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (vtkSDFNode* c : this->Children)
+  {
+    t = std::max(t, c->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::Update()
+{
+  for (vtkSDFNode* c : this->Children)
+  {
+    c->Update();
+  }
+  if (this->PackedTime < this->GetMTime() || this->Packed.empty())
+  {
+    std::vector<float> packed;
+    for (auto& p : this->Parameters)
+    {
+      for (int c = 0; c < p->Size; ++c)
+      {
+        packed.push_back(static_cast<float>(p->Values[c]));
+      }
+    }
+    this->ComputeDerivedValues(packed);
+    // Every node packs its colour last, so per-node colours are uniforms too.
+    glm::vec3 color = this->GetColorVector();
+    packed.push_back(color.x);
+    packed.push_back(color.y);
+    packed.push_back(color.z);
+    this->Packed.swap(packed);
+    this->PackedTime.Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFNode::Validate(std::string& msg)
+{
+  int n = this->GetNumberOfChildren();
+  int lo = this->GetMinimumNumberOfChildren();
+  int hi = this->GetMaximumNumberOfChildren();
+  if (n < lo || (hi >= 0 && n > hi))
+  {
+    std::ostringstream s;
+    s << this->GetNodeType() << " needs ";
+    if (lo == hi)
+    {
+      s << lo;
+    }
+    else if (hi < 0)
+    {
+      s << "at least " << lo;
+    }
+    else
+    {
+      s << lo << " to " << hi;
+    }
+    s << " children, has " << n;
+    msg = s.str();
+    return false;
+  }
+  for (vtkSDFNode* c : this->Children)
+  {
+    if (!c->Validate(msg))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSDFNode::EmitGLSL(vtkSDFGLSLWriter* writer)
+{
+  this->Update();
+  // Offsets are reserved before the children's, in pre-order, matching
+  // AppendPackedValues().
+  int offset = writer->Reserve(static_cast<int>(this->Packed.size()));
+  std::string name = writer->NewFunctionName();
+  std::vector<std::string> childNames;
+  for (vtkSDFNode* c : this->Children)
+  {
+    childNames.push_back(c->EmitGLSL(writer));
+  }
+  std::string floatBody;
+  std::string colorBody;
+  this->WriteGLSL(writer, offset, childNames, floatBody, colorBody);
+  if (colorBody.empty() || this->HasColor)
+  {
+    int colorOffset = offset + static_cast<int>(this->Packed.size()) - 3;
+    colorBody = "  return vec4(" + name + "(p), " + writer->UniformVec3(colorOffset) + ");\n";
+  }
+  writer->AddFunction("float " + name + "(vec3 p)\n{\n" + floatBody + "}\n");
+  writer->AddFunction("vec4 " + name + "c(vec3 p)\n{\n" + colorBody + "}\n");
+  return name;
+}
+
+void vtkSDFNode::AppendPackedValues(std::vector<float>& out)
+{
+  this->Update();
+  out.insert(out.end(), this->Packed.begin(), this->Packed.end());
+  for (vtkSDFNode* c : this->Children)
+  {
+    c->AppendPackedValues(out);
+  }
+}
+
+glm::vec3 vtkSDFNode::PackedVec3(int i) const
+{
+  return glm::vec3(this->Packed[static_cast<size_t>(i)], this->Packed[static_cast<size_t>(i + 1)],
+    this->Packed[static_cast<size_t>(i + 2)]);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NodeType: " << this->GetNodeType() << "\n";
+  os << indent << "Time: " << this->Time << "\n";
+  for (auto& p : this->Parameters)
+  {
+    os << indent << p->Name << ":";
+    for (int c = 0; c < p->Size; ++c)
+    {
+      os << " " << p->Values[c];
+      if (!p->Expressions[c].empty())
+      {
+        os << " (" << p->Expressions[c] << ")";
+      }
+    }
+    os << "\n";
+  }
+  if (this->HasColor)
+  {
+    os << indent << "Color: " << this->Color[0] << " " << this->Color[1] << " " << this->Color[2]
+       << "\n";
+  }
+  os << indent << "Children: " << this->Children.size() << "\n";
+  for (vtkSDFNode* c : this->Children)
+  {
+    c->PrintSelf(os, indent.GetNextIndent());
+  }
+}

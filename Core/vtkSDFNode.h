@@ -1,0 +1,225 @@
+/**
+ * @class   vtkSDFNode
+ * @brief   Base class of every node of an SDF scene tree.
+ *
+ * A node is a vtkImplicitFunction whose value is a signed distance, or a bound of it
+ * whose Lipschitz constant GetLipschitz() reports (seed items 6-8). Each node also knows
+ * its bounding box, emits its GLSL through vtkSDFGLSLWriter and serializes to JSON
+ * through vtkSDFSceneIO.
+ *
+ * Parameters are declared by subclasses with AddParameter(); each has one to three
+ * components, each a number or a time expression in `t` (vtkFunctionParser syntax,
+ * e.g. "0.1*sin(4*t)"). Their current values are packed into a float block that the
+ * CPU evaluation and the GPU uniform array share: changing a value re-uploads it,
+ * changing the tree (GetStructureKey()) recompiles the shader.
+ *
+ * Input: a point in the node's frame. Output: EvaluateFunction() (distance or bound),
+ * EvaluateGradient() (central differences of the same function).
+ * Example: Examples/Cxx/DefaultScene.cxx
+ */
+#ifndef vtkSDFNode_h
+#define vtkSDFNode_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkImplicitFunction.h"
+
+#include <memory> // std::unique_ptr
+#include <string> // std::string
+#include <vector> // std::vector
+
+#ifndef __VTK_WRAP__
+#include <glm/vec3.hpp> // glm::vec3
+#include <glm/vec4.hpp> // glm::vec4
+#endif
+
+class vtkSDFGLSLWriter;
+
+class SDFTRACECORE_EXPORT vtkSDFNode : public vtkImplicitFunction
+{
+public:
+  vtkTypeMacro(vtkSDFNode, vtkImplicitFunction);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Constraint a parameter's components must satisfy. */
+  enum ParameterConstraint
+  {
+    ANY = 0,
+    POSITIVE = 1,
+    NON_NEGATIVE = 2,
+    UNIT_INTERVAL = 3
+  };
+
+  /** The JSON "type" of this node, e.g. "sphere". */
+  virtual const char* GetNodeType() = 0;
+
+  ///@{
+  /** Distance (or bound) at x, and its gradient by central differences. */
+  using vtkImplicitFunction::EvaluateFunction;
+  double EvaluateFunction(double x[3]) override;
+  void EvaluateGradient(double x[3], double g[3]) override;
+  ///@}
+
+  /**
+   * Lipschitz constant of EvaluateFunction() at the current time: 1 for exact
+   * distances, larger for bounds. Sphere tracing divides each step by it.
+   */
+  virtual double GetLipschitz() = 0;
+
+  /**
+   * Axis-aligned box that contains the surface (the zero set) at the current time.
+   * Returns false when the node is unbounded (e.g. a plane).
+   */
+  virtual bool ComputeBounds(double bounds[6]) = 0;
+
+  ///@{
+  /** Children (operators and transforms have them; primitives do not). */
+  int GetNumberOfChildren();
+  vtkSDFNode* GetChild(int i);
+  void AddChild(vtkSDFNode* child);
+  void SetChild(int i, vtkSDFNode* child);
+  void RemoveAllChildren();
+  /** Minimum and maximum number of children this node accepts (-1: unlimited). */
+  virtual int GetMinimumNumberOfChildren() { return 0; }
+  virtual int GetMaximumNumberOfChildren() { return 0; }
+  ///@}
+
+  ///@{
+  /** Parameters by name. Setters return false (and report an error) on bad values. */
+  int GetNumberOfParameters();
+  const char* GetParameterName(int i);
+  int GetParameterSize(int i);
+  int FindParameter(const char* name);
+  bool SetParameter(const char* name, double v);
+  bool SetParameter(const char* name, double v0, double v1, double v2);
+  bool SetParameterComponent(const char* name, int component, double v);
+  bool SetParameterExpression(const char* name, int component, const char* expression);
+  /** The expression of a component, or an empty string when it is a plain number. */
+  const char* GetParameterExpression(const char* name, int component);
+  /** Current (time-evaluated) value of a component. */
+  double GetParameter(const char* name, int component = 0);
+  /** The ParameterConstraint of parameter i. */
+  int GetParameterConstraint(int i);
+  /** Whether v satisfies the constraint, and the constraint in words. */
+  static bool IsValidValue(int constraint, double v);
+  static const char* GetConstraintDescription(int constraint);
+  ///@}
+
+  ///@{
+  /** Per-node colour used in per-node colouring mode; unset nodes inherit. */
+  void SetColor(double r, double g, double b);
+  double* GetColor() VTK_SIZEHINT(3) { return this->Color; }
+  vtkGetMacro(HasColor, bool);
+  void UnsetColor();
+  ///@}
+
+  ///@{
+  /** Time of the parameter expressions; SetTime propagates to the subtree. */
+  void SetTime(double t);
+  vtkGetMacro(Time, double);
+  ///@}
+
+  /** True when any parameter in the subtree depends on time. */
+  bool IsTimeDependent();
+
+  /**
+   * Describes the tree's structure (types, child counts, parameter sizes) but no
+   * values: the shader is rebuilt when and only when this changes.
+   */
+  std::string GetStructureKey();
+
+  /** MTime of the subtree. */
+  vtkMTimeType GetMTime() override;
+
+  /**
+   * Recomputes packed values in the subtree (children first) when anything changed.
+   * Evaluate() and GLSL emission use the packed values; call this after edits.
+   */
+  void Update();
+
+  /** Checks that the subtree is complete (child counts); fills msg on failure. */
+  bool Validate(std::string& msg);
+
+#ifndef __VTK_WRAP__
+  /** Distance (bound) at p; thread-safe after Update(). */
+  virtual float Evaluate(const glm::vec3& p) const = 0;
+  /**
+   * (distance, r, g, b) for per-node colouring: a node with its own colour paints its
+   * whole subtree, otherwise the children's colours follow the CSG.
+   */
+  glm::vec4 EvaluateColor(const glm::vec3& p) const;
+
+  /**
+   * Emits this node's GLSL functions `float <name>(vec3 p)` and
+   * `vec4 <name>c(vec3 p)` through the writer and returns <name>.
+   */
+  std::string EmitGLSL(vtkSDFGLSLWriter* writer);
+
+  /** Appends the packed values of the subtree in emission (pre-order) order. */
+  void AppendPackedValues(std::vector<float>& out);
+
+  /** Packed values of this node (without children). */
+  const std::vector<float>& GetPackedValues() const { return this->Packed; }
+
+  /** Colour (r, g, b) as floats, for EvaluateColor. */
+  glm::vec3 GetColorVector() const;
+#endif
+
+protected:
+  vtkSDFNode();
+  ~vtkSDFNode() override;
+
+  /** Declares a parameter; returns its index. Call from the constructor only. */
+  int AddParameter(const char* name, int size, const double* defaults, int constraint);
+  int AddParameter(const char* name, double value, int constraint);
+  int AddParameter(const char* name, double v0, double v1, double v2, int constraint);
+
+  /** Current value of parameter i, component c (as packed, before derivation). */
+  double Value(int i, int c = 0) const;
+
+  /**
+   * Appends values derived from the parameters and the children's state (matrices,
+   * Lipschitz constants, regions) after the parameters' own components; the colour
+   * is packed last, at GetPackedValues().size() - 3.
+   */
+  virtual void ComputeDerivedValues(std::vector<float>& packed) { (void)packed; }
+
+#ifndef __VTK_WRAP__
+  /** Colour evaluation of nodes without their own colour; default: the node's colour. */
+  virtual glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const;
+#endif
+
+  /**
+   * Writes the bodies of this node's two functions. `p` is the input point, children
+   * are called through childNames[i] (float) and childNames[i] + "c" (vec4), and the
+   * writer's Uniform(offset + i) names packed value i. floatBody must return a float,
+   * colorBody a vec4.
+   */
+  virtual void WriteGLSL(vtkSDFGLSLWriter* writer, int offset,
+    const std::vector<std::string>& childNames, std::string& floatBody,
+    std::string& colorBody) = 0;
+
+#ifndef __VTK_WRAP__
+  /** Convenience: packed values i..i+2 as a vector. */
+  glm::vec3 PackedVec3(int i) const;
+  float PackedFloat(int i) const { return this->Packed[static_cast<size_t>(i)]; }
+#endif
+
+  std::vector<vtkSDFNode*> Children;
+  std::vector<float> Packed;
+  double Time = 0.0;
+  double Color[3] = { 0.8, 0.8, 0.8 };
+  bool HasColor = false;
+
+private:
+  vtkSDFNode(const vtkSDFNode&) = delete;
+  void operator=(const vtkSDFNode&) = delete;
+
+  bool CheckValue(int i, double v);
+  void EvaluateExpressions();
+
+  struct Parameter;
+  std::vector<std::unique_ptr<Parameter>> Parameters;
+  vtkTimeStamp PackedTime;
+};
+
+#endif

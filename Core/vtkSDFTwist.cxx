@@ -1,0 +1,134 @@
+#include "vtkSDFTwist.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeUtilities.h"
+#include "vtkSDFShared.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkSDFTwist);
+
+// Packed layout: rate 0, axis 1-3, frame (axis -> +Y) 4-12, region min 13-15,
+// region max 16-18, Lipschitz constant 19.
+namespace
+{
+constexpr int FrameAt = 4;
+constexpr int LoAt = 13;
+constexpr int HiAt = 16;
+constexpr int LipschitzAt = 19;
+}
+
+vtkSDFTwist::vtkSDFTwist()
+{
+  this->AddParameter("rate", 0.0, ANY);
+  this->AddParameter("axis", 0, 1, 0, ANY);
+}
+
+void vtkSDFTwist::ComputeDerivedValues(std::vector<float>& packed)
+{
+  const float k = packed[0];
+  glm::vec3 axis(packed[1], packed[2], packed[3]);
+  if (!(glm::length(axis) > 0.0f))
+  {
+    vtkErrorMacro(<< "twist.axis must not be zero");
+    axis = glm::vec3(0.0f, 1.0f, 0.0f);
+  }
+  const glm::mat3 frame = sdftrace::FrameToY(axis);
+  sdftrace::PushMat3(packed, frame);
+
+  double cb[6] = { -100, 100, -100, 100, -100, 100 };
+  if (this->Children.empty() || !this->Children[0]->ComputeBounds(cb))
+  {
+    vtkErrorMacro(<< "twist needs a bounded child; using a 200-unit region");
+  }
+  // The twisted child stays within the cylinder (in the frame) through the child's
+  // farthest corner from the axis, over the child's extent along the axis.
+  float rho = 0.0f;
+  float y0 = std::numeric_limits<float>::max();
+  float y1 = -y0;
+  for (int i = 0; i < 8; ++i)
+  {
+    glm::vec3 q = frame * sdftrace::BoxCorner(cb, i);
+    rho = std::max(rho, std::sqrt(q.x * q.x + q.z * q.z));
+    y0 = std::min(y0, q.y);
+    y1 = std::max(y1, q.y);
+  }
+  // A margin keeps the surface strictly inside the clamping region.
+  const float pad = 1e-3f * std::max(rho, y1 - y0) + 1e-5f;
+  rho += pad;
+  double frameBox[6] = { -rho, rho, y0 - pad, y1 + pad, -rho, rho };
+  double region[6];
+  sdftrace::TransformBox(frameBox, glm::transpose(frame), glm::vec3(0.0f), region);
+  float rmax = 0.0f;
+  for (int i = 0; i < 8; ++i)
+  {
+    glm::vec3 q = frame * sdftrace::BoxCorner(region, i);
+    rmax = std::max(rmax, std::sqrt(q.x * q.x + q.z * q.z));
+  }
+  const float s = std::abs(k) * rmax;
+  const float mapLipschitz = 0.5f * (s + std::sqrt(s * s + 4.0f));
+  const float childLipschitz =
+    this->Children.empty() ? 1.0f : static_cast<float>(this->Children[0]->GetLipschitz());
+  for (int i = 0; i < 3; ++i)
+  {
+    packed.push_back(static_cast<float>(region[2 * i]));
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    packed.push_back(static_cast<float>(region[2 * i + 1]));
+  }
+  packed.push_back(mapLipschitz * childLipschitz);
+}
+
+double vtkSDFTwist::GetLipschitz()
+{
+  this->Update();
+  return this->PackedFloat(LipschitzAt);
+}
+
+glm::vec3 vtkSDFTwist::MapPoint(const glm::vec3& p) const
+{
+  using namespace sdftrace::glsl;
+  const glm::mat3 frame = sdftrace::ReadMat3(this->Packed, FrameAt);
+  const glm::vec3 pc = clamp(p, this->PackedVec3(LoAt), this->PackedVec3(HiAt));
+  return transpose(frame) * sdfTwistY(frame * pc, this->PackedFloat(0));
+}
+
+float vtkSDFTwist::MapDistance(float d, const glm::vec3& p) const
+{
+  using namespace sdftrace::glsl;
+  return sdfClampToRegion(
+    d, p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), this->PackedFloat(LipschitzAt));
+}
+
+std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
+{
+  const std::string frame = w->UniformMat3(o + FrameAt);
+  return "  vec3 q = transpose(" + frame + ") * sdfTwistY(" + frame + " * clamp(p, " +
+    w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) + "), " + w->Uniform(o) + ");\n";
+}
+
+std::string vtkSDFTwist::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
+{
+  return "sdfClampToRegion(d, p, " + w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) +
+    ", " + w->Uniform(o + LipschitzAt) + ")";
+}
+
+bool vtkSDFTwist::ComputeBounds(double b[6])
+{
+  this->Update();
+  if (this->Children.empty())
+  {
+    return false;
+  }
+  sdftrace::SetBox(b, this->PackedVec3(LoAt), this->PackedVec3(HiAt));
+  return true;
+}
+
+void vtkSDFTwist::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
+}

@@ -1,0 +1,58 @@
+/**
+ * @class   vtkSDFTwist
+ * @brief   Twists its child about an axis through the origin by `rate` radians per unit
+ *          length along it (the seed's twist, rate = sin(4t)/10).
+ *
+ * The twist is not an isometry: in cylindrical coordinates its Jacobian is a shear of
+ * size s = |rate| * r, whose largest singular value (s + sqrt(s^2 + 4)) / 2 is the
+ * Lipschitz constant of the domain map at radius r. r is bounded by the child's bounds,
+ * and the node is clamped to that region (sdfClampToRegion), so the constant holds
+ * everywhere and the value is a true distance bound (seed item 8).
+ *
+ * One child. Parameters: `rate` (float, radians per unit length, default 0),
+ * `axis` (vec3, default [0, 1, 0]).
+ * JSON: `{"type": "twist", "rate": "sin(4*t)/10", "child": {"type": "roundedBox",
+ * "size": [3, 20, 3], "radius": 0.5}}`
+ */
+#ifndef vtkSDFTwist_h
+#define vtkSDFTwist_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFUnaryNode.h"
+
+class SDFTRACECORE_EXPORT vtkSDFTwist : public vtkSDFUnaryNode
+{
+public:
+  static vtkSDFTwist* New();
+  vtkTypeMacro(vtkSDFTwist, vtkSDFUnaryNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetNodeType() override { return "twist"; }
+  bool ComputeBounds(double bounds[6]) override;
+  double GetLipschitz() override;
+
+  ///@{
+  /** Typed access to the parameters. */
+  void SetRate(double v) { this->SetParameter("rate", v); }
+  double GetRate() { return this->GetParameter("rate"); }
+  void SetAxis(double x, double y, double z) { this->SetParameter("axis", x, y, z); }
+  ///@}
+
+protected:
+  vtkSDFTwist();
+  ~vtkSDFTwist() override = default;
+
+#ifndef __VTK_WRAP__
+  glm::vec3 MapPoint(const glm::vec3& p) const override;
+  float MapDistance(float d, const glm::vec3& p) const override;
+#endif
+  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
+  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
+  void ComputeDerivedValues(std::vector<float>& packed) override;
+
+private:
+  vtkSDFTwist(const vtkSDFTwist&) = delete;
+  void operator=(const vtkSDFTwist&) = delete;
+};
+
+#endif

@@ -1,0 +1,62 @@
+/**
+ * @class   vtkSDFUnaryNode
+ * @brief   Base of nodes with one child: a domain map, then a map of the distance.
+ *
+ * value(p) = MapDistance(child(MapPoint(p)), p). Transforms and deformations map the
+ * point (the inverse transform applied to the domain, seed item 8); rounding, onion and
+ * scale map the distance. Subclasses give both maps twice, in C++ and as GLSL, from the
+ * same shared functions of Shaders/sdf.
+ */
+#ifndef vtkSDFUnaryNode_h
+#define vtkSDFUnaryNode_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFNode.h"
+
+class SDFTRACECORE_EXPORT vtkSDFUnaryNode : public vtkSDFNode
+{
+public:
+  vtkTypeMacro(vtkSDFUnaryNode, vtkSDFNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int GetMinimumNumberOfChildren() override { return 1; }
+  int GetMaximumNumberOfChildren() override { return 1; }
+
+  /** Lipschitz constant of the child (maps that change it override this). */
+  double GetLipschitz() override;
+
+  /** Convenience: sets the only child. */
+  void SetInput(vtkSDFNode* child) { this->SetChild(0, child); }
+
+#ifndef __VTK_WRAP__
+  float Evaluate(const glm::vec3& p) const override;
+#endif
+
+protected:
+  vtkSDFUnaryNode();
+  ~vtkSDFUnaryNode() override;
+
+#ifndef __VTK_WRAP__
+  virtual glm::vec3 MapPoint(const glm::vec3& p) const { return p; }
+  virtual float MapDistance(float d, const glm::vec3& p) const
+  {
+    (void)p;
+    return d;
+  }
+  glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+#endif
+
+  /** GLSL statements defining `vec3 q` from `p`; default q = p. */
+  virtual std::string PointGLSL(vtkSDFGLSLWriter* w, int o);
+  /** GLSL expression of the child's distance `d` (and `p`); default d. */
+  virtual std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o);
+
+  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
+    std::string& floatBody, std::string& colorBody) override;
+
+private:
+  vtkSDFUnaryNode(const vtkSDFUnaryNode&) = delete;
+  void operator=(const vtkSDFUnaryNode&) = delete;
+};
+
+#endif

@@ -1,0 +1,90 @@
+// sdfPrimitives.glsl -- SDFTrace shared primitive distances.
+//
+// One source, two compilers: this file is included verbatim by the GLSL tracing
+// shader and, inside a namespace with `using namespace glm;`, by the C++ node classes
+// (vtkSDFSphere, vtkSDFBox, ...). Keep to the common subset: float literals with `f`,
+// no swizzles, no out/inout parameters.
+//
+// Inputs: a point p in the primitive's own frame (centred at the origin).
+// Output: the signed distance (negative inside). All are exact (Lipschitz 1)
+// except where a comment says "bound".
+
+float sdfSphere(vec3 p, float r)
+{
+  return length(p) - r;
+}
+
+// Box with half sizes b.
+float sdfBox(vec3 p, vec3 b)
+{
+  vec3 q = abs(p) - b;
+  return length(max(q, vec3(0.0f))) + min(max(q.x, max(q.y, q.z)), 0.0f);
+}
+
+// Box with half sizes b grown by a rounding radius r (outer half sizes b + r), the
+// seed's distanceRoundedBox(p, float4(b, r)).
+float sdfRoundedBox(vec3 p, vec3 b, float r)
+{
+  return sdfBox(p, b) - r;
+}
+
+// Torus in the XZ plane: major radius R (centre to tube centre), minor radius r.
+float sdfTorus(vec3 p, float R, float r)
+{
+  float qx = length(vec2(p.x, p.z)) - R;
+  return length(vec2(qx, p.y)) - r;
+}
+
+// Capsule: segment from a to b, radius r.
+float sdfCapsule(vec3 p, vec3 a, vec3 b, float r)
+{
+  vec3 pa = p - a;
+  vec3 ba = b - a;
+  float h = clamp(dot(pa, ba) / max(dot(ba, ba), 1e-20f), 0.0f, 1.0f);
+  return length(pa - ba * h) - r;
+}
+
+// Cylinder along Y with radius r and half height h.
+float sdfCappedCylinder(vec3 p, float r, float h)
+{
+  vec2 d = abs(vec2(length(vec2(p.x, p.z)), p.y)) - vec2(r, h);
+  return min(max(d.x, d.y), 0.0f) + length(max(d, vec2(0.0f)));
+}
+
+// Infinite cylinder along Y with radius r.
+float sdfInfiniteCylinder(vec3 p, float r)
+{
+  return length(vec2(p.x, p.z)) - r;
+}
+
+// Capped cone along Y: half height h, radius r1 at y = -h, radius r2 at y = +h.
+float sdfCappedCone(vec3 p, float h, float r1, float r2)
+{
+  vec2 q = vec2(length(vec2(p.x, p.z)), p.y);
+  vec2 k1 = vec2(r2, h);
+  vec2 k2 = vec2(r2 - r1, 2.0f * h);
+  vec2 ca = vec2(q.x - min(q.x, (q.y < 0.0f) ? r1 : r2), abs(q.y) - h);
+  vec2 cb = q - k1 + k2 * clamp(dot(k1 - q, k2) / dot(k2, k2), 0.0f, 1.0f);
+  float s = (cb.x < 0.0f && ca.y < 0.0f) ? -1.0f : 1.0f;
+  return s * sqrt(min(dot(ca, ca), dot(cb, cb)));
+}
+
+// Half space below the plane dot(p, n) = h (n is unit length).
+float sdfPlane(vec3 p, vec3 n, float h)
+{
+  return dot(p, n) - h;
+}
+
+// Ellipsoid with semi-axes r: a bound, not exact. |p/r| - 1 has gradient at most
+// 1/min(r), so scaling it by min(r) gives a 1-Lipschitz function with the right zero set.
+float sdfEllipsoid(vec3 p, vec3 r)
+{
+  return (length(p / r) - 1.0f) * min(r.x, min(r.y, r.z));
+}
+
+// Field-generator term of one blob centre (seed item 2): 1/|p - s|^2.
+float sdfBlobTerm(vec3 p, vec3 s)
+{
+  vec3 d = p - s;
+  return 1.0f / max(dot(d, d), 1e-20f);
+}
