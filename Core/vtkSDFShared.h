@@ -14,12 +14,24 @@ namespace sdftrace
 {
 namespace glsl
 {
+// The shared files define plain (non-inline) functions, which GLSL needs; an unnamed
+// namespace gives each including .cxx its own copy so they do not collide at link time.
+namespace
+{
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#endif
 using namespace glm;
 #include "sdfPrimitives.glsl"
 
 #include "sdfOperators.glsl"
 
 #include "sdfDeform.glsl"
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+}
 }
 }
 
