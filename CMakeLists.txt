@@ -49,7 +49,7 @@ vtk_module_find_modules(sdftrace_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Core"
   "${CMAKE_CURRENT_SOURCE_DIR}/Plugin" "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
 vtk_module_scan(
   MODULE_FILES ${sdftrace_module_files}
-  REQUEST_MODULES SDFTrace::Core
+  REQUEST_MODULES SDFTrace::Core SDFTrace::Rendering
   PROVIDES_MODULES sdftrace_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

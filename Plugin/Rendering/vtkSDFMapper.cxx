@@ -1,0 +1,552 @@
+#include "vtkSDFMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLActor.h"
+#include "vtkOpenGLCamera.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNode.h"
+#if __has_include("vtkSDFSceneIO.h")
+#include "vtkSDFSceneIO.h"
+#define SDF_HAVE_IO 1
+#endif
+#include "vtkScalarsToColors.h"
+#include "vtkShaderProgram.h"
+#include "vtkStringArray.h"
+#include "vtk_glew.h"
+
+#include "sdfShadeImpl.h"
+#include "sdfTraceDec.h"
+#include "sdfTraceImpl.h"
+
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkSDFMapper);
+
+//------------------------------------------------------------------------------
+vtkSDFMapper::vtkSDFMapper()
+{
+  this->Proxy = vtkPolyData::New();
+  this->Writer = vtkSDFGLSLWriter::New();
+  this->MCVC = vtkMatrix4x4::New();
+  this->VCMC = vtkMatrix4x4::New();
+  // Model coordinates must reach the shader unshifted: the tracer works in them.
+  this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  this->ScalarVisibilityOff();
+  // The proxy is the input until a pipeline connects one; PrepareScene updates it.
+  this->Static = 1;
+  this->SetInputData(this->Proxy);
+}
+
+//------------------------------------------------------------------------------
+vtkSDFMapper::~vtkSDFMapper()
+{
+  this->SetSDF(nullptr);
+  this->SetColorSDF(nullptr);
+  if (this->InputSDF)
+  {
+    this->InputSDF->Delete();
+  }
+  this->Proxy->Delete();
+  this->Writer->Delete();
+  this->MCVC->Delete();
+  this->VCMC->Delete();
+}
+
+vtkCxxSetObjectMacro(vtkSDFMapper, SDF, vtkSDFNode);
+vtkCxxSetObjectMacro(vtkSDFMapper, ColorSDF, vtkSDFNode);
+
+//------------------------------------------------------------------------------
+int vtkSDFMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  this->Superclass::FillInputPortInformation(port, info);
+  // SetSDF alone is enough: the input is optional.
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkSDFNode* vtkSDFMapper::GetEffectiveSDF()
+{
+  if (this->SDF)
+  {
+    return this->SDF;
+  }
+  vtkPolyData* input = this->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
+  if (!input || input == this->Proxy)
+  {
+    return nullptr;
+  }
+  auto* text = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("SDF"));
+  if (!text || text->GetNumberOfValues() < 1)
+  {
+    return nullptr;
+  }
+  const std::string& json = text->GetValue(0);
+  if (json != this->InputSDFText || !this->InputSDF)
+  {
+    std::string error;
+#ifdef SDF_HAVE_IO
+    vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, error);
+#else
+    vtkSDFNode* node = nullptr;
+#endif
+    if (!node)
+    {
+      vtkErrorMacro(<< "The input's SDF field is not a valid scene: " << error);
+      return nullptr;
+    }
+    if (this->InputSDF)
+    {
+      this->InputSDF->Delete();
+    }
+    this->InputSDF = node;
+    this->InputSDFText = json;
+  }
+  return this->InputSDF;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFMapper::ComputeSceneBounds(double b[6])
+{
+  vtkSDFNode* sdf = this->GetEffectiveSDF();
+  if (!sdf)
+  {
+    return false;
+  }
+  sdf->SetTime(this->EffectiveTime);
+  if (!sdf->ComputeBounds(b))
+  {
+    if (this->ProxyBounds[0] > this->ProxyBounds[1])
+    {
+      return false;
+    }
+    std::copy(this->ProxyBounds, this->ProxyBounds + 6, b);
+  }
+  else if (this->ProxyBounds[0] <= this->ProxyBounds[1])
+  {
+    // A user box also limits a bounded SDF (e.g. to cut a large scene).
+    for (int i = 0; i < 3; ++i)
+    {
+      b[2 * i] = std::max(b[2 * i], this->ProxyBounds[2 * i]);
+      b[2 * i + 1] = std::min(b[2 * i + 1], this->ProxyBounds[2 * i + 1]);
+    }
+  }
+  return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
+}
+
+//------------------------------------------------------------------------------
+double* vtkSDFMapper::GetBounds()
+{
+  vtkPolyData* input = this->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
+  if (!this->SDF && input && input != this->Proxy)
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  this->EffectiveTime = this->Time;
+  if (!this->ComputeSceneBounds(this->Bounds))
+  {
+    vtkMath::UninitializeBounds(this->Bounds);
+  }
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFMapper::PrepareScene()
+{
+  vtkPolyData* input = this->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
+  if (input == this->Proxy)
+  {
+    input = nullptr;
+  }
+  if (!this->SDF && input)
+  {
+    this->GetInputAlgorithm()->Update();
+    input = this->GetInput();
+  }
+  this->EffectiveTime = this->Time;
+  if (!this->SDF && input)
+  {
+    auto* t = vtkDoubleArray::SafeDownCast(input->GetFieldData()->GetArray("SDFTime"));
+    if (t && t->GetNumberOfValues() > 0)
+    {
+      this->EffectiveTime = t->GetValue(0);
+    }
+    else if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+    {
+      this->EffectiveTime = input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
+    }
+  }
+  vtkSDFNode* sdf = this->GetEffectiveSDF();
+  if (!sdf)
+  {
+    vtkErrorMacro(<< "No SDF to render: call SetSDF() or connect an input with an SDF field");
+    return false;
+  }
+  std::string msg;
+  if (!sdf->Validate(msg) || (this->ColorSDF && !this->ColorSDF->Validate(msg)))
+  {
+    vtkErrorMacro(<< "Invalid SDF: " << msg);
+    return false;
+  }
+  if (this->ColorSDF)
+  {
+    this->ColorSDF->SetTime(this->EffectiveTime);
+  }
+  double b[6];
+  if (!this->ComputeSceneBounds(b))
+  {
+    vtkErrorMacro(<< "The SDF is unbounded or empty: set ProxyBounds to the region to trace");
+    return false;
+  }
+  this->LastLipschitz = sdf->GetLipschitz();
+  if (!(this->LastLipschitz > 0.0) || !std::isfinite(this->LastLipschitz))
+  {
+    vtkErrorMacro(<< "Invalid Lipschitz constant " << this->LastLipschitz);
+    return false;
+  }
+  // Pad so surfaces touching the bounds are not cut by the proxy box.
+  double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  double pad = 1e-3 * diag + 1e-6;
+  for (int i = 0; i < 3; ++i)
+  {
+    b[2 * i] -= pad;
+    b[2 * i + 1] += pad;
+  }
+  bool same = true;
+  for (int i = 0; i < 6; ++i)
+  {
+    same = same && b[i] == this->SceneBounds[i];
+  }
+  if (!same || !this->Proxy->GetPoints())
+  {
+    std::copy(b, b + 6, this->SceneBounds);
+    vtkNew<vtkPoints> pts;
+    for (int i = 0; i < 8; ++i)
+    {
+      pts->InsertNextPoint(b[(i & 1) ? 1 : 0], b[(i & 2) ? 3 : 2], b[(i & 4) ? 5 : 4]);
+    }
+    // Twelve triangles, counter-clockwise seen from outside.
+    const vtkIdType tris[12][3] = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 },
+      { 0, 1, 5 }, { 0, 5, 4 }, { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 },
+      { 1, 7, 5 } };
+    vtkNew<vtkCellArray> polys;
+    for (const auto& t : tris)
+    {
+      polys->InsertNextCell(3, t);
+    }
+    this->Proxy->Initialize();
+    this->Proxy->SetPoints(pts);
+    this->Proxy->SetPolys(polys);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFMapper::CheckOpenGL(vtkRenderer* ren)
+{
+  if (!this->OpenGLChecked)
+  {
+    this->OpenGLChecked = true;
+    GLint major = 0;
+    GLint minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    this->OpenGLOK = major > 3 || (major == 3 && minor >= 2);
+    if (!this->OpenGLOK)
+    {
+      vtkErrorMacro(<< "Sphere tracing needs OpenGL 3.2; the context offers " << major << "."
+                    << minor);
+    }
+  }
+  (void)ren;
+  return this->OpenGLOK;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
+{
+  if (ren->GetRenderWindow()->CheckAbortStatus())
+  {
+    return;
+  }
+  if (!this->CheckOpenGL(ren) || !this->PrepareScene())
+  {
+    return;
+  }
+  // The superclass registers our graphics resources with the window and draws; the
+  // geometry it draws is always the proxy box (RenderPieceStart).
+  this->Superclass::RenderPiece(ren, actor);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
+{
+  this->CurrentInput = this->Proxy;
+  this->Superclass::RenderPieceStart(ren, actor);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
+{
+  // Draw the back faces only: the ray then starts at the eye (or near plane) even when
+  // the camera is inside the box.
+  vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+  vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
+  ostate->vtkglEnable(GL_CULL_FACE);
+  ostate->vtkglCullFace(GL_FRONT);
+  this->Superclass::RenderPieceDraw(ren, actor);
+  ostate->vtkglCullFace(GL_BACK);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  vtkSDFNode* sdf = this->GetEffectiveSDF();
+  std::string structure = sdf ? sdf->GetStructureKey() : std::string();
+  structure += "|";
+  structure += this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string();
+  if (structure != this->BuiltStructure)
+  {
+    return true;
+  }
+  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
+{
+  vtkSDFNode* sdf = this->GetEffectiveSDF();
+  this->Writer->Reset();
+  if (sdf)
+  {
+    this->Writer->AddScene(sdf, "sdfMap");
+  }
+  if (this->ColorSDF)
+  {
+    this->Writer->AddScene(this->ColorSDF, "sdfColorField");
+  }
+  this->SceneSource = this->Writer->GetSource();
+  if (!this->ColorSDF)
+  {
+    this->SceneSource += "float sdfColorField(vec3 p) { return 0.0; }\n";
+  }
+  this->BuiltStructure = (sdf ? sdf->GetStructureKey() : std::string()) + "|" +
+    (this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string());
+
+  std::string VS = shaders[vtkShader::Vertex]->GetSource();
+  std::string FS = shaders[vtkShader::Fragment]->GetSource();
+
+  // The tracer needs the fragment's view-coordinate position whatever the lighting.
+  vtkShaderProgram::Substitute(VS, "//VTK::Camera::Dec",
+    "uniform mat4 MCDCMatrix;\n"
+    "uniform mat4 MCVCMatrix;");
+  vtkShaderProgram::Substitute(VS, "//VTK::PositionVC::Dec", "out vec4 vertexVCVSOutput;");
+  vtkShaderProgram::Substitute(VS, "//VTK::PositionVC::Impl",
+    "vertexVCVSOutput = MCVCMatrix * vertexMC;\n"
+    "  gl_Position = MCDCMatrix * vertexMC;\n");
+  vtkShaderProgram::Substitute(FS, "//VTK::PositionVC::Dec", "in vec4 vertexVCVSOutput;");
+  vtkShaderProgram::Substitute(FS, "//VTK::PositionVC::Impl", "vec4 vertexVC = vertexVCVSOutput;");
+  // No derivatives are needed (the normal comes from the SDF) and they would follow a
+  // discard.
+  vtkShaderProgram::Substitute(FS, "//VTK::UniformFlow::Impl", "");
+
+  std::string dec = sdfTraceDec;
+  vtkShaderProgram::Substitute(dec, "//SDF::Scene::Dec", this->SceneSource);
+  vtkShaderProgram::Substitute(FS, "//VTK::Normal::Dec", dec);
+  vtkShaderProgram::Substitute(FS, "//VTK::Depth::Impl", sdfTraceImpl);
+  vtkShaderProgram::Substitute(FS, "//VTK::Normal::Impl", sdfShadeImpl);
+  vtkShaderProgram::Substitute(FS, "//VTK::Light::Impl", "//VTK::Light::Impl\n  //SDF::AO::Impl\n");
+  // Coincident-topology offsets would overwrite the traced depth.
+  vtkShaderProgram::Substitute(FS, "//VTK::Coincident::Impl", "");
+
+  shaders[vtkShader::Vertex]->SetSource(VS);
+  shaders[vtkShader::Fragment]->SetSource(FS);
+  this->Superclass::ReplaceShaderValues(shaders, ren, actor);
+
+  // Soft shadows per light, where VTK's light code adds each light's contribution; the
+  // original statements stay in place so vtkShadowMapPass can still find them.
+  FS = shaders[vtkShader::Fragment]->GetSource();
+  const bool positional = FS.find("vertLightDirectionVC") != std::string::npos;
+  for (int i = 0; i < 64; ++i)
+  {
+    const std::string n = std::to_string(i);
+    const std::string diffuse = "diffuse += (df * lightColor" + n + ");";
+    if (FS.find(diffuse) == std::string::npos)
+    {
+      break;
+    }
+    const std::string toLight = positional ? "-vertLightDirectionVC" : "-lightDirectionVC" + n;
+    const std::string dist = positional
+      ? "(lightPositional" + n + " != 0 ? length(lightPositionVC" + n +
+        " - vertexVC.xyz) : 1e30)"
+      : "1e30";
+    vtkShaderProgram::Substitute(FS, diffuse,
+      "sdfShadowFactor = sdfShadowVC(sdfHitMC, sdfNormalMCv, sdfEpsMC, " + toLight + ", " + dist +
+        ");\n    df *= sdfShadowFactor;\n    " + diffuse);
+    const std::string specular = "specular += (sf * lightColor" + n + ");";
+    vtkShaderProgram::Substitute(FS, specular, "sf *= sdfShadowFactor;\n    " + specular);
+  }
+  vtkShaderProgram::Substitute(FS, "//SDF::AO::Impl",
+    "if (sdfAmbientOcclusion != 0) { gl_FragData[0].rgb *= sdfOcclusion(sdfHitMC, "
+    "sdfNormalMCv); }");
+  shaders[vtkShader::Fragment]->SetSource(FS);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::SetCameraShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  this->Superclass::SetCameraShaderParameters(cellBO, ren, actor);
+  vtkShaderProgram* program = cellBO.Program;
+  vtkOpenGLCamera* cam = static_cast<vtkOpenGLCamera*>(ren->GetActiveCamera());
+  vtkMatrix4x4* wcdc;
+  vtkMatrix4x4* wcvc;
+  vtkMatrix3x3* norms;
+  vtkMatrix4x4* vcdc;
+  cam->GetKeyMatrices(ren, wcvc, norms, vcdc, wcdc);
+  // VTK keeps its key matrices transposed for OpenGL, hence the product order.
+  if (!actor->GetIsIdentity())
+  {
+    vtkMatrix4x4* mcwc;
+    vtkMatrix3x3* anorms;
+    static_cast<vtkOpenGLActor*>(actor)->GetKeyMatrices(mcwc, anorms);
+    vtkMatrix4x4::Multiply4x4(mcwc, wcvc, this->MCVC);
+  }
+  else
+  {
+    this->MCVC->DeepCopy(wcvc);
+  }
+  vtkMatrix4x4::Invert(this->MCVC, this->VCMC);
+  program->SetUniformMatrix("sdfMCVC", this->MCVC);
+  program->SetUniformMatrix("sdfVCMC", this->VCMC);
+  program->SetUniformMatrix("sdfVCDC", vcdc);
+  if (program->IsUniformUsed("cameraParallel"))
+  {
+    program->SetUniformi("cameraParallel", cam->GetParallelProjection());
+  }
+
+  int w, h, x, y;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  h = std::max(h, 1);
+  w = std::max(w, 1);
+  double pixelConst = 0.0;
+  double pixelSlope = 0.0;
+  if (cam->GetParallelProjection())
+  {
+    pixelConst = 2.0 * cam->GetParallelScale() / h;
+  }
+  else
+  {
+    const double extent = cam->GetUseHorizontalViewAngle() ? w : h;
+    pixelSlope = 2.0 * std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle()) / 2.0) / extent;
+  }
+  program->SetUniformf("sdfPixelConst", static_cast<float>(pixelConst * this->PixelTolerance));
+  program->SetUniformf("sdfPixelSlope", static_cast<float>(pixelSlope * this->PixelTolerance));
+  program->SetUniformf("sdfNear", static_cast<float>(cam->GetClippingRange()[0]));
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, actor);
+  vtkShaderProgram* program = cellBO.Program;
+
+  this->Writer->CollectUniformValues(this->UniformValues);
+  program->SetUniform1fv(
+    "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
+  const double* b = this->SceneBounds;
+  const float lo[3] = { static_cast<float>(b[0]), static_cast<float>(b[2]),
+    static_cast<float>(b[4]) };
+  const float hi[3] = { static_cast<float>(b[1]), static_cast<float>(b[3]),
+    static_cast<float>(b[5]) };
+  program->SetUniform3f("sdfBoxMin", lo);
+  program->SetUniform3f("sdfBoxMax", hi);
+  program->SetUniformf("sdfInvLipschitz", static_cast<float>(1.0 / this->LastLipschitz));
+  program->SetUniformi("sdfMaxSteps", this->MaximumSteps);
+  program->SetUniformi("sdfShadows", this->Shadows ? 1 : 0);
+  program->SetUniformi("sdfShadowSteps", 64);
+  program->SetUniformf("sdfShadowSoftness", static_cast<float>(this->ShadowSoftness));
+  program->SetUniformi("sdfAmbientOcclusion", this->AmbientOcclusion ? 1 : 0);
+  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  program->SetUniformf("sdfAOScale", static_cast<float>(this->AmbientOcclusionScale * diag));
+  int mode = this->ColoringMode;
+  if (mode == DISTANCE && !this->ColorSDF)
+  {
+    vtkWarningMacro(<< "DISTANCE colouring without a ColorSDF: using solid colour");
+    mode = SOLID;
+  }
+  program->SetUniformi("sdfColorMode", mode);
+
+  double range[2] = { this->ColorRange[0], this->ColorRange[1] };
+  if (!(range[0] < range[1]))
+  {
+    range[0] = mode == STEPS ? 0.0 : -1.0;
+    range[1] = mode == STEPS ? static_cast<double>(this->MaximumSteps) : 1.0;
+  }
+  const float frange[2] = { static_cast<float>(range[0]), static_cast<float>(range[1]) };
+  program->SetUniform2f("sdfColorRange", frange);
+  if (mode == STEPS || mode == DISTANCE)
+  {
+    vtkScalarsToColors* lut = this->GetLookupTable();
+    float table[64][3];
+    for (int i = 0; i < 64; ++i)
+    {
+      double rgb[3];
+      lut->GetColor(range[0] + (range[1] - range[0]) * i / 63.0, rgb);
+      for (int c = 0; c < 3; ++c)
+      {
+        table[i][c] = static_cast<float>(rgb[c]);
+      }
+    }
+    program->SetUniform3fv("sdfLUT", 64, table);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::ReleaseGraphicsResources(vtkWindow* win)
+{
+  this->BuiltStructure.clear();
+  this->OpenGLChecked = false;
+  this->Superclass::ReleaseGraphicsResources(win);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SDF: " << this->SDF << "\n";
+  os << indent << "ColorSDF: " << this->ColorSDF << "\n";
+  os << indent << "Time: " << this->Time << "\n";
+  os << indent << "MaximumSteps: " << this->MaximumSteps << "\n";
+  os << indent << "PixelTolerance: " << this->PixelTolerance << "\n";
+  os << indent << "Shadows: " << this->Shadows << " (softness " << this->ShadowSoftness << ")\n";
+  os << indent << "AmbientOcclusion: " << this->AmbientOcclusion << " (scale "
+     << this->AmbientOcclusionScale << ")\n";
+  os << indent << "ColoringMode: " << this->ColoringMode << "\n";
+  os << indent << "ColorRange: " << this->ColorRange[0] << " " << this->ColorRange[1] << "\n";
+  os << indent << "ProxyBounds: " << this->ProxyBounds[0] << " .. " << this->ProxyBounds[5] << "\n";
+  os << indent << "LastLipschitz: " << this->LastLipschitz << "\n";
+}

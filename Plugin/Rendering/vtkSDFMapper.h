@@ -1,0 +1,193 @@
+/**
+ * @class   vtkSDFMapper
+ * @brief   Sphere-traces an SDF node tree inside VTK's OpenGL pipeline.
+ *
+ * Follows vtkOpenGLSphereMapper: the SDF's bounding box is drawn as proxy geometry with
+ * front faces culled (so the camera may be inside it); the fragment shader builds the
+ * ray in view coordinates (perspective or parallel), clips it to the box and the near
+ * plane, sphere-traces the scene's emitted GLSL with a step divided by the Lipschitz
+ * constant and a tolerance of a fraction of the pixel footprint, and discards misses.
+ * On a hit it moves vertexVC and the normal to the hit and lets VTK's own light code
+ * run, so headlights, light kits, positional and spot lights, vtkProperty materials and
+ * vtkShadowMapPass apply as for a mesh; gl_FragDepth is written from the hit, so
+ * polydata drawn before or after is occluded correctly by the depth test.
+ *
+ * Input: optional. Either SetSDF(node), or a vtkPolyData (e.g. from vtkSDFSceneSource)
+ * whose field data holds the node tree as JSON in a string array named "SDF" (and
+ * optionally the time in a double array "SDFTime"). Time: SetTime(), or the input's.
+ * Example: Examples/Cxx/DefaultScene.cxx, Tools/sdftrace.cxx
+ */
+#ifndef vtkSDFMapper_h
+#define vtkSDFMapper_h
+
+#include "SDFTraceRenderingModule.h" // export macro
+#include "vtkOpenGLPolyDataMapper.h"
+
+#include <string> // std::string
+#include <vector> // std::vector
+
+class vtkSDFNode;
+class vtkSDFGLSLWriter;
+class vtkPolyData;
+class vtkMatrix4x4;
+
+class SDFTRACERENDERING_EXPORT vtkSDFMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkSDFMapper* New();
+  vtkTypeMacro(vtkSDFMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** How the surface is coloured. */
+  enum ColoringModes
+  {
+    SOLID = 0,    ///< the actor's vtkProperty colour
+    NODES = 1,    ///< per-node colours following the CSG
+    STEPS = 2,    ///< sphere-tracing steps per pixel through the lookup table
+    DISTANCE = 3  ///< the ColorSDF's value at the hit through the lookup table
+  };
+
+  ///@{
+  /** The SDF to trace; overrides the input's. */
+  virtual void SetSDF(vtkSDFNode* sdf);
+  vtkGetObjectMacro(SDF, vtkSDFNode);
+  ///@}
+
+  ///@{
+  /** Second SDF whose value at the hit colours the surface in DISTANCE mode. */
+  virtual void SetColorSDF(vtkSDFNode* sdf);
+  vtkGetObjectMacro(ColorSDF, vtkSDFNode);
+  ///@}
+
+  ///@{
+  /** Time for time-dependent parameters (used unless the input carries one). */
+  vtkSetMacro(Time, double);
+  vtkGetMacro(Time, double);
+  ///@}
+
+  ///@{
+  /** Step cap per ray (default 256). */
+  vtkSetClampMacro(MaximumSteps, int, 1, 100000);
+  vtkGetMacro(MaximumSteps, int);
+  ///@}
+
+  ///@{
+  /** Hit tolerance as a fraction of the pixel footprint (default 0.5). */
+  vtkSetClampMacro(PixelTolerance, double, 1e-4, 10.0);
+  vtkGetMacro(PixelTolerance, double);
+  ///@}
+
+  ///@{
+  /** Soft shadows from the SDF toward each light (not the headlight); default off. */
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkBooleanMacro(Shadows, bool);
+  /** Penumbra sharpness k of the soft shadow (larger is harder; default 8). */
+  vtkSetClampMacro(ShadowSoftness, double, 0.5, 256.0);
+  vtkGetMacro(ShadowSoftness, double);
+  ///@}
+
+  ///@{
+  /** Ambient occlusion from the SDF; default off. */
+  vtkSetMacro(AmbientOcclusion, bool);
+  vtkGetMacro(AmbientOcclusion, bool);
+  vtkBooleanMacro(AmbientOcclusion, bool);
+  /** Reach of the occlusion samples as a fraction of the bounds' diagonal (0.03). */
+  vtkSetClampMacro(AmbientOcclusionScale, double, 1e-5, 1.0);
+  vtkGetMacro(AmbientOcclusionScale, double);
+  ///@}
+
+  ///@{
+  /** Colouring mode (ColoringModes). */
+  vtkSetClampMacro(ColoringMode, int, SOLID, DISTANCE);
+  vtkGetMacro(ColoringMode, int);
+  void SetColoringModeToSolid() { this->SetColoringMode(SOLID); }
+  void SetColoringModeToNodes() { this->SetColoringMode(NODES); }
+  void SetColoringModeToSteps() { this->SetColoringMode(STEPS); }
+  void SetColoringModeToDistance() { this->SetColoringMode(DISTANCE); }
+  ///@}
+
+  ///@{
+  /**
+   * Range mapped through the lookup table in STEPS and DISTANCE modes. An empty range
+   * (the default) means [0, MaximumSteps] for steps and [-1, 1] for distances.
+   */
+  vtkSetVector2Macro(ColorRange, double);
+  vtkGetVector2Macro(ColorRange, double);
+  ///@}
+
+  ///@{
+  /** Box drawn for an unbounded SDF (e.g. a plane); empty by default. */
+  vtkSetVector6Macro(ProxyBounds, double);
+  vtkGetVector6Macro(ProxyBounds, double);
+  ///@}
+
+  /** The SDF's bounds (model coordinates), so VTK's clipping range is right. */
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
+
+  /** Lipschitz constant the tracer divides by at the last render. */
+  vtkGetMacro(LastLipschitz, double);
+
+  /** The GLSL the last shader build used for the scene (for debugging). */
+  const char* GetSceneSource() { return this->SceneSource.c_str(); }
+
+  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* win) override;
+
+  /** The SDF used for rendering: SetSDF's, else the input's (nullptr if none). */
+  vtkSDFNode* GetEffectiveSDF();
+
+protected:
+  vtkSDFMapper();
+  ~vtkSDFMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
+
+  /** Resolves the SDF and time, updates the proxy box; false (with an error) if none. */
+  bool PrepareScene();
+  bool ComputeSceneBounds(double bounds[6]);
+  bool CheckOpenGL(vtkRenderer* ren);
+
+  vtkSDFNode* SDF = nullptr;
+  vtkSDFNode* ColorSDF = nullptr;
+  vtkSDFNode* InputSDF = nullptr;
+  std::string InputSDFText;
+  double Time = 0.0;
+  double EffectiveTime = 0.0;
+  int MaximumSteps = 256;
+  double PixelTolerance = 0.5;
+  bool Shadows = false;
+  double ShadowSoftness = 8.0;
+  bool AmbientOcclusion = false;
+  double AmbientOcclusionScale = 0.03;
+  int ColoringMode = SOLID;
+  double ColorRange[2] = { 0.0, 0.0 };
+  double ProxyBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
+  double SceneBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
+  double LastLipschitz = 1.0;
+
+  vtkPolyData* Proxy = nullptr;
+  vtkSDFGLSLWriter* Writer = nullptr;
+  std::string SceneSource;
+  std::string BuiltStructure;
+  std::vector<float> UniformValues;
+  vtkMatrix4x4* MCVC = nullptr;
+  vtkMatrix4x4* VCMC = nullptr;
+  bool OpenGLChecked = false;
+  bool OpenGLOK = false;
+
+private:
+  vtkSDFMapper(const vtkSDFMapper&) = delete;
+  void operator=(const vtkSDFMapper&) = delete;
+};
+
+#endif

@@ -1,0 +1,119 @@
+// sdfTraceDec.glsl -- SDFTrace sphere-tracing declarations for the polydata fragment shader.
+//
+// Fills: the Normal Dec tag of vtkPolyDataFS.glsl; the scene functions emitted by
+// vtkSDFGLSLWriter go where the Scene Dec tag below stands.
+// Inputs: uniforms set by vtkSDFMapper each frame (matrices, proxy box, Lipschitz,
+// pixel footprint, shading switches, lookup table); the emitted functions sdfMap (the
+// scene) and sdfColorField (the second SDF for distance colouring).
+// Outputs: functions used by sdfTraceImpl.glsl and sdfShadeImpl.glsl.
+
+//SDF::Scene::Dec
+
+uniform mat4 sdfVCMC;          // view to model coordinates
+uniform mat4 sdfMCVC;          // model to view coordinates
+uniform mat4 sdfVCDC;          // view to display (clip) coordinates
+uniform vec3 sdfBoxMin;        // proxy box, model coordinates
+uniform vec3 sdfBoxMax;
+uniform float sdfInvLipschitz; // 1 / Lipschitz constant of the scene
+uniform int sdfMaxSteps;
+uniform float sdfPixelConst;   // epsilon (VC) = sdfPixelConst + t * sdfPixelSlope
+uniform float sdfPixelSlope;
+uniform float sdfNear;         // near clipping distance (VC)
+uniform int sdfShadows;
+uniform int sdfShadowSteps;    // step cap of a shadow ray
+uniform float sdfShadowSoftness;
+uniform int sdfAmbientOcclusion;
+uniform float sdfAOScale;
+uniform int sdfColorMode;      // 0 solid, 1 per-node colours, 2 step count, 3 distance field
+uniform vec3 sdfLUT[64];
+uniform vec2 sdfColorRange;
+
+float sdfEval(vec3 p)
+{
+  return sdfMap(p) * sdfInvLipschitz;
+}
+
+// Entry and exit parameters of the ray o + t d in the proxy box (slab test).
+vec2 sdfBoxInterval(vec3 o, vec3 d)
+{
+  vec3 safe = vec3(abs(d.x) < 1e-12 ? 1e-12 : d.x, abs(d.y) < 1e-12 ? 1e-12 : d.y,
+    abs(d.z) < 1e-12 ? 1e-12 : d.z);
+  vec3 t0 = (sdfBoxMin - o) / safe;
+  vec3 t1 = (sdfBoxMax - o) / safe;
+  vec3 lo = min(t0, t1);
+  vec3 hi = max(t0, t1);
+  return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+}
+
+// Gradient by the tetrahedron technique: 4 evaluations instead of 6.
+vec3 sdfNormalMC(vec3 p, float h)
+{
+  const vec2 k = vec2(1.0, -1.0);
+  return normalize(vec3(k.x, k.y, k.y) * sdfMap(p + vec3(k.x, k.y, k.y) * h) +
+    vec3(k.y, k.y, k.x) * sdfMap(p + vec3(k.y, k.y, k.x) * h) +
+    vec3(k.y, k.x, k.y) * sdfMap(p + vec3(k.y, k.x, k.y) * h) +
+    vec3(k.x, k.x, k.x) * sdfMap(p + vec3(k.x, k.x, k.x) * h));
+}
+
+// Soft shadow toward a light (seed item 9): the smallest ratio of clearance to distance
+// along the shadow ray, in model coordinates.
+float sdfSoftShadow(vec3 o, vec3 d, float tmin, float tmax)
+{
+  float res = 1.0;
+  float t = tmin;
+  for (int i = 0; i < sdfShadowSteps; ++i)
+  {
+    float h = sdfEval(o + t * d);
+    res = min(res, sdfShadowSoftness * h / t);
+    if (res < 0.001 || t > tmax)
+    {
+      break;
+    }
+    t += max(h, tmin);
+  }
+  return clamp(res, 0.0, 1.0);
+}
+
+// Ambient occlusion from five distance samples along the normal (seed item 9).
+float sdfOcclusion(vec3 p, vec3 n)
+{
+  float occ = 0.0;
+  float weight = 1.0;
+  for (int i = 1; i <= 5; ++i)
+  {
+    float h = sdfAOScale * float(i) / 5.0;
+    occ += (h - sdfEval(p + h * n)) * weight;
+    weight *= 0.6;
+  }
+  return clamp(1.0 - 2.0 * occ / sdfAOScale, 0.0, 1.0);
+}
+
+vec3 sdfLookup(float value)
+{
+  float s = clamp((value - sdfColorRange.x) / max(sdfColorRange.y - sdfColorRange.x, 1e-30),
+    0.0, 1.0) * 63.0;
+  int i = int(floor(s));
+  int j = min(i + 1, 63);
+  return mix(sdfLUT[i], sdfLUT[j], s - float(i));
+}
+
+// Shadow factor for a light whose direction from the hit point is toLightVC (view
+// coordinates) at distance distVC (a large value for directional lights).
+float sdfShadowVC(vec3 hitMC, vec3 normalMC, float epsMC, vec3 toLightVC, float distVC)
+{
+  if (sdfShadows == 0)
+  {
+    return 1.0;
+  }
+  vec3 dir4 = (sdfVCMC * vec4(toLightVC, 0.0)).xyz;
+  float scale = length(dir4);
+  vec3 dir = dir4 / scale;
+  vec3 o = hitMC + normalMC * (4.0 * epsMC);
+  vec2 box = sdfBoxInterval(o, dir);
+  float tmax = min(box.y, distVC * scale);
+  if (tmax <= 0.0)
+  {
+    return 1.0;
+  }
+  return sdfSoftShadow(o, dir, max(2.0 * epsMC, 1e-4 * length(sdfBoxMax - sdfBoxMin)), tmax);
+}
