@@ -34,7 +34,8 @@ endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonMath CommonMisc CommonTransforms CommonExecutionModel
   FiltersCore FiltersSources FiltersGeneral ImagingCore IOImage IOXML IOGeometry IOLegacy
-  RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering glew)
+  RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering IOPLY IOGeometry FiltersModeling
+  vtksys glew)
 find_package(glm QUIET)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 find_path(NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp REQUIRED)

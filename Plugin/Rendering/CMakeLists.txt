@@ -1,5 +1,6 @@
 set(classes
-  vtkSDFMapper)
+  vtkSDFMapper
+  vtkSDFSceneBuilder)
 
 sdftrace_embed_shaders(shader FILES
   "${PROJECT_SOURCE_DIR}/Shaders/trace/sdfTraceDec.glsl"

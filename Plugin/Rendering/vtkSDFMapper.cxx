@@ -22,10 +22,7 @@
 #include "vtkRenderer.h"
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSDFNode.h"
-#if __has_include("vtkSDFSceneIO.h")
 #include "vtkSDFSceneIO.h"
-#define SDF_HAVE_IO 1
-#endif
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
 #include "vtkStringArray.h"
@@ -103,11 +100,7 @@ vtkSDFNode* vtkSDFMapper::GetEffectiveSDF()
   if (json != this->InputSDFText || !this->InputSDF)
   {
     std::string error;
-#ifdef SDF_HAVE_IO
     vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, error);
-#else
-    vtkSDFNode* node = nullptr;
-#endif
     if (!node)
     {
       vtkErrorMacro(<< "The input's SDF field is not a valid scene: " << error);

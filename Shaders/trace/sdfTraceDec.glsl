@@ -82,7 +82,9 @@ float sdfOcclusion(vec3 p, vec3 n)
   for (int i = 1; i <= 5; ++i)
   {
     float h = sdfAOScale * float(i) / 5.0;
-    occ += (h - sdfEval(p + h * n)) * weight;
+    // The raw value: divided by a large Lipschitz constant even a flat, open surface
+    // would look occluded. Samples farther than h from the surface occlude nothing.
+    occ += max(h - sdfMap(p + h * n), 0.0) * weight;
     weight *= 0.6;
   }
   return clamp(1.0 - 2.0 * occ / sdfAOScale, 0.0, 1.0);

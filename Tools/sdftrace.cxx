@@ -1,0 +1,335 @@
+// sdftrace -- command-line front end of SDFTrace.
+//
+//   sdftrace render [SCENE.json] [--size W H] [--camera PX PY PZ FX FY FZ [UX UY UZ]]
+//                   [--parallel] [--time T] [--coloring solid|nodes|steps]
+//                   [--shadows on|off] [--ao on|off] [--steps N]
+//                   [--out image.png] [--depth depth.vti]
+//
+// Renders offscreen through VTK's own window factory; without a scene it renders the
+// embedded default (the seed's scene). Every failure exits non-zero with a message.
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSDFDefaultScene.h"
+#include "vtkSDFMapper.h"
+#include "vtkSDFScene.h"
+#include "vtkSDFSceneBuilder.h"
+#include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <cfenv>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace
+{
+int Usage(const char* message = nullptr)
+{
+  if (message)
+  {
+    std::cerr << "sdftrace: " << message << "\n";
+  }
+  std::cerr << "usage: sdftrace render [SCENE.json] [--size W H] [--camera PX PY PZ FX FY FZ "
+               "[UX UY UZ]]\n"
+               "                        [--parallel] [--time T] [--coloring solid|nodes|steps]\n"
+               "                        [--shadows on|off] [--ao on|off] [--steps N]\n"
+               "                        [--out image.png] [--depth depth.vti]\n";
+  return 2;
+}
+
+// Counts VTK errors of the objects it observes, so a failed render exits non-zero.
+struct ErrorCounter
+{
+  int Count = 0;
+  static void Callback(vtkObject*, unsigned long, void* self, void* data)
+  {
+    auto* counter = static_cast<ErrorCounter*>(self);
+    ++counter->Count;
+    std::cerr << "sdftrace: " << (data ? static_cast<const char*>(data) : "VTK error") << "\n";
+  }
+  void Watch(vtkObject* o)
+  {
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetClientData(this);
+    cb->SetCallback(&ErrorCounter::Callback);
+    o->AddObserver(vtkCommand::ErrorEvent, cb);
+  }
+};
+
+bool ParseNumber(const char* s, double& v)
+{
+  char* end = nullptr;
+  v = std::strtod(s, &end);
+  return end && *end == '\0' && end != s;
+}
+
+// Writes through a temporary file beside the target, then renames: a failed or
+// interrupted write never leaves a half-written output.
+template <class Writer>
+bool WriteAtomically(Writer* writer, const std::string& target, ErrorCounter& errors)
+{
+  const std::string temp = target + ".tmp" + std::to_string(getpid());
+  writer->SetFileName(temp.c_str());
+  const int before = errors.Count;
+  errors.Watch(writer);
+  writer->Write();
+  if (errors.Count != before || std::rename(temp.c_str(), target.c_str()) != 0)
+  {
+    std::remove(temp.c_str());
+    std::cerr << "sdftrace: cannot write '" << target << "'\n";
+    return false;
+  }
+  return true;
+}
+
+int Render(int argc, char** argv)
+{
+  std::string scenePath;
+  std::string out = "sdftrace.png";
+  std::string depth;
+  int size[2] = { 0, 0 };
+  std::vector<double> camera;
+  bool parallel = false;
+  bool haveTime = false;
+  double time = 0.0;
+  int coloring = -1;
+  int shadows = -1;
+  int ao = -1;
+  int steps = 0;
+  for (int i = 0; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto need = [&](int n) { return i + n < argc; };
+    double v;
+    if (a == "--size" && need(2))
+    {
+      double w, h;
+      if (!ParseNumber(argv[i + 1], w) || !ParseNumber(argv[i + 2], h) || w < 1 || h < 1 ||
+        w > 16384 || h > 16384)
+      {
+        return Usage("--size needs two integers in [1, 16384]");
+      }
+      size[0] = static_cast<int>(w);
+      size[1] = static_cast<int>(h);
+      i += 2;
+    }
+    else if (a == "--camera" && need(6))
+    {
+      int n = (need(9) && ParseNumber(argv[i + 7], v)) ? 9 : 6;
+      for (int k = 1; k <= n; ++k)
+      {
+        if (!ParseNumber(argv[i + k], v))
+        {
+          return Usage("--camera needs 6 or 9 numbers");
+        }
+        camera.push_back(v);
+      }
+      i += n;
+    }
+    else if (a == "--parallel")
+    {
+      parallel = true;
+    }
+    else if (a == "--time" && need(1))
+    {
+      if (!ParseNumber(argv[++i], time))
+      {
+        return Usage("--time needs a number");
+      }
+      haveTime = true;
+    }
+    else if (a == "--coloring" && need(1))
+    {
+      const std::string m = argv[++i];
+      coloring = m == "solid" ? 0 : m == "nodes" ? 1 : m == "steps" ? 2 : -2;
+      if (coloring == -2)
+      {
+        return Usage("--coloring is solid, nodes or steps");
+      }
+    }
+    else if ((a == "--shadows" || a == "--ao") && need(1))
+    {
+      const std::string m = argv[++i];
+      if (m != "on" && m != "off")
+      {
+        return Usage((a + " is on or off").c_str());
+      }
+      (a == "--shadows" ? shadows : ao) = m == "on" ? 1 : 0;
+    }
+    else if (a == "--steps" && need(1))
+    {
+      if (!ParseNumber(argv[++i], v) || v < 1 || v > 100000)
+      {
+        return Usage("--steps needs an integer in [1, 100000]");
+      }
+      steps = static_cast<int>(v);
+    }
+    else if (a == "--out" && need(1))
+    {
+      out = argv[++i];
+    }
+    else if (a == "--depth" && need(1))
+    {
+      depth = argv[++i];
+    }
+    else if (!a.empty() && a[0] != '-' && scenePath.empty())
+    {
+      scenePath = a;
+    }
+    else
+    {
+      return Usage(("unknown or incomplete option '" + a + "'").c_str());
+    }
+  }
+
+  vtkSmartPointer<vtkSDFScene> scene;
+  if (scenePath.empty())
+  {
+    scene.TakeReference(vtkSDFDefaultScene::CreateScene());
+  }
+  else
+  {
+    scene = vtkSmartPointer<vtkSDFScene>::New();
+    vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
+    scene->AddObserver(vtkCommand::ErrorEvent, quiet);
+    if (!scene->ReadFromFile(scenePath.c_str()))
+    {
+      std::cerr << "sdftrace: " << scenePath << ": " << scene->GetLastError() << "\n";
+      return 1;
+    }
+  }
+  if (!scene || !scene->GetSDF())
+  {
+    std::cerr << "sdftrace: the scene has no SDF\n";
+    return 1;
+  }
+  if (haveTime)
+  {
+    scene->SetTime(time);
+  }
+  if (coloring >= 0)
+  {
+    scene->SetColoringMode(coloring);
+  }
+  if (shadows >= 0)
+  {
+    scene->SetShadows(shadows == 1);
+  }
+  if (ao >= 0)
+  {
+    scene->SetAmbientOcclusion(ao == 1);
+  }
+  if (steps > 0)
+  {
+    scene->SetMaxSteps(steps);
+  }
+
+  ErrorCounter errors;
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkRenderWindow> win;
+  win->SetOffScreenRendering(1);
+  win->AddRenderer(ren);
+  vtkNew<vtkSDFSceneBuilder> builder;
+  builder->SetScene(scene);
+  errors.Watch(builder);
+  errors.Watch(builder->GetSDFMapper());
+  if (!builder->Build(ren))
+  {
+    return 1;
+  }
+  if (size[0] == 0)
+  {
+    scene->GetSize(size);
+  }
+  win->SetSize(size[0], size[1]);
+  vtkCamera* cam = ren->GetActiveCamera();
+  if (!camera.empty())
+  {
+    cam->SetPosition(camera[0], camera[1], camera[2]);
+    cam->SetFocalPoint(camera[3], camera[4], camera[5]);
+    if (camera.size() == 9)
+    {
+      cam->SetViewUp(camera[6], camera[7], camera[8]);
+    }
+  }
+  if (parallel)
+  {
+    cam->ParallelProjectionOn();
+    if (!scene->GetCameraParallelProjection())
+    {
+      // Frame the same region the perspective view showed at the focal distance.
+      cam->SetParallelScale(cam->GetDistance() * std::tan(cam->GetViewAngle() * M_PI / 360.0));
+    }
+  }
+  ren->ResetCameraClippingRange();
+  win->Render();
+  if (errors.Count)
+  {
+    return 1;
+  }
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(win);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  if (!WriteAtomically(png.Get(), out, errors))
+  {
+    return 1;
+  }
+  std::cout << "sdftrace: wrote " << out << " (" << size[0] << "x" << size[1] << ")\n";
+
+  if (!depth.empty())
+  {
+    vtkNew<vtkFloatArray> z;
+    win->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, z);
+    z->SetName("Depth");
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(size[0], size[1], 1);
+    image->GetPointData()->SetScalars(z);
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(image);
+    if (!WriteAtomically(writer.Get(), depth, errors))
+    {
+      return 1;
+    }
+    std::cout << "sdftrace: wrote " << depth << " (window depth in [0, 1])\n";
+  }
+  return 0;
+}
+}
+
+int main(int argc, char** argv)
+{
+  // Mesa's software rasterizer raises floating-point exceptions that are harmless.
+  std::feclearexcept(FE_ALL_EXCEPT);
+  if (argc < 2)
+  {
+    return Usage("no command given");
+  }
+  const std::string command = argv[1];
+  if (command == "render")
+  {
+    return Render(argc - 2, argv + 2);
+  }
+  if (command == "--help" || command == "-h" || command == "help")
+  {
+    Usage();
+    return 0;
+  }
+  return Usage(("unknown command '" + command + "'").c_str());
+}
