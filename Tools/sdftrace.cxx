@@ -26,6 +26,7 @@
 #include "vtkXMLImageDataWriter.h"
 
 #include <cfenv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -118,8 +119,8 @@ int Render(int argc, char** argv)
     if (a == "--size" && need(2))
     {
       double w, h;
-      if (!ParseNumber(argv[i + 1], w) || !ParseNumber(argv[i + 2], h) || w < 1 || h < 1 ||
-        w > 16384 || h > 16384)
+      if (!ParseNumber(argv[i + 1], w) || !ParseNumber(argv[i + 2], h) || !(w >= 1) ||
+        !(h >= 1) || !(w <= 16384) || !(h <= 16384))
       {
         return Usage("--size needs two integers in [1, 16384]");
       }
@@ -146,7 +147,7 @@ int Render(int argc, char** argv)
     }
     else if (a == "--time" && need(1))
     {
-      if (!ParseNumber(argv[++i], time))
+      if (!ParseNumber(argv[++i], time) || !std::isfinite(time))
       {
         return Usage("--time needs a number");
       }
@@ -172,7 +173,7 @@ int Render(int argc, char** argv)
     }
     else if (a == "--steps" && need(1))
     {
-      if (!ParseNumber(argv[++i], v) || v < 1 || v > 100000)
+      if (!ParseNumber(argv[++i], v) || !(v >= 1) || !(v <= 100000))
       {
         return Usage("--steps needs an integer in [1, 100000]");
       }
@@ -303,6 +304,8 @@ int Render(int argc, char** argv)
     image->GetPointData()->SetScalars(z);
     vtkNew<vtkXMLImageDataWriter> writer;
     writer->SetInputData(image);
+    // Inline base64 data: ParaView's 5.11 reader misparses some appended blocks.
+    writer->SetDataModeToBinary();
     if (!WriteAtomically(writer.Get(), depth, errors))
     {
       return 1;
