@@ -35,6 +35,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonMath CommonMisc CommonTransforms CommonExecutionModel
   FiltersCore FiltersSources FiltersGeneral ImagingCore IOImage IOXML IOGeometry IOLegacy
   RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering IOPLY IOGeometry FiltersModeling
+  ImagingHybrid
   vtksys glew)
 find_package(glm QUIET)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
@@ -58,6 +59,12 @@ vtk_module_build(
   INSTALL_EXPORT SDFTrace
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SDFTrace"
   VERSION "${PROJECT_VERSION}")
+
+# find_package(SDFTrace) from the build tree and from an install.
+configure_file(CMake/SDFTraceConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/SDFTrace/SDFTraceConfig.cmake" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/SDFTrace/SDFTraceConfig.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SDFTrace")
 
 add_subdirectory(Tools)
 

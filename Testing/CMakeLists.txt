@@ -20,7 +20,7 @@ function (sdftrace_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${_t_LABELS}")
 endfunction ()
 
-foreach (_dir Core Rendering Tools)
+foreach (_dir Core Rendering Tools Benchmarks)
   if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/CMakeLists.txt")
     add_subdirectory(${_dir})
   endif ()

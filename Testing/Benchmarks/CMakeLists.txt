@@ -1,0 +1,6 @@
+# Benchmarks: executables, not tests (numbers depend on the machine).
+add_executable(sdftrace_benchmark sdftrace_benchmark.cxx)
+target_link_libraries(sdftrace_benchmark PRIVATE
+  SDFTrace::Core SDFTrace::Rendering
+  VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::ImagingHybrid VTK::FiltersCore)
+vtk_module_autoinit(TARGETS sdftrace_benchmark MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
