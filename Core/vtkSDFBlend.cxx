@@ -20,6 +20,11 @@ vtkSDFBlend::vtkSDFBlend()
 double vtkSDFBlend::GetLipschitz()
 {
   this->Update();
+  if (this->Children.size() < 2)
+  {
+    // Incomplete tree (Validate() reports it): do not read past the children.
+    return 1.0;
+  }
   const double t = this->PackedFloat(0);
   return std::abs(1.0 - t) * this->Children[0]->GetLipschitz() +
     std::abs(t) * this->Children[1]->GetLipschitz();

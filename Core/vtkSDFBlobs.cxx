@@ -16,7 +16,7 @@ vtkStandardNewMacro(vtkSDFBlobs);
 
 vtkSDFBlobs::vtkSDFBlobs()
 {
-  this->AddParameter("threshold", -1.0, ANY);
+  this->AddParameter("threshold", -1.0, NEGATIVE);
 }
 
 int vtkSDFBlobs::AddCenter(double x, double y, double z)
@@ -93,7 +93,11 @@ void vtkSDFBlobs::ComputeDerivedValues(std::vector<float>& packed)
   {
     bestReach = 1.0f;
   }
-  packed.insert(packed.end(), { lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, 2.0f * bestReach });
+  // At least 1, so that outside the region the value is at least the distance to it
+  // (the bounds of round, onion and smooth union rely on that); a larger constant is
+  // still a valid one.
+  const float lipschitz = std::max(2.0f * bestReach, 1.0f);
+  packed.insert(packed.end(), { lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, lipschitz });
 }
 
 double vtkSDFBlobs::GetLipschitz()

@@ -10,6 +10,13 @@
 
 vtkStandardNewMacro(vtkSDFIntersection);
 
+// Packed layout: region min 0-2, max 3-5 (see ComputeDerivedValues).
+namespace
+{
+constexpr int RegionAt = 0;
+bool IntersectChildBounds(const std::vector<vtkSDFNode*>& children, double b[6]);
+}
+
 //------------------------------------------------------------------------------
 vtkSDFIntersection::vtkSDFIntersection() = default;
 
@@ -35,7 +42,7 @@ float vtkSDFIntersection::Evaluate(const glm::vec3& p) const
   {
     d = sdfIntersection(d, this->Children[i]->Evaluate(p));
   }
-  return d;
+  return sdfClampToRegion(d, p, this->PackedVec3(RegionAt), this->PackedVec3(RegionAt + 3), 1.0f);
 }
 
 //------------------------------------------------------------------------------
@@ -47,6 +54,7 @@ glm::vec4 vtkSDFIntersection::EvaluateChildrenColor(const glm::vec3& p) const
   {
     d = sdfIntersectionC(d, this->Children[i]->EvaluateColor(p));
   }
+  d.x = sdfClampToRegion(d.x, p, this->PackedVec3(RegionAt), this->PackedVec3(RegionAt + 3), 1.0f);
   return d;
 }
 
@@ -63,16 +71,37 @@ void vtkSDFIntersection::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector
     floatBody += "  d = sdfIntersection(d, " + children[i] + "(p));\n";
     colorBody += "  d = sdfIntersectionC(d, " + children[i] + "c(p));\n";
   }
-  floatBody += "  return d;\n";
-  colorBody += "  return d;\n";
+  const std::string region = w->UniformVec3(o + RegionAt) + ", " + w->UniformVec3(o + RegionAt + 3);
+  floatBody += "  return sdfClampToRegion(d, p, " + region + ", 1.0f);\n";
+  colorBody += "  d.x = sdfClampToRegion(d.x, p, " + region + ", 1.0f);\n  return d;\n";
 }
 
 //------------------------------------------------------------------------------
 bool vtkSDFIntersection::ComputeBounds(double b[6])
 {
   this->Update();
+  return IntersectChildBounds(this->Children, b);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFIntersection::ComputeDerivedValues(std::vector<float>& packed)
+{
+  // The max of the children only underestimates the distance to the intersection's box
+  // (by up to sqrt(3) where different children are nearest along different axes); its
+  // max with that distance keeps the zero set, which lies in the box, and keeps the value
+  // at least the distance to the box outside it, which round, onion and smooth union
+  // (and rotate, through them) rely on.
+  double b[6];
+  const bool bounded = IntersectChildBounds(this->Children, b);
+  sdftrace::PushRegion(packed, bounded, b);
+}
+
+namespace
+{
+bool IntersectChildBounds(const std::vector<vtkSDFNode*>& children, double b[6])
+{
   bool any = false;
-  for (vtkSDFNode* c : this->Children)
+  for (vtkSDFNode* c : children)
   {
     double cb[6];
     if (!c->ComputeBounds(cb))
@@ -90,6 +119,7 @@ bool vtkSDFIntersection::ComputeBounds(double b[6])
     }
   }
   return any;
+}
 }
 
 //------------------------------------------------------------------------------

@@ -37,6 +37,7 @@ protected:
 #endif
   void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
     std::string& floatBody, std::string& colorBody) override;
+  void ComputeDerivedValues(std::vector<float>& packed) override;
 
 private:
   vtkSDFIntersection(const vtkSDFIntersection&) = delete;

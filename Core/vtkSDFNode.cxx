@@ -36,6 +36,8 @@ const char* ConstraintText(int c)
       return "a non-negative number";
     case vtkSDFNode::UNIT_INTERVAL:
       return "a number in [0, 1]";
+    case vtkSDFNode::NEGATIVE:
+      return "a negative number";
     default:
       return "a finite number";
   }
@@ -62,24 +64,31 @@ double vtkSDFNode::EvaluateFunction(double x[3])
 void vtkSDFNode::EvaluateGradient(double x[3], double g[3])
 {
   this->Update();
-  // Central differences (seed item 5) with a step relative to the node's size, in
-  // double so the step does not vanish against float rounding near large coordinates.
+  // Central differences (seed item 5) with a step relative to the node's size. The
+  // evaluation is in float, whose rounding is relative to |x| and |f|: the step is at
+  // least 1e-4 |x| (finer steps only difference rounding noise, ~ulp(x) / h) and grows
+  // with |f| far from the surface, where no surface lies within |f| / L anyway. The
+  // quotient uses the float points actually evaluated, not the nominal 2h.
   double b[6];
   double scale = 1.0;
   if (this->ComputeBounds(b))
   {
     scale = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-6 });
   }
-  const double h = 1e-4 * scale;
+  const glm::vec3 p(x[0], x[1], x[2]);
+  const double reach = std::max(scale, std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
+  const double h =
+    std::max(1e-4 * reach, 1e-3 * std::abs(static_cast<double>(this->Evaluate(p))));
   for (int i = 0; i < 3; ++i)
   {
-    double a[3] = { x[0], x[1], x[2] };
-    double c[3] = { x[0], x[1], x[2] };
-    a[i] += h;
-    c[i] -= h;
-    g[i] = (this->Evaluate(glm::vec3(a[0], a[1], a[2])) -
-             this->Evaluate(glm::vec3(c[0], c[1], c[2]))) /
-      (2.0 * h);
+    glm::vec3 a = p;
+    glm::vec3 c = p;
+    a[i] = static_cast<float>(x[i] + h);
+    c[i] = static_cast<float>(x[i] - h);
+    const double step = static_cast<double>(a[i]) - static_cast<double>(c[i]);
+    g[i] = step > 0.0
+      ? (static_cast<double>(this->Evaluate(a)) - static_cast<double>(this->Evaluate(c))) / step
+      : 0.0;
   }
 }
 
@@ -292,6 +301,11 @@ bool vtkSDFNode::SetParameter(const char* name, double v0, double v1, double v2)
     vtkErrorMacro(<< this->GetNodeType() << "." << name << " is a scalar");
     return false;
   }
+  // Check every component before storing any, so a refused vector leaves the old one.
+  if (i >= 0 && !(this->CheckValue(i, v0) && this->CheckValue(i, v1) && this->CheckValue(i, v2)))
+  {
+    return false;
+  }
   return this->SetParameterComponent(name, 0, v0) && this->SetParameterComponent(name, 1, v1) &&
     this->SetParameterComponent(name, 2, v2);
 }
@@ -378,6 +392,8 @@ bool vtkSDFNode::IsValidValue(int constraint, double v)
       return v >= 0.0;
     case UNIT_INTERVAL:
       return v >= 0.0 && v <= 1.0;
+    case NEGATIVE:
+      return v < 0.0;
     default:
       return true;
   }
@@ -483,6 +499,12 @@ std::string vtkSDFNode::GetStructureKey()
   key << this->GetNodeType() << "(";
   this->Update();
   key << this->Packed.size();
+  // A node with children emits a different colour function when it has its own colour
+  // (EmitGLSL), so that is structure too.
+  if (this->HasColor && !this->Children.empty())
+  {
+    key << "c";
+  }
   for (vtkSDFNode* c : this->Children)
   {
     key << "," << c->GetStructureKey();

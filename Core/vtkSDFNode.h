@@ -46,7 +46,8 @@ public:
     ANY = 0,
     POSITIVE = 1,
     NON_NEGATIVE = 2,
-    UNIT_INTERVAL = 3
+    UNIT_INTERVAL = 3,
+    NEGATIVE = 4
   };
 
   /** The JSON "type" of this node, e.g. "sphere". */

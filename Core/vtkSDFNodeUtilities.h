@@ -134,6 +134,22 @@ inline glm::mat3 ReadMat3(const std::vector<float>& packed, int i)
   return m;
 }
 
+/**
+ * Appends the box b as region min (3) and max (3) for sdfClampToRegion(d, p, lo, hi, 1),
+ * or a huge box (no clamping) when there is none.
+ */
+inline void PushRegion(std::vector<float>& packed, bool bounded, const double b[6])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    packed.push_back(bounded ? static_cast<float>(b[2 * i]) : -1e30f);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    packed.push_back(bounded ? static_cast<float>(b[2 * i + 1]) : 1e30f);
+  }
+}
+
 /** True when the box has positive extent on every axis. */
 inline bool BoxIsValid(const double b[6])
 {

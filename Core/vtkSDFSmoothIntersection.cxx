@@ -10,6 +10,13 @@
 
 vtkStandardNewMacro(vtkSDFSmoothIntersection);
 
+// Packed layout: radius 0, region min 1-3, max 4-6 (see ComputeDerivedValues).
+namespace
+{
+constexpr int RegionAt = 1;
+bool IntersectChildBounds(const std::vector<vtkSDFNode*>& children, double b[6]);
+}
+
 //------------------------------------------------------------------------------
 vtkSDFSmoothIntersection::vtkSDFSmoothIntersection()
 {
@@ -38,7 +45,7 @@ float vtkSDFSmoothIntersection::Evaluate(const glm::vec3& p) const
   {
     d = sdfSmoothIntersection(d, this->Children[i]->Evaluate(p), this->PackedFloat(0));
   }
-  return d;
+  return sdfClampToRegion(d, p, this->PackedVec3(RegionAt), this->PackedVec3(RegionAt + 3), 1.0f);
 }
 
 //------------------------------------------------------------------------------
@@ -50,6 +57,7 @@ glm::vec4 vtkSDFSmoothIntersection::EvaluateChildrenColor(const glm::vec3& p) co
   {
     d = sdfSmoothIntersectionC(d, this->Children[i]->EvaluateColor(p), this->PackedFloat(0));
   }
+  d.x = sdfClampToRegion(d.x, p, this->PackedVec3(RegionAt), this->PackedVec3(RegionAt + 3), 1.0f);
   return d;
 }
 
@@ -66,16 +74,37 @@ void vtkSDFSmoothIntersection::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::
     floatBody += "  d = sdfSmoothIntersection(d, " + children[i] + "(p), " + w->Uniform(o) + ");\n";
     colorBody += "  d = sdfSmoothIntersectionC(d, " + children[i] + "c(p), " + w->Uniform(o) + ");\n";
   }
-  floatBody += "  return d;\n";
-  colorBody += "  return d;\n";
+  const std::string region = w->UniformVec3(o + RegionAt) + ", " + w->UniformVec3(o + RegionAt + 3);
+  floatBody += "  return sdfClampToRegion(d, p, " + region + ", 1.0f);\n";
+  colorBody += "  d.x = sdfClampToRegion(d.x, p, " + region + ", 1.0f);\n  return d;\n";
 }
 
 //------------------------------------------------------------------------------
 bool vtkSDFSmoothIntersection::ComputeBounds(double b[6])
 {
   this->Update();
+  return IntersectChildBounds(this->Children, b);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFSmoothIntersection::ComputeDerivedValues(std::vector<float>& packed)
+{
+  // The max of the children only underestimates the distance to the intersection's box
+  // (by up to sqrt(3) where different children are nearest along different axes); its
+  // max with that distance keeps the zero set, which lies in the box, and keeps the value
+  // at least the distance to the box outside it, which round, onion and smooth union
+  // (and rotate, through them) rely on.
+  double b[6];
+  const bool bounded = IntersectChildBounds(this->Children, b);
+  sdftrace::PushRegion(packed, bounded, b);
+}
+
+namespace
+{
+bool IntersectChildBounds(const std::vector<vtkSDFNode*>& children, double b[6])
+{
   bool any = false;
-  for (vtkSDFNode* c : this->Children)
+  for (vtkSDFNode* c : children)
   {
     double cb[6];
     if (!c->ComputeBounds(cb))
@@ -93,6 +122,7 @@ bool vtkSDFSmoothIntersection::ComputeBounds(double b[6])
     }
   }
   return any;
+}
 }
 
 //------------------------------------------------------------------------------

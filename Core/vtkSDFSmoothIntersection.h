@@ -43,6 +43,7 @@ protected:
 #endif
   void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
     std::string& floatBody, std::string& colorBody) override;
+  void ComputeDerivedValues(std::vector<float>& packed) override;
 
 private:
   vtkSDFSmoothIntersection(const vtkSDFSmoothIntersection&) = delete;

@@ -96,9 +96,10 @@ bool vtkSDFSmoothUnion::ComputeBounds(double b[6])
   {
     return false;
   }
-  // The smooth minimum lies at most radius/4 below min(a, b): the surface may bulge
-  // out by that much.
-  sdftrace::PadBox(b, 0.25 * this->PackedFloat(0));
+  // The smooth minimum lies at most radius/4 below min(a, b), and the children are
+  // folded in one by one: with n children the surface may bulge out by (n - 1) radius/4.
+  const double folds = std::max(static_cast<double>(this->Children.size()) - 1.0, 1.0);
+  sdftrace::PadBox(b, 0.25 * folds * this->PackedFloat(0));
   return true;
 }
 

@@ -4,13 +4,14 @@
 // the deformed (outer) space back into the child's space; the node classes divide by
 // the Lipschitz constant of this map where it is not an isometry.
 
-// Twist about Y: the child is rotated about Y by the angle k * p.y.
+// Twist about Y: the child is rotated about Y by the angle k * p.y (right-handed, as
+// vtkSDFRotate and sdfBendZ): the point is rotated about Y by -k * p.y.
 vec3 sdfTwistY(vec3 p, float k)
 {
   float a = -k * p.y;
   float c = cos(a);
   float s = sin(a);
-  return vec3(c * p.x - s * p.z, p.y, s * p.x + c * p.z);
+  return vec3(c * p.x + s * p.z, p.y, c * p.z - s * p.x);
 }
 
 // Bend in the XY plane: the child is rotated about Z by the angle k * p.x.

@@ -77,9 +77,12 @@ float sdfPlane(vec3 p, vec3 n, float h)
 
 // Ellipsoid with semi-axes r: a bound, not exact. |p/r| - 1 has gradient at most
 // 1/min(r), so scaling it by min(r) gives a 1-Lipschitz function with the right zero set.
+// Its max with the distance to the bounding box (1-Lipschitz too, <= 0 on and inside the
+// ellipsoid) keeps that zero set and makes the value at least the distance to the box
+// outside it, which the bounds of round, onion and smooth union rely on.
 float sdfEllipsoid(vec3 p, vec3 r)
 {
-  return (length(p / r) - 1.0f) * min(r.x, min(r.y, r.z));
+  return max((length(p / r) - 1.0f) * min(r.x, min(r.y, r.z)), sdfBox(p, r));
 }
 
 // Field-generator term of one blob centre (seed item 2): 1/|p - s|^2.
