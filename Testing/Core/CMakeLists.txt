@@ -1,0 +1,9 @@
+# Core unit tests: one executable per area, each test registered with CTest (label core).
+sdftrace_add_gtest(TestSDFNodes SOURCES TestSDFNodes.cxx LIBRARIES SDFTrace::Core LABELS core)
+sdftrace_add_gtest(TestSDFLipschitz SOURCES TestSDFLipschitz.cxx LIBRARIES SDFTrace::Core LABELS core)
+sdftrace_add_gtest(TestSDFGLSL SOURCES TestSDFGLSL.cxx LIBRARIES SDFTrace::Core LABELS core)
+
+# The scene IO tests live in their own file, maintained separately.
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/SceneIOTests.cmake")
+  include(SceneIOTests.cmake)
+endif ()
