@@ -7,6 +7,7 @@
 #include "vtkSmartPointer.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 // One declared parameter: up to three components, each a number or an expression in t.
@@ -18,13 +19,23 @@ struct vtkSDFNode::Parameter
   double Values[3] = { 0.0, 0.0, 0.0 };
   std::string Expressions[3];
   vtkSmartPointer<vtkFunctionParser> Parsers[3];
+  // ErrorEvents of each component's parser: an evaluation error (1/0, sqrt(-1), ...)
+  // makes GetScalarResult() return a finite placeholder (VTK_PARSER_ERROR_RESULT), so
+  // the count is what tells it from a value.
+  int ParserErrors[3] = { 0, 0, 0 };
 };
 
 namespace
 {
-// Keeps vtkFunctionParser's parse errors out of the output window: the node reports
-// one error of its own that names the parameter.
-void SilenceParser(vtkObject*, unsigned long, void*, void*) {}
+// Keeps vtkFunctionParser's errors out of the output window (the node reports one error
+// of its own that names the parameter) and counts them.
+void SilenceParser(vtkObject*, unsigned long, void* clientData, void*)
+{
+  if (clientData)
+  {
+    ++*static_cast<int*>(clientData);
+  }
+}
 
 const char* ConstraintText(int c)
 {
@@ -328,6 +339,7 @@ bool vtkSDFNode::SetParameterExpression(const char* name, int component, const c
   auto parser = vtkSmartPointer<vtkFunctionParser>::New();
   vtkNew<vtkCallbackCommand> silence;
   silence->SetCallback(SilenceParser);
+  silence->SetClientData(&p.ParserErrors[component]);
   parser->AddObserver(vtkCommand::ErrorEvent, silence);
   parser->SetFunction(expression);
   parser->SetScalarVariableValue("t", this->Time);
@@ -380,7 +392,8 @@ int vtkSDFNode::GetParameterConstraint(int i)
 
 bool vtkSDFNode::IsValidValue(int constraint, double v)
 {
-  if (!std::isfinite(v))
+  // Values are packed as floats: beyond the float range they would become infinities.
+  if (!std::isfinite(v) || std::abs(v) > static_cast<double>(std::numeric_limits<float>::max()))
   {
     return false;
   }
@@ -448,11 +461,18 @@ void vtkSDFNode::EvaluateExpressions()
     {
       if (p->Parsers[c])
       {
+        p->ParserErrors[c] = 0;
         p->Parsers[c]->SetScalarVariableValue("t", this->Time);
         double v = p->Parsers[c]->GetScalarResult();
         // An expression that leaves its domain at some time keeps the last valid value
         // rather than handing NaN or a negative radius to the tracer.
-        if (std::isfinite(v) && v != p->Values[c])
+        if (p->ParserErrors[c] > 0)
+        {
+          vtkErrorMacro(<< this->GetNodeType() << "." << p->Name << ": '" << p->Expressions[c]
+                        << "' cannot be evaluated at t = " << this->Time << "; keeping "
+                        << p->Values[c]);
+        }
+        else if (std::isfinite(v) && v != p->Values[c])
         {
           int index = static_cast<int>(&p - &this->Parameters[0]);
           if (this->CheckValue(index, v))

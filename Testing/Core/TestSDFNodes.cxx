@@ -723,6 +723,43 @@ TEST(SDFTime, ExpressionLeavingItsDomainKeepsTheLastValue)
 }
 
 //------------------------------------------------------------------------------
+// An expression that cannot be evaluated at a later time (1/0, sqrt(-1), log(0)) makes
+// vtkFunctionParser return a finite placeholder; it must not become the value.
+TEST(SDFTime, ExpressionFailingToEvaluateKeepsTheLastValue)
+{
+  struct Probe
+  {
+    const char* Expression;
+    double Bad; // a time where it cannot be evaluated
+  };
+  for (const Probe& e : { Probe{ "1/(t-1)", 1.0 },
+         Probe{ "sqrt(1-t)", 2.0 },
+         Probe{ "log(1-t)", 1.0 },
+         Probe{ "t+0*sqrt(1-t)", 3.0 } }) {
+    SCOPED_TRACE(e.Expression);
+    auto tr = Make<vtkSDFTranslate>();
+    ErrorCatcher errors(tr);
+    ASSERT_TRUE(tr->SetParameterExpression("offset", 0, e.Expression));
+    tr->SetTime(0.5);
+    const double good = tr->GetParameter("offset", 0);
+    EXPECT_EQ(errors.Count(), 0u);
+    tr->SetTime(e.Bad);
+    EXPECT_EQ(tr->GetParameter("offset", 0), good);
+    EXPECT_TRUE(errors.Contains("translate.offset")) << errors.All();
+    // Valid again later: it follows the expression again.
+    tr->SetTime(0.25);
+    EXPECT_NE(tr->GetParameter("offset", 0), good);
+  }
+  // A radius: the tracer never sees the placeholder 1e38.
+  auto sphere = Sphere(dvec3(0.0), 1.0);
+  ErrorCatcher errors(sphere);
+  ASSERT_TRUE(sphere->SetParameterExpression("radius", 0, "0.5+sqrt(1-t)"));
+  sphere->SetTime(2.0);
+  EXPECT_DOUBLE_EQ(sphere->GetRadius(), 1.5);
+  EXPECT_NEAR(Eval(sphere, dvec3(3, 0, 0)), 1.5, 1e-6);
+}
+
+//------------------------------------------------------------------------------
 TEST(SDFBlobs, OneCentreIsASphereOfRadiusSqrtMinusT)
 {
   const dvec3 c(0.5, -1.0, 2.0);
@@ -856,7 +893,8 @@ TEST(SDFParameters, MalformedValuesAreRefused)
         errors.Clear();
         unchanged();
       };
-      std::vector<double> bad = { nan, inf, -inf };
+      // Beyond the float range a value would be packed as an infinity.
+      std::vector<double> bad = { nan, inf, -inf, 1e39, -1e39 };
       switch (n->GetParameterConstraint(i)) {
         case vtkSDFNode::POSITIVE:
           bad.insert(bad.end(), { 0.0, -1.0, -1e-9 });
@@ -959,7 +997,8 @@ TEST(SDFParameters, ValidValuesAreStored)
   EXPECT_TRUE(blend->SetParameter("factor", 1.0));
   EXPECT_TRUE(blend->SetParameter("factor", 0.0));
   EXPECT_EQ(vtkSDFNode::IsValidValue(vtkSDFNode::POSITIVE, 1e-300), true);
-  EXPECT_EQ(vtkSDFNode::IsValidValue(vtkSDFNode::ANY, -1e300), true);
+  EXPECT_EQ(vtkSDFNode::IsValidValue(vtkSDFNode::ANY, -1e30), true);
+  EXPECT_EQ(vtkSDFNode::IsValidValue(vtkSDFNode::ANY, -1e300), false); // not a float
   EXPECT_EQ(vtkSDFNode::IsValidValue(vtkSDFNode::ANY, std::nan("")), false);
   EXPECT_NE(std::string(vtkSDFNode::GetConstraintDescription(vtkSDFNode::POSITIVE)), "");
   // Setting a parameter marks the node modified.
