@@ -318,11 +318,10 @@ bool vtkSDFMapper::GetNeedToRebuildShaders(
   std::string structure = sdf ? sdf->GetStructureKey() : std::string();
   structure += "|";
   structure += this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string();
-  if (structure != this->BuiltStructure)
-  {
-    return true;
-  }
-  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
+  // Always ask the superclass: it records the lighting complexity the shader is built
+  // for, and skipping it on the first build left the first frame unlit.
+  const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
+  return rebuild || structure != this->BuiltStructure;
 }
 
 //------------------------------------------------------------------------------
