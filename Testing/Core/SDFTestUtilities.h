@@ -777,9 +777,8 @@ inline std::vector<Case> Catalogue()
   add(
     "bendOfTwist",
     [] {
-      auto t = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(1.5, 0.2, 0.4)) }), "rate", 0.0);
+      auto t = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(1.5, 0.2, 0.4)) }), "rate", 1.5);
       t->SetParameter("axis", 1, 0, 0);
-      t->SetParameter("rate", 1.5);
       return Param(With<vtkSDFBend>({ t }), "rate", 0.5);
     },
     false);

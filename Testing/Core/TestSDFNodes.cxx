@@ -207,6 +207,11 @@ TEST(SDFNodes, NonUniformScaleIsASignCorrectBound)
     }
     ASSERT_LE(std::abs(v), EllipsoidTrueDistance(p, dvec3(0.0), radii) * (1 + 1e-5) + 1e-5);
   }
+  // An unbounded child: min(s) F(p / s) without a box.
+  auto np =
+    Param(With<vtkSDFNonUniformScale>({ Plane(dvec3(0, 1, 0), 0.5) }), "factors", dvec3(1, 2, 3));
+  EXPECT_NEAR(Eval(np, dvec3(7, 3, -5)), 1.0 * (3.0 / 2.0 - 0.5), 1e-6);
+  EXPECT_NEAR(Eval(np, dvec3(0, -40, 0)), -20.5, 1e-5);
   // A non-uniform scale of a box is the scaled box (same zero set), by sign.
   auto nb = Param(With<vtkSDFNonUniformScale>({ Box(dvec3(0.5, 0, 0), dvec3(1.0)) }), "factors", f);
   for (int i = 0; i < 2000; ++i) {
@@ -242,6 +247,17 @@ TEST(SDFNodes, BooleanOperatorsAreMinMax)
     ASSERT_NEAR(Eval(in, p), std::max({ da, db, dc, dbox }), Tolerance(p, 1.0));
     ASSERT_NEAR(Eval(d, p), std::max(da, -db), Tolerance(p, 1.0));
   }
+  // Without a bounded child there is no box to respect: plain max (and min for union).
+  auto plane = Plane(dvec3(0, 1, 0), 0.5);
+  auto cyl = Cylinder(dvec3(0.0), 1.0);
+  auto unbounded = With<vtkSDFIntersection>({ plane, cyl });
+  auto sunbounded = Param(With<vtkSDFSmoothIntersection>({ plane, cyl }), "radius", 0.2);
+  for (int i = 0; i < 500; ++i) {
+    const dvec3 p = s.InCube(20.0);
+    const double e = std::max(p.y - 0.5, std::hypot(p.x, p.z) - 1.0);
+    ASSERT_NEAR(Eval(unbounded, p), e, Tolerance(p, e));
+    ASSERT_GE(Eval(sunbounded, p), e - Tolerance(p, e));
+  }
   // A single child passes through unchanged.
   auto single = With<vtkSDFUnion>({ c });
   EXPECT_FLOAT_EQ(Eval(single, dvec3(0.3, 0.4, 0.5)), Eval(c, dvec3(0.3, 0.4, 0.5)));
@@ -257,7 +273,6 @@ TEST(SDFNodes, SmoothOperatorsBracketTheSharpOnes)
   auto si = Param(With<vtkSDFSmoothIntersection>({ a, b }), "radius", k);
   auto sd = Param(With<vtkSDFSmoothDifference>({ a, b }), "radius", k);
   Sampler s(12);
-  int blended = 0;
   for (int i = 0; i < 4000; ++i) {
     const dvec3 p = s.InCube(2.5);
     const double da = Eval(a, p);
@@ -280,11 +295,16 @@ TEST(SDFNodes, SmoothOperatorsBracketTheSharpOnes)
     if (std::abs(da + db) >= k * (1 + 1e-4)) {
       ASSERT_NEAR(vd, std::max(da, -db), eps);
     }
-    // Where both are equal the blend is deepest: exactly k / 4 below.
-    if (std::abs(da - db) < 1e-3) {
-      ASSERT_NEAR(vu, std::min(da, db) - 0.25 * k, 2e-3);
-      ++blended;
-    }
+  }
+  // Where both are equal the blend is deepest: exactly k / 4 below (a child with itself).
+  auto self = Param(With<vtkSDFSmoothUnion>({ a, a }), "radius", k);
+  auto selfi = Param(With<vtkSDFSmoothIntersection>({ a, a }), "radius", k);
+  for (int i = 0; i < 200; ++i) {
+    const dvec3 p = s.InCube(2.5);
+    ASSERT_NEAR(Eval(self, p), Eval(a, p) - 0.25 * k, 1e-6);
+    ASSERT_NEAR(Eval(selfi, p),
+      std::max(Eval(a, p) + 0.25 * k, BoxDistance(p, dvec3(-0.6, 0, 0), dvec3(0.9))),
+      1e-6);
   }
   // The smooth union is symmetric in its children.
   auto su2 = Param(With<vtkSDFSmoothUnion>({ b, a }), "radius", k);
@@ -295,7 +315,6 @@ TEST(SDFNodes, SmoothOperatorsBracketTheSharpOnes)
   // Along the x axis the two shapes overlap: the union must be strictly below min there.
   const dvec3 mid(0.0, 0.75, 0.0);
   EXPECT_LT(Eval(su, mid), std::min(Eval(a, mid), Eval(b, mid)) - 1e-3);
-  (void)blended;
 }
 
 //------------------------------------------------------------------------------
