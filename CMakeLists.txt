@@ -39,6 +39,17 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   vtksys glew)
 find_package(glm QUIET)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+
+# OpenVDB (Debian's FindOpenVDB.cmake) for the level-set filters; without it the
+# Filters module builds without them.
+list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
+find_package(OpenVDB QUIET)
+find_package(Imath QUIET)
+set(SDFTRACE_HAVE_OPENVDB OFF)
+if (OpenVDB_FOUND AND Imath_FOUND)
+  set(SDFTRACE_HAVE_OPENVDB ON)
+endif ()
+message(STATUS "SDFTrace: OpenVDB level sets: ${SDFTRACE_HAVE_OPENVDB}")
 find_path(NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp REQUIRED)
 
 message(STATUS "SDFTrace: VTK ${VTK_VERSION} from ${VTK_DIR}; ParaView plugin: ${SDFTRACE_HAVE_PARAVIEW}")
@@ -47,11 +58,15 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 include("${VTK_DIR}/vtkEncodeString.cmake")
 include(SDFTraceShaders)
 
+set(sdftrace_request_modules SDFTrace::Core SDFTrace::Rendering)
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Sampling.cmake")
+  list(APPEND sdftrace_request_modules SDFTrace::Filters)
+endif ()
 vtk_module_find_modules(sdftrace_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Core"
   "${CMAKE_CURRENT_SOURCE_DIR}/Plugin" "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
 vtk_module_scan(
   MODULE_FILES ${sdftrace_module_files}
-  REQUEST_MODULES SDFTrace::Core SDFTrace::Rendering
+  REQUEST_MODULES ${sdftrace_request_modules}
   PROVIDES_MODULES sdftrace_modules
   ENABLE_TESTS OFF)
 vtk_module_build(
