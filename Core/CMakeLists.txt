@@ -7,6 +7,7 @@ set(classes
   vtkSDFCapsule
   vtkSDFCone
   vtkSDFCylinder
+  vtkSDFDefaultScene
   vtkSDFDifference
   vtkSDFEllipsoid
   vtkSDFGLSLWriter
@@ -20,6 +21,8 @@ set(classes
   vtkSDFRound
   vtkSDFRoundedBox
   vtkSDFScale
+  vtkSDFScene
+  vtkSDFSceneIO
   vtkSDFSmoothDifference
   vtkSDFSmoothIntersection
   vtkSDFSmoothUnion
@@ -39,10 +42,16 @@ sdftrace_embed_shaders(shader FILES
   "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfOperators.glsl"
   "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfDeform.glsl")
 
+# The default scene (vtkSDFDefaultScene) is embedded like the shaders; the copy gives
+# the generated string a name that is a valid identifier ("default" is a keyword).
+configure_file("${PROJECT_SOURCE_DIR}/Examples/scenes/default.json"
+  "${CMAKE_CURRENT_BINARY_DIR}/sdftraceDefaultScene.json" COPYONLY)
+sdftrace_embed_shaders(scene FILES "${CMAKE_CURRENT_BINARY_DIR}/sdftraceDefaultScene.json")
+
 vtk_module_add_module(SDFTrace::Core
   CLASSES ${classes}
-  SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${private_headers} ${shader_headers})
+  SOURCES ${shader_sources} ${scene_sources}
+  PRIVATE_HEADERS ${private_headers} ${shader_headers} ${scene_headers})
 vtk_module_include(SDFTrace::Core
   PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>"
   PRIVATE "${PROJECT_SOURCE_DIR}/Shaders/sdf" "${NLOHMANN_JSON_INCLUDE_DIR}")

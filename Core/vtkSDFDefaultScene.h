@@ -1,0 +1,47 @@
+/**
+ * @class   vtkSDFDefaultScene
+ * @brief   The seed's sample scene (seed item 10), embedded in the library.
+ *
+ * Output: GetJSON() gives the scene file text, CreateScene() a new vtkSDFScene read from
+ * it. The scene: the union of a sphere (r = 3) lifted 5 along Y and a twist about Y
+ * (rate sin(4t)/10) of a rounded box 3 x 20 x 3 (rounding 0.5) joined with a blend
+ * (factor sin(t)*0.5+0.5) of a rounded box 6 x 3 x 3 and a torus (5, 3); a polydata
+ * ground plane under it and a polydata sphere half inside the blend, a camera that
+ * frames it all, a light kit and a scene light with shadows and ambient occlusion.
+ *
+ * The text is Examples/scenes/default.json, embedded at build time.
+ * Example: Examples/scenes/default.json
+ */
+#ifndef vtkSDFDefaultScene_h
+#define vtkSDFDefaultScene_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkObject.h"
+
+#include <string> // std::string
+
+class vtkSDFScene;
+
+class SDFTRACECORE_EXPORT vtkSDFDefaultScene : public vtkObject
+{
+public:
+  static vtkSDFDefaultScene* New();
+  vtkTypeMacro(vtkSDFDefaultScene, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The default scene's JSON text. */
+  static std::string GetJSON();
+
+  /** A new scene read from GetJSON() (the caller owns the reference). */
+  VTK_NEWINSTANCE static vtkSDFScene* CreateScene();
+
+protected:
+  vtkSDFDefaultScene() = default;
+  ~vtkSDFDefaultScene() override = default;
+
+private:
+  vtkSDFDefaultScene(const vtkSDFDefaultScene&) = delete;
+  void operator=(const vtkSDFDefaultScene&) = delete;
+};
+
+#endif
