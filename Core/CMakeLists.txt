@@ -1,4 +1,7 @@
 set(classes
+  vtkSDFAffine
+  vtkSDFFromImplicitFunction
+  vtkSDFImplicitFunction
   vtkSDFBend
   vtkSDFBlend
   vtkSDFBlobs

@@ -3,6 +3,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkStringArray.h"
 
+#include "vtkSDFAffine.h"
 #include "vtkSDFBend.h"
 #include "vtkSDFBlend.h"
 #include "vtkSDFBlobs.h"
@@ -43,6 +44,7 @@ struct Entry
 };
 
 const Entry Entries[] = {
+  { "affine", []() -> vtkSDFNode* { return vtkSDFAffine::New(); } },
   { "bend", []() -> vtkSDFNode* { return vtkSDFBend::New(); } },
   { "blend", []() -> vtkSDFNode* { return vtkSDFBlend::New(); } },
   { "blobs", []() -> vtkSDFNode* { return vtkSDFBlobs::New(); } },

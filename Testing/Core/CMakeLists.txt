@@ -7,3 +7,4 @@ sdftrace_add_gtest(TestSDFGLSL SOURCES TestSDFGLSL.cxx LIBRARIES SDFTrace::Core 
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/SceneIOTests.cmake")
   include(SceneIOTests.cmake)
 endif ()
+sdftrace_add_gtest(TestSDFFromVTK SOURCES TestSDFFromVTK.cxx LIBRARIES SDFTrace::Core VTK::CommonTransforms LABELS core)

@@ -1,0 +1,51 @@
+/**
+ * @class   vtkSDFAffine
+ * @brief   Maps the domain of its child by an affine map q = M p + offset.
+ *
+ * This is how a vtkImplicitFunction's Transform (which maps world points into the
+ * function's frame) carries over to an SDF. A rigid M keeps the distance exact; any other
+ * M scales distances by at most its largest singular value, which multiplies the child's
+ * Lipschitz constant (seed item 8).
+ *
+ * One child. Parameters: `row0`, `row1`, `row2` (vec3, the rows of M, default identity),
+ * `offset` (vec3). JSON: `{"type": "affine", "row0": [1, 0, 0], "row1": [0, 2, 0],
+ * "row2": [0, 0, 1], "offset": [0, 0, 0], "child": {"type": "sphere"}}`
+ */
+#ifndef vtkSDFAffine_h
+#define vtkSDFAffine_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFUnaryNode.h"
+
+class vtkMatrix4x4;
+
+class SDFTRACECORE_EXPORT vtkSDFAffine : public vtkSDFUnaryNode
+{
+public:
+  static vtkSDFAffine* New();
+  vtkTypeMacro(vtkSDFAffine, vtkSDFUnaryNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetNodeType() override { return "affine"; }
+  bool ComputeBounds(double bounds[6]) override;
+  double GetLipschitz() override;
+
+  /** Sets M and offset from the upper 3x4 block of a 4x4 matrix. */
+  void SetMatrix(vtkMatrix4x4* m);
+
+protected:
+  vtkSDFAffine();
+  ~vtkSDFAffine() override = default;
+
+#ifndef __VTK_WRAP__
+  glm::vec3 MapPoint(const glm::vec3& p) const override;
+#endif
+  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
+  void ComputeDerivedValues(std::vector<float>& packed) override;
+
+private:
+  vtkSDFAffine(const vtkSDFAffine&) = delete;
+  void operator=(const vtkSDFAffine&) = delete;
+};
+
+#endif

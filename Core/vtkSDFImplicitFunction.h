@@ -1,0 +1,65 @@
+/**
+ * @class   vtkSDFImplicitFunction
+ * @brief   Makes any vtkImplicitFunction a distance bound: f / L with a user-given
+ *          Lipschitz constant L, over a user-given region (seed item 7).
+ *
+ * The user promises |f(x) - f(y)| <= L |x - y| inside the region [RegionMin, RegionMax]
+ * and that the surface lies inside it. The node evaluates f at the point clamped into
+ * the region, divided by L, and takes the max with the distance to the region's box:
+ * both terms are 1-Lipschitz everywhere, so the value is a true distance bound with
+ * Lipschitz constant 1 and the same zero set.
+ *
+ * No children. Parameters: `lipschitz` (float, positive, default 1), `regionMin`,
+ * `regionMax` (vec3). Input: SetFunction(vtkImplicitFunction*). The function is
+ * evaluated on the CPU only: for the GPU, convert VTK's own functions with
+ * vtkSDFFromImplicitFunction; this node's GLSL is a placeholder that reports an error.
+ */
+#ifndef vtkSDFImplicitFunction_h
+#define vtkSDFImplicitFunction_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFNode.h"
+
+class SDFTRACECORE_EXPORT vtkSDFImplicitFunction : public vtkSDFNode
+{
+public:
+  static vtkSDFImplicitFunction* New();
+  vtkTypeMacro(vtkSDFImplicitFunction, vtkSDFNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetNodeType() override { return "implicitFunction"; }
+  double GetLipschitz() override { return 1.0; }
+  bool ComputeBounds(double bounds[6]) override;
+  vtkMTimeType GetMTime() override;
+
+  ///@{
+  /** The wrapped function. */
+  virtual void SetFunction(vtkImplicitFunction* f);
+  vtkGetObjectMacro(Function, vtkImplicitFunction);
+  ///@}
+
+  ///@{
+  /** Typed access to the parameters. */
+  void SetFunctionLipschitz(double v) { this->SetParameter("lipschitz", v); }
+  void SetRegion(const double b[6]);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  float Evaluate(const glm::vec3& p) const override;
+#endif
+
+protected:
+  vtkSDFImplicitFunction();
+  ~vtkSDFImplicitFunction() override;
+
+  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
+    std::string& floatBody, std::string& colorBody) override;
+
+  vtkImplicitFunction* Function = nullptr;
+
+private:
+  vtkSDFImplicitFunction(const vtkSDFImplicitFunction&) = delete;
+  void operator=(const vtkSDFImplicitFunction&) = delete;
+};
+
+#endif
