@@ -75,6 +75,26 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SDFTrace"
   VERSION "${PROJECT_VERSION}")
 
+# Python: the modules wrapped by VTK's own wrapper into the package `sdftrace`, which
+# /usr/bin/python3 imports next to ParaView's vtkmodules.
+option(SDFTRACE_WRAP_PYTHON "Wrap the modules for Python" ON)
+set(SDFTRACE_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+if (SDFTRACE_WRAP_PYTHON AND TARGET VTK::WrapPython)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+  include("${VTK_DIR}/vtkModuleWrapPython.cmake")
+  vtk_module_wrap_python(
+    MODULES ${sdftrace_modules}
+    TARGET SDFTrace::Python
+    PYTHON_PACKAGE sdftrace
+    MODULE_DESTINATION "${SDFTRACE_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SDFTrace"
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF
+    INSTALL_EXPORT SDFTracePython)
+  add_subdirectory(Python)
+endif ()
+
 # find_package(SDFTrace) from the build tree and from an install.
 configure_file(CMake/SDFTraceConfig.cmake.in
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/SDFTrace/SDFTraceConfig.cmake" @ONLY)

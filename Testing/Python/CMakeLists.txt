@@ -1,0 +1,16 @@
+# The `sdftrace` Python package from the build tree, imported by /usr/bin/python3 next to
+# ParaView's vtkmodules.
+if (TARGET SDFTrace::Python OR TARGET SDFTraceCorePython)
+  add_test(NAME sdftrace.python
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_python.py")
+  set_tests_properties(sdftrace.python PROPERTIES
+    LABELS "python;rendering" TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION};SDFTRACE_SCENES_DIR=${SDFTRACE_SCENES_DIR}")
+  add_test(NAME sdftrace.python.example
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/sdf_beside_mesh.py"
+      "${SDFTRACE_TEST_OUTPUT_DIR}/python-example.png")
+  set_tests_properties(sdftrace.python.example PROPERTIES
+    LABELS "python;rendering" TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}"
+    PASS_REGULAR_EXPRESSION "wrote .*python-example.png")
+endif ()
