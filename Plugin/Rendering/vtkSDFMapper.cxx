@@ -507,7 +507,10 @@ void vtkSDFMapper::SetMapperShaderParameters(
     for (int i = 0; i < 64; ++i)
     {
       double rgb[3];
-      lut->GetColor(range[0] + (range[1] - range[0]) * i / 63.0, rgb);
+      // ColorRange maps onto the whole table, whatever range the table itself has (a
+      // default vtkLookupTable spans [0, 1]: sampling it at step counts gave one colour).
+      const double* lr = lut->GetRange();
+      lut->GetColor(lr[0] + (lr[1] - lr[0]) * i / 63.0, rgb);
       for (int c = 0; c < 3; ++c)
       {
         table[i][c] = static_cast<float>(rgb[c]);
