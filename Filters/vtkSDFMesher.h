@@ -1,0 +1,164 @@
+/**
+ * @class   vtkSDFMesher
+ * @brief   Triangulates an iso-surface of an SDF node tree: SDF -> vtkPolyData.
+ *
+ * Input: none; the SDF is set with SetSDF(). Output: the triangles of the IsoValue
+ * (default 0) surface of the SDF sampled on the grid of ModelBounds and
+ * SampleDimensions or Spacing (the same grid as vtkSDFSampler's, same properties),
+ * contoured by vtkFlyingEdges3D; point data "Normals" (unit SDF gradients) with
+ * ComputeNormals. Triangles face outwards: their winding follows the SDF's gradient.
+ *
+ * Two paths give the same surface:
+ * - dense (Sparse off): vtkSDFSampler over the whole grid, then vtkFlyingEdges3D;
+ * - sparse (Sparse on, the default): the cells are cut into blocks of BlockSize^3;
+ *   a block whose centre value c satisfies |c - IsoValue| > L * r (L: the SDF's
+ *   Lipschitz constant, r: the block's half-diagonal) cannot hold the surface and is
+ *   skipped. Consecutive kept blocks along x are sampled as one small image (one point
+ *   of overlap with their neighbours) and contoured by vtkFlyingEdges3D, the runs in
+ *   parallel; their triangles are appended and the points they share on block faces
+ *   merged. Each grid point is evaluated at the same float position in both paths,
+ *   so every cell gets the same corner values and the same triangles: the meshes have
+ *   the same triangle count and point positions. The cost follows the surface's area.
+ *
+ * With MergePoints (default on) both paths merge coincident points with
+ * vtkStaticCleanPolyData (tolerance 0), which the sparse path needs at block seams.
+ * The output honours piece requests (UPDATE_PIECE_NUMBER, UPDATE_NUMBER_OF_PIECES):
+ * piece p of n meshes the p-th n-th of the block layers along z, so pieces hold disjoint
+ * triangles. Bad settings (no SDF, NaN or non-positive sizes, empty bounds, a dense grid
+ * too large for memory) are errors, never a crash.
+ *
+ * Example:
+ * @code
+ * vtkNew<vtkSDFMesher> mesher;
+ * mesher->SetSDF(scene->GetSDF());
+ * mesher->SetSampleDimensions(256, 256, 256);
+ * vtkNew<vtkXMLPolyDataWriter> writer;
+ * writer->SetInputConnection(mesher->GetOutputPort());
+ * @endcode
+ * (Tools/sdftraceSampleCommands.cxx, `sdftrace mesh`.)
+ */
+#ifndef vtkSDFMesher_h
+#define vtkSDFMesher_h
+
+#include "SDFTraceFiltersModule.h" // export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkSDFNode;
+
+class SDFTRACEFILTERS_EXPORT vtkSDFMesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSDFMesher* New();
+  vtkTypeMacro(vtkSDFMesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The SDF to mesh (required). */
+  virtual void SetSDF(vtkSDFNode* sdf);
+  vtkGetObjectMacro(SDF, vtkSDFNode);
+  ///@}
+
+  ///@{
+  /** The grid, as in vtkSDFSampler (setting ModelBounds turns UseSDFBounds off). */
+  virtual void SetModelBounds(double x0, double x1, double y0, double y1, double z0, double z1);
+  virtual void SetModelBounds(const double bounds[6]);
+  vtkGetVector6Macro(ModelBounds, double);
+  vtkSetMacro(UseSDFBounds, bool);
+  vtkGetMacro(UseSDFBounds, bool);
+  vtkBooleanMacro(UseSDFBounds, bool);
+  vtkSetMacro(BoundsPadding, double);
+  vtkGetMacro(BoundsPadding, double);
+  vtkSetVector3Macro(SampleDimensions, int);
+  vtkGetVector3Macro(SampleDimensions, int);
+  vtkSetVector3Macro(Spacing, double);
+  vtkGetVector3Macro(Spacing, double);
+  void SetSpacing(double h) { this->SetSpacing(h, h, h); }
+  ///@}
+
+  ///@{
+  /** The level of the surface (default 0, the SDF's own surface). */
+  vtkSetMacro(IsoValue, double);
+  vtkGetMacro(IsoValue, double);
+  ///@}
+
+  ///@{
+  /** Sparse (narrow-band blocks only, the default) or dense path. */
+  vtkSetMacro(Sparse, bool);
+  vtkGetMacro(Sparse, bool);
+  vtkBooleanMacro(Sparse, bool);
+  ///@}
+
+  ///@{
+  /** Edge length of the sparse path's blocks, in cells (default 8). */
+  vtkSetClampMacro(BlockSize, int, 2, 256);
+  vtkGetMacro(BlockSize, int);
+  ///@}
+
+  ///@{
+  /** Point normals from the SDF's gradient at each vertex (default on). */
+  vtkSetMacro(ComputeNormals, bool);
+  vtkGetMacro(ComputeNormals, bool);
+  vtkBooleanMacro(ComputeNormals, bool);
+  ///@}
+
+  ///@{
+  /** Merge coincident points (default on; the sparse path's seams need it). */
+  vtkSetMacro(MergePoints, bool);
+  vtkGetMacro(MergePoints, bool);
+  vtkBooleanMacro(MergePoints, bool);
+  ///@}
+
+  ///@{
+  /** Largest grid the dense path allocates, in MiB (0: the available physical memory). */
+  vtkSetMacro(MemoryLimit, double);
+  vtkGetMacro(MemoryLimit, double);
+  ///@}
+
+  ///@{
+  /**
+   * Statistics of the last execution: blocks of the piece, blocks kept (that may hold
+   * the surface; all of them on the dense path), SDF evaluations on the grid and bytes
+   * of the largest grid buffers held at once (the sampled image on the dense path, the
+   * runs' images on the sparse path).
+   */
+  vtkGetMacro(NumberOfBlocks, vtkIdType);
+  vtkGetMacro(NumberOfBandBlocks, vtkIdType);
+  vtkGetMacro(NumberOfEvaluations, vtkIdType);
+  vtkGetMacro(GridBytes, vtkIdType);
+  ///@}
+
+  /** Includes the SDF's modification time. */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkSDFMesher();
+  ~vtkSDFMesher() override;
+
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  vtkSDFNode* SDF = nullptr;
+  double ModelBounds[6] = { -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 };
+  bool UseSDFBounds = true;
+  double BoundsPadding = 0.05;
+  int SampleDimensions[3] = { 64, 64, 64 };
+  double Spacing[3] = { 0.0, 0.0, 0.0 };
+  double IsoValue = 0.0;
+  bool Sparse = true;
+  int BlockSize = 8;
+  bool ComputeNormals = true;
+  bool MergePoints = true;
+  double MemoryLimit = 0.0;
+  vtkIdType NumberOfBlocks = 0;
+  vtkIdType NumberOfBandBlocks = 0;
+  vtkIdType NumberOfEvaluations = 0;
+  vtkIdType GridBytes = 0;
+
+private:
+  vtkSDFMesher(const vtkSDFMesher&) = delete;
+  void operator=(const vtkSDFMesher&) = delete;
+};
+
+#endif
