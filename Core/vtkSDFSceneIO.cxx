@@ -16,9 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <limits>
 #include <sstream>
-#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkSDFSceneIO);
@@ -217,6 +216,17 @@ std::string Suggest(const std::string& word, const std::vector<std::string>& can
     }
   }
   return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
+}
+
+// What a value violating `constraint` must be. Values are packed as floats, so a finite
+// double beyond the float range is refused too; say so rather than "a finite number".
+std::string Requirement(int constraint, double v)
+{
+  if (std::isfinite(v) && std::fabs(v) > static_cast<double>(std::numeric_limits<float>::max()))
+  {
+    return "must fit a float (magnitude at most 3.4e38)";
+  }
+  return std::string("must be ") + vtkSDFNode::GetConstraintDescription(constraint);
 }
 
 // Blobs' centres are parameters center0, center1, ...; in JSON they form "centers".
@@ -501,12 +511,6 @@ public:
         this->Fail(Member(path, "centers"), "blobs needs at least one centre");
         return nullptr;
       }
-      if (!(blobs->GetThreshold() < 0.0))
-      {
-        this->Fail(Member(path, "threshold"),
-          "must be a negative number, got " + FormatNumber(blobs->GetThreshold()));
-        return nullptr;
-      }
     }
     if (!this->ReadChildren(node, j, path, depth, unary))
     {
@@ -709,14 +713,12 @@ private:
   bool ReadComponent(vtkSDFNode* node, const std::string& name, int component, int constraint,
     const Json& j, const std::string& path)
   {
-    const std::string must =
-      std::string("must be ") + vtkSDFNode::GetConstraintDescription(constraint);
     if (j.is_number())
     {
       const double v = j.get<double>();
       if (!vtkSDFNode::IsValidValue(constraint, v))
       {
-        return this->Fail(path, must + ", got " + FormatNumber(v));
+        return this->Fail(path, Requirement(constraint, v) + ", got " + FormatNumber(v));
       }
       if (!node->SetParameterComponent(name.c_str(), component, v))
       {
@@ -739,7 +741,7 @@ private:
     {
       return this->Fail(path,
         "expression '" + expression + "' gives " + FormatNumber(v) +
-          " at t = " + FormatNumber(this->Time) + "; it " + must);
+          " at t = " + FormatNumber(this->Time) + "; it " + Requirement(constraint, v));
     }
     if (!node->SetParameterExpression(name.c_str(), component, expression.c_str()))
     {
