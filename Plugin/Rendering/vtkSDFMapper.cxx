@@ -157,6 +157,9 @@ double* vtkSDFMapper::GetBounds()
   if (!this->ComputeSceneBounds(this->Bounds))
   {
     vtkMath::UninitializeBounds(this->Bounds);
+    // VTK's culler drops a prop without bounds before RenderPiece could say why nothing
+    // is drawn: PrepareScene reports the cause (no SDF, invalid tree, unbounded) here.
+    this->PrepareScene();
   }
   return this->Bounds;
 }
