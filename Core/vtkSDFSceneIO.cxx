@@ -516,6 +516,15 @@ public:
     {
       return nullptr;
     }
+    // Twist and bend bound their Lipschitz constant over the child's box. Checked here
+    // as well as caught below: VTK's errors are not raised when warnings are off.
+    double box[6];
+    if ((type == "twist" || type == "bend") && !node->GetChild(0)->ComputeBounds(box))
+    {
+      this->Fail(Member(path, "child"),
+        type + " needs a bounded child; " + node->GetChild(0)->GetNodeType() + " is unbounded");
+      return nullptr;
+    }
     // Derived values are computed now, so faults found there (an unbounded child of a
     // twist, say) are reported here rather than later in the output window.
     node->Update();
@@ -537,6 +546,13 @@ public:
 private:
   double Time;
   ErrorCatcher Catcher;
+
+  // Why a node refused a value the checks above let through (its own error message).
+  std::string Rejected()
+  {
+    std::string m = this->Catcher.Take();
+    return m.empty() ? std::string("the node rejected the value") : m;
+  }
 
   bool Fail(const std::string& path, const std::string& message)
   {
@@ -722,7 +738,7 @@ private:
       }
       if (!node->SetParameterComponent(name.c_str(), component, v))
       {
-        return this->Fail(path, this->Catcher.Take());
+        return this->Fail(path, this->Rejected());
       }
       return true;
     }
@@ -745,7 +761,7 @@ private:
     }
     if (!node->SetParameterExpression(name.c_str(), component, expression.c_str()))
     {
-      return this->Fail(path, this->Catcher.Take());
+      return this->Fail(path, this->Rejected());
     }
     return true;
   }

@@ -477,7 +477,9 @@ const BadInput BadScenes[] = {
     "/sdf/child: sphere takes no children" },
   { R"J({"sdf": {"type": "sphere", "children": []}})J", "/sdf/children: sphere takes no children" },
   { R"J({"sdf": {"type": "twist", "child": {"type": "plane"}}})J",
-    "/sdf: twist needs a bounded child" },
+    "/sdf/child: twist needs a bounded child; plane is unbounded" },
+  { R"J({"sdf": {"type": "bend", "child": {"type": "union", "children": [{"type": "box"}, {"type": "cylinder"}]}}})J",
+    "/sdf/child: bend needs a bounded child; union is unbounded" },
   { R"J({"sdf": {"type": "translate", "child": {"type": "union", "children": [{"type": "sphere"}, {"type": "rotate", "child": {"type": "bnd"}}]}}})J",
     "/sdf/child/children/1/child: unknown node type 'bnd' (did you mean 'bend'?)" },
   // blobs
@@ -631,6 +633,25 @@ TEST(SDFSceneIO, MalformedNodesAreReportedQuietly)
   ASSERT_TRUE(n);
   EXPECT_TRUE(error.empty()) << error;
   EXPECT_EQ(output.Count(), 0) << output.Last();
+}
+
+// With VTK's warnings off no error messages are raised at all: every fault must still
+// be found, at the same path (only the wording of expression faults may be shorter).
+TEST(SDFScene, FaultsAreFoundWithWarningsOff)
+{
+  const int display = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff();
+  for (const BadInput& bad : BadScenes)
+  {
+    vtkNew<vtkSDFScene> scene;
+    EXPECT_FALSE(scene->ReadFromString(bad.Json)) << bad.Json;
+    const std::string expected = bad.Expected;
+    const std::string where = expected.substr(0, expected.find(": "));
+    EXPECT_EQ(std::string(scene->GetLastError()).compare(0, where.size(), where), 0)
+      << "input:    " << bad.Json << "\nexpected: " << expected
+      << "\ngot:      " << scene->GetLastError();
+  }
+  vtkObject::SetGlobalWarningDisplay(display);
 }
 
 TEST(SDFSceneIO, DeepNestingIsAnErrorNotACrash)
