@@ -1,0 +1,31 @@
+# Rendering tests: vtkSDFMapper in offscreen windows, label `rendering`. They need an
+# OpenGL 3.2 context; with an X build of VTK run them under an X server, e.g.
+#   xvfb-run -a -s "-screen 0 1024x768x24" ctest -L rendering
+# Baselines: Testing/Baselines; SDFTRACE_UPDATE_BASELINES=1 rewrites them.
+set(_sdftrace_render_libs
+  SDFTrace::Rendering
+  VTK::RenderingOpenGL2
+  VTK::FiltersSources
+  VTK::IOImage
+  VTK::ImagingCore
+  VTK::TestingRendering
+  VTK::InteractionStyle)
+
+# With X, each test process holds one X connection so that a server started without
+# -noreset does not reset between windows (SDFXDisplay.cxx).
+find_package(X11 QUIET)
+
+# One executable per area; CTest runs every test case in its own process.
+foreach (_test
+    TestSDFMapperDepth     # 1. depth buffer against the CPU tracer (SDFCPUTracer.h)
+    TestSDFMapperImage     # 2-5. against mesh spheres and closed-form intersections
+    TestSDFMapperBaselines # 6. baseline images through vtkTesting
+    TestSDFMapperErrors)   # 7. bad state
+  sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
+    LIBRARIES ${_sdftrace_render_libs} LABELS rendering)
+  vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  if (X11_FOUND)
+    target_link_libraries(${_test} PRIVATE X11::X11)
+    target_compile_definitions(${_test} PRIVATE SDFTRACE_TEST_HAVE_X11)
+  endif ()
+endforeach ()

@@ -1,0 +1,270 @@
+/**
+ * @file   SDFCPUTracer.h
+ * @brief  CPU sphere tracer of an SDF node tree through a VTK camera, mirroring
+ *         vtkSDFMapper's fragment shader (Shaders/trace/sdfTraceImpl.glsl).
+ *
+ * The same rays (one through each pixel centre of a renderer's viewport), the same box
+ * and near-plane clipping, the same stepping (step = d / L with L = GetLipschitz(), hit
+ * when the step is below a tolerance of PixelTolerance pixel footprints, a step cap and
+ * three refinement steps), but the nodes' C++ evaluation (vtkSDFNode::Evaluate) and
+ * VTK's own camera matrices (vtkCamera::GetCompositeProjectionTransformMatrix), so a
+ * test comparing the result with the mapper's depth buffer checks the shader's ray
+ * setup, its emitted GLSL and its depth output against independent code.
+ *
+ * Input: an SDF, a renderer whose active camera and viewport are set, the actor's
+ * matrix. Output: per pixel the window depth of the hit (1 on a miss) and the step count.
+ * Used by: TestSDFMapperDepth.cxx (and the benchmarks, as a CPU reference).
+ */
+#ifndef SDFCPUTracer_h
+#define SDFCPUTracer_h
+
+#include "vtkCamera.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkProp3D.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSDFNode.h"
+
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace sdftest
+{
+
+/** Tracing settings; the defaults are vtkSDFMapper's. */
+struct CPUTraceOptions
+{
+  int MaximumSteps = 256;
+  double PixelTolerance = 0.5;
+  int RefinementSteps = 3;
+};
+
+/** One traced viewport, rows from the bottom like vtkRenderWindow::GetZbufferData. */
+struct CPUTraceImage
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<float> Depth; // window depth in [0, 1]; exactly 1 on a miss
+  std::vector<int> Steps;   // steps taken by the main loop (0 when the box is missed)
+  std::vector<std::array<double, 3>> HitWC; // world position of each hit
+
+  bool Hit(int i, int j) const
+  {
+    return this->Depth[static_cast<size_t>(j) * this->Width + i] < 1.0f;
+  }
+};
+
+class SDFCPUTracer
+{
+public:
+  /**
+   * Traces the viewport of `ren` (its active camera, its size in the window) for an SDF
+   * drawn by an actor with model matrix `actorMatrix` (nullptr: identity). The proxy box
+   * is the SDF's bounds padded as vtkSDFMapper pads them.
+   */
+  static CPUTraceImage Trace(vtkSDFNode* sdf, vtkRenderer* ren, vtkMatrix4x4* actorMatrix,
+    const CPUTraceOptions& options = CPUTraceOptions())
+  {
+    CPUTraceImage out;
+    int w, h, x0, y0;
+    ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+    out.Width = w;
+    out.Height = h;
+    out.Depth.assign(static_cast<size_t>(w) * h, 1.0f);
+    out.Steps.assign(static_cast<size_t>(w) * h, 0);
+    out.HitWC.assign(static_cast<size_t>(w) * h, { 0.0, 0.0, 0.0 });
+
+    sdf->Update();
+    const double L = sdf->GetLipschitz();
+    double box[6];
+    if (!sdf->ComputeBounds(box))
+    {
+      return out;
+    }
+    // The mapper pads its proxy box by 1e-3 of the diagonal (plus 1e-6).
+    const double diag = std::sqrt((box[1] - box[0]) * (box[1] - box[0]) +
+      (box[3] - box[2]) * (box[3] - box[2]) + (box[5] - box[4]) * (box[5] - box[4]));
+    const double pad = 1e-3 * diag + 1e-6;
+    for (int i = 0; i < 3; ++i)
+    {
+      box[2 * i] -= pad;
+      box[2 * i + 1] += pad;
+    }
+
+    vtkCamera* cam = ren->GetActiveCamera();
+    const double aspect = ren->GetTiledAspectRatio();
+    vtkNew<vtkMatrix4x4> composite; // world -> clip
+    composite->DeepCopy(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+    vtkNew<vtkMatrix4x4> clipToWorld;
+    vtkMatrix4x4::Invert(composite, clipToWorld);
+    vtkNew<vtkMatrix4x4> view; // world -> view
+    view->DeepCopy(cam->GetViewTransformMatrix());
+    vtkNew<vtkMatrix4x4> model; // model -> world
+    if (actorMatrix)
+    {
+      model->DeepCopy(actorMatrix);
+    }
+    vtkNew<vtkMatrix4x4> mcvc;
+    vtkMatrix4x4::Multiply4x4(view, model, mcvc);
+    vtkNew<vtkMatrix4x4> vcmc;
+    vtkMatrix4x4::Invert(mcvc, vcmc);
+
+    const bool parallel = cam->GetParallelProjection() != 0;
+    const double nearVCDist = cam->GetClippingRange()[0];
+    double pixelConst = 0.0;
+    double pixelSlope = 0.0;
+    if (parallel)
+    {
+      pixelConst = 2.0 * cam->GetParallelScale() / h;
+    }
+    else
+    {
+      const double extent = cam->GetUseHorizontalViewAngle() ? w : h;
+      pixelSlope = 2.0 * std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle()) / 2.0) / extent;
+    }
+    pixelConst *= options.PixelTolerance;
+    pixelSlope *= options.PixelTolerance;
+
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        // The pixel centre on the near plane, in world and then view coordinates.
+        double ndc[4] = { 2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, -1.0, 1.0 };
+        double nearWC[4];
+        clipToWorld->MultiplyPoint(ndc, nearWC);
+        for (int k = 0; k < 3; ++k)
+        {
+          nearWC[k] /= nearWC[3];
+        }
+        nearWC[3] = 1.0;
+        double nearVC[4];
+        view->MultiplyPoint(nearWC, nearVC);
+        double oVC[4] = { 0.0, 0.0, 0.0, 1.0 };
+        double dVC[4] = { 0.0, 0.0, -1.0, 0.0 };
+        if (parallel)
+        {
+          oVC[0] = nearVC[0];
+          oVC[1] = nearVC[1];
+        }
+        else
+        {
+          const double l =
+            std::sqrt(nearVC[0] * nearVC[0] + nearVC[1] * nearVC[1] + nearVC[2] * nearVC[2]);
+          for (int k = 0; k < 3; ++k)
+          {
+            dVC[k] = nearVC[k] / l;
+          }
+        }
+        double oMC[4], dMC[4];
+        vcmc->MultiplyPoint(oVC, oMC);
+        vcmc->MultiplyPoint(dVC, dMC);
+        const double mcPerVC = std::sqrt(dMC[0] * dMC[0] + dMC[1] * dMC[1] + dMC[2] * dMC[2]);
+        for (int k = 0; k < 3; ++k)
+        {
+          dMC[k] /= mcPerVC;
+        }
+
+        // Slab test against the proxy box.
+        double tEnter = -1e300;
+        double tExit = 1e300;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double dk = std::abs(dMC[k]) < 1e-12 ? 1e-12 : dMC[k];
+          double t0 = (box[2 * k] - oMC[k]) / dk;
+          double t1 = (box[2 * k + 1] - oMC[k]) / dk;
+          if (t0 > t1)
+          {
+            std::swap(t0, t1);
+          }
+          tEnter = std::max(tEnter, t0);
+          tExit = std::min(tExit, t1);
+        }
+        double t = std::max(tEnter, nearVCDist / std::max(-dVC[2], 1e-6) * mcPerVC);
+        if (t > tExit)
+        {
+          continue;
+        }
+        auto eval = [&](double s)
+        {
+          const glm::vec3 p(static_cast<float>(oMC[0] + s * dMC[0]),
+            static_cast<float>(oMC[1] + s * dMC[1]), static_cast<float>(oMC[2] + s * dMC[2]));
+          return static_cast<double>(sdf->Evaluate(p)) / L;
+        };
+        bool hit = false;
+        int steps = 0;
+        for (int s = 0; s < options.MaximumSteps; ++s)
+        {
+          const double d = eval(t);
+          const double eps = (pixelConst + t / mcPerVC * pixelSlope) * mcPerVC;
+          steps = s + 1;
+          if (d < eps)
+          {
+            hit = true;
+            break;
+          }
+          t += d;
+          if (t > tExit)
+          {
+            break;
+          }
+        }
+        const size_t idx = static_cast<size_t>(j) * w + i;
+        out.Steps[idx] = steps;
+        if (!hit)
+        {
+          continue;
+        }
+        for (int r = 0; r < options.RefinementSteps; ++r)
+        {
+          t += eval(t);
+        }
+        double hitMC[4] = { oMC[0] + t * dMC[0], oMC[1] + t * dMC[1], oMC[2] + t * dMC[2], 1.0 };
+        double hitWC[4];
+        model->MultiplyPoint(hitMC, hitWC);
+        double clip[4];
+        composite->MultiplyPoint(hitWC, clip);
+        const double depth = 0.5 * (clip[2] / clip[3]) + 0.5;
+        out.Depth[idx] = static_cast<float>(std::min(std::max(depth, 0.0), 1.0));
+        out.HitWC[idx] = { hitWC[0], hitWC[1], hitWC[2] };
+      }
+    }
+    return out;
+  }
+
+  /**
+   * Eye distance (along the view direction) of the point at window depth `depth` on the
+   * ray through pixel (i, j) of the viewport of `ren`: undoes the projection, so depth
+   * differences can be compared in scene units.
+   */
+  static double EyeDistance(vtkRenderer* ren, int i, int j, double depth)
+  {
+    int w, h, x0, y0;
+    ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+    vtkCamera* cam = ren->GetActiveCamera();
+    vtkNew<vtkMatrix4x4> clipToWorld;
+    vtkMatrix4x4::Invert(
+      cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1), clipToWorld);
+    double ndc[4] = { 2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, 2.0 * depth - 1.0,
+      1.0 };
+    double wc[4];
+    clipToWorld->MultiplyPoint(ndc, wc);
+    for (int k = 0; k < 3; ++k)
+    {
+      wc[k] /= wc[3];
+    }
+    wc[3] = 1.0;
+    double vc[4];
+    cam->GetViewTransformMatrix()->MultiplyPoint(wc, vc);
+    return -vc[2];
+  }
+};
+}
+
+#endif

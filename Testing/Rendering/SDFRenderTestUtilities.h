@@ -1,0 +1,398 @@
+/**
+ * @file   SDFRenderTestUtilities.h
+ * @brief  Helpers shared by the rendering tests: an offscreen window from VTK's factory,
+ *         read-back of colour and depth, image comparison statistics, SDF and mesh actors
+ *         with a shared property, an ErrorEvent catcher and small node trees.
+ *
+ * Every rendering test derives its fixture from RenderTest, which disables floating-point
+ * exceptions first (Mesa's llvmpipe trips them) and holds one X connection open.
+ */
+#ifndef SDFRenderTestUtilities_h
+#define SDFRenderTestUtilities_h
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkFloatingPointExceptions.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "vtkSDFBlend.h"
+#include "vtkSDFBlobs.h"
+#include "vtkSDFBox.h"
+#include "vtkSDFDifference.h"
+#include "vtkSDFMapper.h"
+#include "vtkSDFNode.h"
+#include "vtkSDFRoundedBox.h"
+#include "vtkSDFSphere.h"
+#include "vtkSDFTorus.h"
+#include "vtkSDFTwist.h"
+#include "vtkSDFUnion.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cfenv>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace sdftest
+{
+
+/**
+ * Holds one X connection for the life of the process (SDFXDisplay.cxx): an X server
+ * started without -noreset, as xvfb-run starts it, resets when its last client leaves and
+ * drops the connections that arrive meanwhile, and VTK then aborts.
+ */
+void HoldXDisplay();
+
+/** Base fixture: no floating-point traps inside Mesa; a stable X connection. */
+class RenderTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    vtkFloatingPointExceptions::Disable();
+    std::feclearexcept(FE_ALL_EXCEPT);
+    HoldXDisplay();
+  }
+};
+
+/** An offscreen window made through VTK's object factory (X, OSMesa or EGL alike). */
+inline vtkSmartPointer<vtkRenderWindow> MakeWindow(int w = 200, int h = 200)
+{
+  auto win = vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
+  win->SetOffScreenRendering(1);
+  win->SetSize(w, h);
+  // Exact pixels: no multisampling, so silhouettes are comparable pixel by pixel.
+  win->SetMultiSamples(0);
+  return win;
+}
+
+inline vtkSmartPointer<vtkRenderer> AddRenderer(vtkRenderWindow* win)
+{
+  auto ren = vtkSmartPointer<vtkRenderer>::New();
+  ren->SetBackground(0.0, 0.0, 0.0);
+  win->AddRenderer(ren);
+  return ren;
+}
+
+/** RGB image of the whole window, rows from the bottom. */
+struct RGBImage
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<unsigned char> Pixels;
+
+  const unsigned char* At(int i, int j) const
+  {
+    return &this->Pixels[3 * (static_cast<size_t>(j) * this->Width + i)];
+  }
+  bool IsBackground(int i, int j) const
+  {
+    const unsigned char* p = this->At(i, j);
+    return p[0] == 0 && p[1] == 0 && p[2] == 0;
+  }
+  size_t CountNonBackground() const
+  {
+    size_t n = 0;
+    for (int j = 0; j < this->Height; ++j)
+    {
+      for (int i = 0; i < this->Width; ++i)
+      {
+        n += this->IsBackground(i, j) ? 0 : 1;
+      }
+    }
+    return n;
+  }
+};
+
+inline RGBImage GrabRGB(vtkRenderWindow* win)
+{
+  RGBImage img;
+  const int* size = win->GetSize();
+  img.Width = size[0];
+  img.Height = size[1];
+  vtkNew<vtkUnsignedCharArray> data;
+  win->GetPixelData(0, 0, img.Width - 1, img.Height - 1, 0, data);
+  img.Pixels.assign(data->GetPointer(0), data->GetPointer(0) + 3 * img.Width * img.Height);
+  return img;
+}
+
+/** Depth buffer of the whole window, rows from the bottom. */
+inline std::vector<float> GrabDepth(vtkRenderWindow* win)
+{
+  const int* size = win->GetSize();
+  std::vector<float> z(static_cast<size_t>(size[0]) * size[1]);
+  win->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, z.data());
+  return z;
+}
+
+/** Writes an image under the test output folder (for a person to look at on failure). */
+inline void WritePNG(const RGBImage& img, const std::string& name)
+{
+  vtkNew<vtkImageData> im;
+  im->SetDimensions(img.Width, img.Height, 1);
+  im->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::copy(
+    img.Pixels.begin(), img.Pixels.end(), static_cast<unsigned char*>(im->GetScalarPointer()));
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(im);
+  const std::string path = std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/" + name + ".png";
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+
+/**
+ * Per-pixel comparison of two images of the same size, by the largest channel difference.
+ * Interior pixels are those whose 3x3 neighbourhood is all background or all foreground
+ * in both images, and varies by at most EdgeLevel in the second (reference) image: away
+ * from silhouettes, occlusion edges and spot light cones, where a half-pixel shift of an
+ * edge changes a pixel completely.
+ */
+struct ImageDiff
+{
+  double Mean = 0.0; // mean over all pixels
+  int Max = 0;       // largest difference anywhere
+  size_t Above = 0;  // pixels whose difference exceeds the `level` given to Compare
+  size_t Pixels = 0;
+  int InteriorMax = 0; // largest difference at interior pixels
+  size_t Interior = 0; // number of interior pixels
+  double FractionAbove() const { return this->Pixels ? double(this->Above) / this->Pixels : 0.0; }
+};
+
+inline ImageDiff Compare(const RGBImage& a, const RGBImage& b, int level, int edgeLevel = 32)
+{
+  ImageDiff d;
+  if (a.Width != b.Width || a.Height != b.Height)
+  {
+    d.Max = d.InteriorMax = 255;
+    d.Mean = 255.0;
+    return d;
+  }
+  d.Pixels = static_cast<size_t>(a.Width) * a.Height;
+  double sum = 0.0;
+  for (int j = 0; j < a.Height; ++j)
+  {
+    for (int i = 0; i < a.Width; ++i)
+    {
+      const unsigned char* pa = a.At(i, j);
+      const unsigned char* pb = b.At(i, j);
+      int m = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        m = std::max(m, std::abs(int(pa[c]) - int(pb[c])));
+      }
+      sum += m;
+      d.Max = std::max(d.Max, m);
+      d.Above += m > level ? 1 : 0;
+      bool uniform = i > 0 && j > 0 && i + 1 < a.Width && j + 1 < a.Height;
+      const bool fa = !a.IsBackground(i, j);
+      const bool fb = !b.IsBackground(i, j);
+      for (int dj = -1; uniform && dj <= 1; ++dj)
+      {
+        for (int di = -1; uniform && di <= 1; ++di)
+        {
+          uniform = !a.IsBackground(i + di, j + dj) == fa && !b.IsBackground(i + di, j + dj) == fb;
+          const unsigned char* q = b.At(i + di, j + dj);
+          for (int c = 0; c < 3; ++c)
+          {
+            uniform = uniform && std::abs(int(q[c]) - int(pb[c])) <= edgeLevel;
+          }
+        }
+      }
+      if (uniform && fa == fb)
+      {
+        ++d.Interior;
+        d.InteriorMax = std::max(d.InteriorMax, m);
+      }
+    }
+  }
+  d.Mean = sum / static_cast<double>(d.Pixels);
+  return d;
+}
+
+inline std::ostream& operator<<(std::ostream& os, const ImageDiff& d)
+{
+  return os << "mean " << d.Mean << ", max " << d.Max << ", " << d.Above << " of " << d.Pixels
+            << " pixels above the level; largest difference at " << d.Interior
+            << " interior pixels " << d.InteriorMax;
+}
+
+//------------------------------------------------------------------------------
+// Actors.
+
+/** An actor drawing `sdf` with a new vtkSDFMapper. */
+inline vtkSmartPointer<vtkActor> SDFActor(vtkSDFNode* sdf, vtkSDFMapper** mapperOut = nullptr)
+{
+  vtkNew<vtkSDFMapper> mapper;
+  mapper->SetSDF(sdf);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  if (mapperOut)
+  {
+    *mapperOut = mapper;
+  }
+  return actor;
+}
+
+/** A finely tessellated mesh sphere with point normals (the independent reference). */
+inline vtkSmartPointer<vtkActor> MeshSphereActor(
+  double cx, double cy, double cz, double r, int resolution = 256)
+{
+  vtkNew<vtkSphereSource> src;
+  src->SetCenter(cx, cy, cz);
+  src->SetRadius(r);
+  src->SetThetaResolution(resolution);
+  src->SetPhiResolution(resolution);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(src->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+/** A lit, slightly shiny material, so that diffuse and specular terms both matter. */
+inline void ShinyMaterial(vtkProperty* p, double r, double g, double b)
+{
+  p->SetColor(r, g, b);
+  p->SetAmbient(0.1);
+  p->SetDiffuse(0.7);
+  p->SetSpecular(0.4);
+  p->SetSpecularPower(30.0);
+}
+
+/** Unlit flat colour (ambient only), so a pixel's colour names the surface it shows. */
+inline void FlatMaterial(vtkProperty* p, double r, double g, double b)
+{
+  p->SetColor(r, g, b);
+  p->SetAmbient(1.0);
+  p->SetDiffuse(0.0);
+  p->SetSpecular(0.0);
+}
+
+//------------------------------------------------------------------------------
+/** Collects the ErrorEvent messages of one object while it lives. */
+class ErrorCatcher
+{
+public:
+  explicit ErrorCatcher(vtkObject* object)
+    : Object(object)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(&ErrorCatcher::Callback);
+    this->Tag = object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+  ~ErrorCatcher() { this->Object->RemoveObserver(this->Tag); }
+  ErrorCatcher(const ErrorCatcher&) = delete;
+  ErrorCatcher& operator=(const ErrorCatcher&) = delete;
+
+  size_t Count() const { return this->Messages.size(); }
+  bool Contains(const std::string& s) const
+  {
+    return std::any_of(this->Messages.begin(), this->Messages.end(),
+      [&](const std::string& m) { return m.find(s) != std::string::npos; });
+  }
+  std::string All() const
+  {
+    std::string all;
+    for (const std::string& m : this->Messages)
+    {
+      all += m + "\n";
+    }
+    return all;
+  }
+
+private:
+  static void Callback(vtkObject*, unsigned long, void* client, void* call)
+  {
+    auto* self = static_cast<ErrorCatcher*>(client);
+    self->Messages.emplace_back(call ? static_cast<const char*>(call) : "");
+  }
+  vtkObject* Object;
+  vtkNew<vtkCallbackCommand> Command;
+  unsigned long Tag = 0;
+  std::vector<std::string> Messages;
+};
+
+//------------------------------------------------------------------------------
+// Small scenes (about unit size, centred at the origin).
+
+inline vtkSmartPointer<vtkSDFNode> SphereScene(double r = 1.0)
+{
+  auto s = vtkSmartPointer<vtkSDFSphere>::New();
+  s->SetCenter(0, 0, 0);
+  s->SetRadius(r);
+  return s;
+}
+
+/** A cube with its middle carved out by a sphere: only the eight corners' rims remain. */
+inline vtkSmartPointer<vtkSDFNode> CSGScene()
+{
+  auto box = vtkSmartPointer<vtkSDFBox>::New();
+  box->SetCenter(0, 0, 0);
+  box->SetSize(0.8, 0.8, 0.8);
+  auto ball = vtkSmartPointer<vtkSDFSphere>::New();
+  ball->SetCenter(0, 0, 0);
+  ball->SetRadius(1.0);
+  auto diff = vtkSmartPointer<vtkSDFDifference>::New();
+  diff->AddChild(box);
+  diff->AddChild(ball);
+  return diff;
+}
+
+/** A tall rounded box twisted about Y (Lipschitz constant above 1). */
+inline vtkSmartPointer<vtkSDFNode> TwistScene(double rate = 1.2)
+{
+  auto rb = vtkSmartPointer<vtkSDFRoundedBox>::New();
+  rb->SetCenter(0, 0, 0);
+  rb->SetSize(0.45, 1.0, 0.45);
+  rb->SetRadius(0.1);
+  auto twist = vtkSmartPointer<vtkSDFTwist>::New();
+  twist->AddChild(rb);
+  twist->SetRate(rate);
+  return twist;
+}
+
+/** The seed's blend of a rounded box and a torus, half way. */
+inline vtkSmartPointer<vtkSDFNode> BlendScene()
+{
+  auto rb = vtkSmartPointer<vtkSDFRoundedBox>::New();
+  rb->SetCenter(0, 0, 0);
+  rb->SetSize(0.9, 0.45, 0.45);
+  rb->SetRadius(0.1);
+  auto torus = vtkSmartPointer<vtkSDFTorus>::New();
+  torus->SetCenter(0, 0, 0);
+  torus->SetMajorRadius(0.75);
+  torus->SetMinorRadius(0.3);
+  auto blend = vtkSmartPointer<vtkSDFBlend>::New();
+  blend->AddChild(rb);
+  blend->AddChild(torus);
+  blend->SetFactor(0.5);
+  return blend;
+}
+
+/** Two merged blobs (a distance bound with Lipschitz constant above 1). */
+inline vtkSmartPointer<vtkSDFNode> BlobsScene()
+{
+  auto blobs = vtkSmartPointer<vtkSDFBlobs>::New();
+  blobs->SetThreshold(-0.36);
+  blobs->AddCenter(-0.45, 0.0, 0.0);
+  blobs->AddCenter(0.45, 0.1, 0.0);
+  return blobs;
+}
+}
+
+#endif

@@ -1,0 +1,237 @@
+// Baseline images of vtkSDFMapper's colouring modes and shading extras, compared with
+// Testing/Baselines/<name>.png through VTK's regression tester (vtkTesting).
+//
+// A missing baseline fails the test. With SDFTRACE_UPDATE_BASELINES=1 in the environment
+// the test writes (or overwrites) the baseline instead and passes: render once that way,
+// look at the images, commit them.
+//
+// Threshold: vtkTesting's image metric (vtkImageDifference, which forgives shifts of a
+// pixel or two) at 0.05. Measured with llvmpipe on the shadow scene: turning the camera
+// by 1 degree still passes (error below 0.05), by 3 degrees fails (2.05), and losing the
+// shadows and occlusion fails by far (276); the negative controls below check the latter
+// and another colouring mode.
+#include "SDFRenderTestUtilities.h"
+
+#include "vtkLight.h"
+#include "vtkLookupTable.h"
+#include "vtkPNGWriter.h"
+#include "vtkSDFTranslate.h"
+#include "vtkTesting.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace
+{
+using namespace sdftest;
+
+constexpr double Threshold = 0.05;
+
+using SDFMapperBaseline = RenderTest;
+
+std::string BaselinePath(const std::string& name)
+{
+  return std::string(SDFTRACE_TEST_DATA_DIR) + "/" + name + ".png";
+}
+
+bool FileExists(const std::string& path)
+{
+  return std::ifstream(path).good();
+}
+
+/** Compares the window with a baseline (vtkTesting); false with the tester's report. */
+::testing::AssertionResult MatchesBaseline(vtkRenderWindow* win, const std::string& name)
+{
+  vtkNew<vtkTesting> testing;
+  testing->AddArgument("-T");
+  testing->AddArgument(SDFTRACE_TEST_OUTPUT_DIR);
+  testing->AddArgument("-V");
+  testing->AddArgument(BaselinePath(name).c_str());
+  testing->SetRenderWindow(win);
+  std::ostringstream report;
+  const int result = testing->RegressionTest(Threshold, report);
+  if (result == vtkTesting::PASSED)
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+    << "image differs from " << BaselinePath(name) << " (the test image and the difference are in "
+    << SDFTRACE_TEST_OUTPUT_DIR << "):\n"
+    << report.str();
+}
+
+/** The baseline check itself: compare, or write in update mode; missing fails. */
+void CheckBaseline(vtkRenderWindow* win, const std::string& name)
+{
+  const std::string path = BaselinePath(name);
+  const char* update = std::getenv("SDFTRACE_UPDATE_BASELINES");
+  if (update && std::string(update) == "1")
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(win);
+    grab->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName(path.c_str());
+    writer->Write();
+    ASSERT_TRUE(FileExists(path)) << "could not write " << path;
+    std::cout << "wrote baseline " << path << "\n";
+    return;
+  }
+  ASSERT_TRUE(FileExists(path)) << "missing baseline " << path
+                                << "; run with SDFTRACE_UPDATE_BASELINES=1 to write it";
+  EXPECT_TRUE(MatchesBaseline(win, name));
+}
+
+//------------------------------------------------------------------------------
+// Scenes.
+
+/** A cube minus a ball (orange minus blue), ringed by a green torus: per-node colours. */
+vtkSmartPointer<vtkRenderWindow> NodesScene()
+{
+  auto box = vtkSmartPointer<vtkSDFRoundedBox>::New();
+  box->SetCenter(0, 0, 0);
+  box->SetSize(0.7, 0.7, 0.7);
+  box->SetRadius(0.05);
+  box->SetColor(1.0, 0.55, 0.1);
+  auto ball = vtkSmartPointer<vtkSDFSphere>::New();
+  ball->SetCenter(0, 0, 0);
+  ball->SetRadius(0.9);
+  ball->SetColor(0.2, 0.4, 1.0);
+  auto diff = vtkSmartPointer<vtkSDFDifference>::New();
+  diff->AddChild(box);
+  diff->AddChild(ball);
+  auto torus = vtkSmartPointer<vtkSDFTorus>::New();
+  torus->SetCenter(0, 0, 0);
+  torus->SetMajorRadius(1.15);
+  torus->SetMinorRadius(0.12);
+  torus->SetColor(0.2, 0.85, 0.3);
+  auto scene = vtkSmartPointer<vtkSDFUnion>::New();
+  scene->AddChild(diff);
+  scene->AddChild(torus);
+
+  auto win = MakeWindow(200, 200);
+  auto ren = AddRenderer(win);
+  ren->SetBackground(0.1, 0.1, 0.15);
+  vtkSDFMapper* mapper = nullptr;
+  auto actor = SDFActor(scene, &mapper);
+  mapper->SetColoringModeToNodes();
+  ren->AddActor(actor);
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(3.0, 2.7, 4.3);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetViewUp(0, 1, 0);
+  ren->ResetCameraClippingRange();
+  return win;
+}
+
+/** The twisted rounded box coloured by the number of tracing steps per pixel. */
+vtkSmartPointer<vtkRenderWindow> StepsScene()
+{
+  auto win = MakeWindow(200, 200);
+  auto ren = AddRenderer(win);
+  ren->SetBackground(0.1, 0.1, 0.15);
+  auto scene = TwistScene(1.5);
+  vtkSDFMapper* mapper = nullptr;
+  auto actor = SDFActor(scene, &mapper);
+  mapper->SetColoringModeToSteps();
+  mapper->SetColorRange(0.0, 32.0);
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.667, 0.0); // blue (few steps) to red (many)
+  lut->Build();
+  mapper->SetLookupTable(lut);
+  ren->AddActor(actor);
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(3.6, 1.6, 3.6);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetViewUp(0, 1, 0);
+  ren->ResetCameraClippingRange();
+  return win;
+}
+
+/** A sphere and a torus over a slab, lit by a scene light: soft shadows and occlusion. */
+vtkSmartPointer<vtkRenderWindow> ShadowScene(bool shadows = true)
+{
+  auto slab = vtkSmartPointer<vtkSDFBox>::New();
+  slab->SetCenter(0, -0.6, 0);
+  slab->SetSize(1.6, 0.1, 1.6);
+  auto ball = vtkSmartPointer<vtkSDFSphere>::New();
+  ball->SetCenter(-0.4, 0.0, 0.2);
+  ball->SetRadius(0.45);
+  auto torus = vtkSmartPointer<vtkSDFTorus>::New();
+  torus->SetCenter(0.55, -0.3, -0.3);
+  torus->SetMajorRadius(0.35);
+  torus->SetMinorRadius(0.12);
+  auto scene = vtkSmartPointer<vtkSDFUnion>::New();
+  scene->AddChild(slab);
+  scene->AddChild(ball);
+  scene->AddChild(torus);
+
+  auto win = MakeWindow(200, 200);
+  auto ren = AddRenderer(win);
+  ren->SetBackground(0.1, 0.1, 0.15);
+  vtkSDFMapper* mapper = nullptr;
+  auto actor = SDFActor(scene, &mapper);
+  mapper->SetShadows(shadows);
+  mapper->SetAmbientOcclusion(shadows);
+  actor->GetProperty()->SetColor(0.85, 0.85, 0.8);
+  actor->GetProperty()->SetAmbient(0.25);
+  actor->GetProperty()->SetDiffuse(0.75);
+  ren->AddActor(actor);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPosition(-1.5, 3.0, 1.5);
+  light->SetFocalPoint(0.0, -0.6, 0.0);
+  ren->AddLight(light);
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(0.7, 3.0, 4.8);
+  cam->SetFocalPoint(0, -0.3, 0);
+  cam->SetViewUp(0, 1, 0);
+  ren->ResetCameraClippingRange();
+  return win;
+}
+
+TEST_F(SDFMapperBaseline, NodeColours)
+{
+  auto win = NodesScene();
+  win->Render();
+  CheckBaseline(win, "SDFMapperNodes");
+}
+
+TEST_F(SDFMapperBaseline, StepHeatMap)
+{
+  auto win = StepsScene();
+  win->Render();
+  CheckBaseline(win, "SDFMapperSteps");
+}
+
+TEST_F(SDFMapperBaseline, ShadowsAndOcclusion)
+{
+  auto win = ShadowScene();
+  win->Render();
+  CheckBaseline(win, "SDFMapperShadows");
+}
+
+// Negative controls: the comparison rejects the shadow scene without shadows and
+// occlusion, and the step heat map against the per-node baseline.
+TEST_F(SDFMapperBaseline, DetectsDifferences)
+{
+  const char* update = std::getenv("SDFTRACE_UPDATE_BASELINES");
+  if (update && std::string(update) == "1")
+  {
+    GTEST_SKIP() << "updating baselines";
+  }
+  ASSERT_TRUE(FileExists(BaselinePath("SDFMapperShadows")));
+  ASSERT_TRUE(FileExists(BaselinePath("SDFMapperNodes")));
+  auto flat = ShadowScene(false);
+  flat->Render();
+  const ::testing::AssertionResult noShadows = MatchesBaseline(flat, "SDFMapperShadows");
+  EXPECT_FALSE(noShadows);
+  std::cout << noShadows.message() << "\n";
+  auto steps = StepsScene();
+  steps->Render();
+  EXPECT_FALSE(MatchesBaseline(steps, "SDFMapperNodes"));
+}
+}

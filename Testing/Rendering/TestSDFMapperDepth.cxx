@@ -1,0 +1,258 @@
+// CPU/GPU agreement: vtkSDFMapper's depth buffer against a CPU sphere trace of the same
+// scene through the same camera (SDFCPUTracer.h), pixel by pixel.
+//
+// A pixel agrees when both miss, or both hit at eye distances within
+// DepthTolerance * (diagonal of the actor's bounds). With llvmpipe the two traces agree
+// to about 2e-5 (largest error over all scenes, about 5e-6 of the diagonal), from float
+// rounding and the 24-bit depth buffer; the tolerance, 2.5e-4 of the diagonal, leaves
+// room for a GPU's faster, less exact sin/cos/sqrt while catching a surface moved by a
+// tenth of a pixel. The 0.5 % of pixels allowed to differ are for silhouettes, where a
+// grazing ray's hit or miss is decided by rounding (llvmpipe: none differ).
+#include "SDFCPUTracer.h"
+#include "SDFRenderTestUtilities.h"
+
+#include "vtkMatrix4x4.h"
+
+#include <functional>
+#include <sstream>
+
+namespace
+{
+using namespace sdftest;
+
+constexpr double MinimumAgreement = 0.995;
+constexpr double DepthTolerance = 2.5e-4;
+
+struct Agreement
+{
+  size_t Pixels = 0;
+  size_t Agree = 0;
+  size_t HitsGPU = 0;
+  size_t HitsCPU = 0;
+  size_t HitMismatch = 0;
+  size_t DepthMismatch = 0;
+  double MaxDepthError = 0.0; // over pixels both hit
+  double Fraction() const { return this->Pixels ? double(this->Agree) / this->Pixels : 0.0; }
+};
+
+std::ostream& operator<<(std::ostream& os, const Agreement& a)
+{
+  return os << a.Agree << " of " << a.Pixels << " pixels agree (" << 100.0 * a.Fraction()
+            << " %); hits GPU " << a.HitsGPU << ", CPU " << a.HitsCPU << "; hit/miss differ at "
+            << a.HitMismatch << ", depth differs at " << a.DepthMismatch
+            << "; largest eye-distance error where both hit " << a.MaxDepthError;
+}
+
+Agreement CompareDepth(
+  vtkRenderer* ren, const std::vector<float>& gpu, const CPUTraceImage& cpu, double tolerance)
+{
+  Agreement a;
+  a.Pixels = gpu.size();
+  for (int j = 0; j < cpu.Height; ++j)
+  {
+    for (int i = 0; i < cpu.Width; ++i)
+    {
+      const size_t idx = static_cast<size_t>(j) * cpu.Width + i;
+      const bool g = gpu[idx] < 1.0f;
+      const bool c = cpu.Depth[idx] < 1.0f;
+      a.HitsGPU += g;
+      a.HitsCPU += c;
+      if (g != c)
+      {
+        ++a.HitMismatch;
+        continue;
+      }
+      if (!g)
+      {
+        ++a.Agree;
+        continue;
+      }
+      const double err = std::abs(SDFCPUTracer::EyeDistance(ren, i, j, gpu[idx]) -
+        SDFCPUTracer::EyeDistance(ren, i, j, cpu.Depth[idx]));
+      a.MaxDepthError = std::max(a.MaxDepthError, err);
+      if (err <= tolerance)
+      {
+        ++a.Agree;
+      }
+      else
+      {
+        ++a.DepthMismatch;
+      }
+    }
+  }
+  return a;
+}
+
+using SDFMapperDepth = RenderTest;
+
+/**
+ * Renders `scene` (GPU) and traces `reference` (CPU) through the camera that `setup`
+ * leaves (after ResetCamera); returns the agreement. `actorSetup` may move the actor.
+ */
+Agreement RenderAndTrace(vtkSDFNode* scene, vtkSDFNode* reference, bool parallel,
+  const std::function<void(vtkRenderer*, vtkCamera*)>& setup,
+  const std::function<void(vtkActor*)>& actorSetup, const std::string& name)
+{
+  auto win = MakeWindow(200, 200);
+  auto ren = AddRenderer(win);
+  vtkSDFMapper* mapper = nullptr;
+  auto actor = SDFActor(scene, &mapper);
+  if (actorSetup)
+  {
+    actorSetup(actor);
+  }
+  ren->AddActor(actor);
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetParallelProjection(parallel);
+  ren->ResetCamera();
+  cam->Azimuth(30.0);
+  cam->Elevation(20.0);
+  cam->OrthogonalizeViewUp();
+  if (setup)
+  {
+    setup(ren, cam);
+  }
+  ren->ResetCameraClippingRange();
+  win->Render();
+  WritePNG(GrabRGB(win), "SDFMapperDepth_" + name);
+  const std::vector<float> gpu = GrabDepth(win);
+
+  CPUTraceOptions opts;
+  opts.MaximumSteps = mapper->GetMaximumSteps();
+  opts.PixelTolerance = mapper->GetPixelTolerance();
+  const CPUTraceImage cpu = SDFCPUTracer::Trace(reference, ren, actor->GetMatrix(), opts);
+  if (scene == reference)
+  {
+    EXPECT_DOUBLE_EQ(mapper->GetLastLipschitz(), reference->GetLipschitz());
+  }
+
+  double b[6];
+  actor->GetBounds(b);
+  const double diag = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  return CompareDepth(ren, gpu, cpu, DepthTolerance * diag);
+}
+
+void ExpectAgreement(const Agreement& a)
+{
+  // An empty picture on both sides would agree trivially.
+  EXPECT_GT(a.HitsCPU, a.Pixels / 20) << a;
+  EXPECT_GE(a.Fraction(), MinimumAgreement) << a;
+}
+
+/** Renders and traces `scene` through the default camera; expects agreement. */
+void CheckScene(vtkSDFNode* scene, bool parallel, const std::string& name,
+  const std::function<void(vtkActor*)>& actorSetup = nullptr)
+{
+  const Agreement a = RenderAndTrace(scene, scene, parallel, nullptr, actorSetup, name);
+  ExpectAgreement(a);
+  std::cout << name << ": " << a << "\n";
+}
+
+TEST_F(SDFMapperDepth, SpherePerspective)
+{
+  CheckScene(SphereScene(), false, "SpherePerspective");
+}
+
+TEST_F(SDFMapperDepth, SphereParallel)
+{
+  CheckScene(SphereScene(), true, "SphereParallel");
+}
+
+TEST_F(SDFMapperDepth, CSGPerspective)
+{
+  CheckScene(CSGScene(), false, "CSGPerspective");
+}
+
+TEST_F(SDFMapperDepth, CSGParallel)
+{
+  CheckScene(CSGScene(), true, "CSGParallel");
+}
+
+TEST_F(SDFMapperDepth, TwistPerspective)
+{
+  CheckScene(TwistScene(), false, "TwistPerspective");
+}
+
+TEST_F(SDFMapperDepth, TwistParallel)
+{
+  CheckScene(TwistScene(), true, "TwistParallel");
+}
+
+TEST_F(SDFMapperDepth, BlendPerspective)
+{
+  CheckScene(BlendScene(), false, "BlendPerspective");
+}
+
+TEST_F(SDFMapperDepth, BlendParallel)
+{
+  CheckScene(BlendScene(), true, "BlendParallel");
+}
+
+TEST_F(SDFMapperDepth, BlobsPerspective)
+{
+  CheckScene(BlobsScene(), false, "BlobsPerspective");
+}
+
+TEST_F(SDFMapperDepth, BlobsParallel)
+{
+  CheckScene(BlobsScene(), true, "BlobsParallel");
+}
+
+// The actor's matrix (translation, rotation, non-uniform scale) must reach the tracer.
+void MoveActor(vtkActor* a)
+{
+  a->SetPosition(0.3, -0.2, 0.1);
+  a->RotateY(35.0);
+  a->RotateX(-20.0);
+  a->SetScale(1.4, 0.8, 1.1);
+}
+
+TEST_F(SDFMapperDepth, TransformedActorPerspective)
+{
+  CheckScene(TwistScene(), false, "TransformedPerspective", MoveActor);
+}
+
+TEST_F(SDFMapperDepth, TransformedActorParallel)
+{
+  CheckScene(TwistScene(), true, "TransformedParallel", MoveActor);
+}
+
+// The camera inside the proxy box (but outside the surface): the ray must start at the
+// near plane, not at the box's (culled) front faces.
+TEST_F(SDFMapperDepth, CameraInsideBounds)
+{
+  auto scene = TwistScene();
+  double b[6];
+  scene->ComputeBounds(b);
+  const double eye[3] = { 0.7, 0.5, 0.7 };
+  ASSERT_TRUE(eye[0] < b[1] && eye[1] < b[3] && eye[2] < b[5]) << "the eye must be in the box";
+  double p[3] = { eye[0], eye[1], eye[2] };
+  ASSERT_GT(scene->EvaluateFunction(p), 0.1) << "the eye must be outside the surface";
+  auto inside = [&](vtkRenderer*, vtkCamera* cam)
+  {
+    cam->SetPosition(eye[0], eye[1], eye[2]);
+    cam->SetFocalPoint(0.0, 0.0, 0.0);
+    cam->SetViewUp(0.0, 1.0, 0.0);
+    cam->SetViewAngle(70.0);
+  };
+  const Agreement a = RenderAndTrace(scene, scene, false, inside, nullptr, "CameraInside");
+  ExpectAgreement(a);
+  std::cout << a << "\n";
+}
+
+// Negative controls: the comparison detects a slightly different surface (a 0.3 % larger
+// sphere: every depth is off by 0.003, about three tolerances) and a different twist rate.
+TEST_F(SDFMapperDepth, DetectsDifferentScene)
+{
+  auto rendered = SphereScene(1.0);
+  auto other = SphereScene(1.003);
+  const Agreement a = RenderAndTrace(rendered, other, false, nullptr, nullptr, "ControlSphere");
+  EXPECT_LT(a.Fraction(), MinimumAgreement) << a;
+
+  auto twisted = TwistScene(1.2);
+  auto lessTwisted = TwistScene(1.0);
+  const Agreement b = RenderAndTrace(twisted, lessTwisted, false, nullptr, nullptr, "ControlTwist");
+  EXPECT_LT(b.Fraction(), MinimumAgreement) << b;
+}
+}
