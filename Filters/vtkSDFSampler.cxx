@@ -291,6 +291,12 @@ int vtkSDFSampler::RequestData(
   }
   catch (const std::bad_alloc&)
   {
+    distance->Initialize();
+  }
+  // vtkDataArray reports a failed allocation and leaves the array empty.
+  if (distance->GetNumberOfTuples() != static_cast<vtkIdType>(points) ||
+    (this->ComputeGradients && gradient->GetNumberOfTuples() != static_cast<vtkIdType>(points)))
+  {
     vtkErrorMacro(<< "out of memory allocating " << bytes / (1024.0 * 1024.0) << " MiB");
     return 0;
   }

@@ -331,6 +331,7 @@ inline bool CheckMemory(double bytes, double limitMiB, std::string& error)
     return false;
   }
   vtksys::SystemInformation info;
+  info.RunMemoryCheck(); // fills the physical memory figures (MiB)
   const double available = static_cast<double>(info.GetAvailablePhysicalMemory()) * MiB;
   if (available > 0.0 && bytes > available)
   {
