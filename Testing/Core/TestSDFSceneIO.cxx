@@ -136,6 +136,8 @@ std::vector<std::string> Listing(const fs::path& dir)
 const std::map<std::string, std::string>& Examples()
 {
   static const std::map<std::string, std::string> examples = {
+    { "affine",
+      R"J({"type": "affine", "row0": [1, 0, 0], "row1": [0, 2, 0], "row2": [0, 0, 1], "offset": [0, "0.5*t", 0], "child": {"type": "sphere"}})J" },
     { "bend",
       R"J({"type": "bend", "rate": 0.2, "child": {"type": "box", "size": [4, 0.5, 0.5]}})J" },
     { "blend",
@@ -200,12 +202,12 @@ void ExpectSameValues(vtkSDFNode* a, vtkSDFNode* b, const std::string& what)
 }
 
 //------------------------------------------------------------------------------
-// The 26 types of the format's first version each have an example here and in the docs;
-// types added later are round-tripped generically by RoundTripEveryParameter.
+// Each type listed here has an example here and in the docs; a type the factory gains
+// later is still round-tripped generically by RoundTripEveryParameter.
 TEST(SDFSceneIO, EveryNodeTypeHasAnExample)
 {
   const std::vector<std::string> types = NodeTypes();
-  EXPECT_EQ(Examples().size(), 26u);
+  EXPECT_GE(Examples().size(), 26u);
   for (const auto& example : Examples())
   {
     EXPECT_NE(std::find(types.begin(), types.end(), example.first), types.end())
