@@ -62,8 +62,10 @@ set(sdftrace_request_modules SDFTrace::Core SDFTrace::Rendering)
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Sampling.cmake")
   list(APPEND sdftrace_request_modules SDFTrace::Filters)
 endif ()
+list(APPEND sdftrace_request_modules SDFTrace::Particles)
 vtk_module_find_modules(sdftrace_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Core"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Plugin" "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+  "${CMAKE_CURRENT_SOURCE_DIR}/Plugin" "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Particles")
 vtk_module_scan(
   MODULE_FILES ${sdftrace_module_files}
   REQUEST_MODULES ${sdftrace_request_modules}

@@ -1,0 +1,26 @@
+# SDFTrace::Particles: vtkSDFParticleFilter and its two engines. The simulators are
+# private classes (not installed, not wrapped); the step itself is the shared GLSL/C++
+# file Shaders/particles/sdfParticleStep.glsl.
+set(classes
+  vtkSDFParticleFilter)
+
+set(private_classes
+  vtkSDFParticleCPUSimulator
+  vtkSDFParticleGPUSimulator
+  vtkSDFParticleSimulator)
+
+set(private_headers
+  vtkSDFParticleShared.h
+  vtkSDFParticleState.h)
+
+sdftrace_embed_shaders(shader FILES
+  "${PROJECT_SOURCE_DIR}/Shaders/particles/sdfParticleStep.glsl"
+  "${PROJECT_SOURCE_DIR}/Shaders/particles/sdfParticlePassFS.glsl")
+
+vtk_module_add_module(SDFTrace::Particles
+  CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes}
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS ${private_headers} ${shader_headers})
+# The CPU side #includes the shared step as C++.
+vtk_module_include(SDFTrace::Particles PRIVATE "${PROJECT_SOURCE_DIR}/Shaders/particles")

@@ -1,0 +1,560 @@
+#include "vtkSDFParticleGPUSimulator.h"
+
+#include "vtkAutoInit.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderWindow.h"
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNode.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "sdfParticlePassFS.h"
+#include "sdfParticleStep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+// vtkRenderWindow::New() must give an OpenGL window even in a program that did not
+// initialise the OpenGL2 factory itself (a plain pipeline, a Python script).
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+
+vtkStandardNewMacro(vtkSDFParticleGPUSimulator);
+
+/** A grid node's image as a 3D texture (as vtkSDFMapper uploads it). */
+struct vtkSDFParticleGPUSimulator::SceneTexture
+{
+  vtkImageData* Image = nullptr;
+  vtkMTimeType Uploaded = 0;
+  vtkTextureObject* Texture = nullptr;
+};
+
+//------------------------------------------------------------------------------
+vtkSDFParticleGPUSimulator::vtkSDFParticleGPUSimulator()
+{
+  this->Writer = vtkSDFGLSLWriter::New();
+}
+
+//------------------------------------------------------------------------------
+vtkSDFParticleGPUSimulator::~vtkSDFParticleGPUSimulator()
+{
+  this->ReleaseGraphicsResources();
+  this->SetRenderWindow(nullptr);
+  this->Writer->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFParticleGPUSimulator::SetRenderWindow(vtkRenderWindow* win)
+{
+  if (win == this->RenderWindow)
+  {
+    return;
+  }
+  this->ReleaseGraphicsResources();
+  if (this->RenderWindow)
+  {
+    if (this->OwnsWindow)
+    {
+      this->RenderWindow->Finalize();
+    }
+    this->RenderWindow->UnRegister(this);
+  }
+  this->RenderWindow = win;
+  this->OwnsWindow = false;
+  this->ContextChecked = false;
+  if (win)
+  {
+    win->Register(this);
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkRenderWindow* vtkSDFParticleGPUSimulator::GetRenderWindow()
+{
+  return this->RenderWindow;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFParticleGPUSimulator::Initialize()
+{
+  if (!this->RenderWindow)
+  {
+    // Through the factory, so a VTK built for EGL or OSMesa gets its headless window.
+    vtkRenderWindow* win = vtkRenderWindow::New();
+    win->SetOffScreenRendering(1);
+    win->SetMultiSamples(0);
+    win->SetSize(1, 1);
+    this->SetRenderWindow(win);
+    win->Delete();
+    this->OwnsWindow = true;
+  }
+  if (this->ContextChecked)
+  {
+    if (this->ContextOK)
+    {
+      this->RenderWindow->MakeCurrent();
+    }
+    return this->ContextOK;
+  }
+  this->ContextChecked = true;
+  this->ContextOK = false;
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(this->RenderWindow);
+  if (!win)
+  {
+    return this->Fail("The GPU path needs an OpenGL render window, not a ", this->RenderWindow->GetClassName());
+  }
+  // An X window without a display aborts the process inside VTK: refuse first.
+  if (win->IsA("vtkXOpenGLRenderWindow"))
+  {
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display)
+    {
+        return this->Fail("The GPU path needs an X display here (DISPLAY is not set): run under "
+                       "xvfb-run, or turn UseGPU off for the CPU reference");
+    }
+  }
+  win->Initialize();
+  win->MakeCurrent();
+  GLint major = 0;
+  GLint minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major < 3 || (major == 3 && minor < 2))
+  {
+    return this->Fail("The GPU particle path needs OpenGL 3.2; the context offers ", major, ".", minor);
+  }
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  GLint maxDraw = 0;
+  glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxDraw);
+  if (maxSize < 1 || maxDraw < 2)
+  {
+    return this->Fail("The context cannot hold the particle textures (max texture size ", maxSize, ", draw buffers ", maxDraw, ")");
+  }
+  this->ContextTextureSize = maxSize;
+  this->ContextOK = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFParticleGPUSimulator::GetEffectiveTextureSize()
+{
+  int size = this->ContextTextureSize;
+  if (this->MaximumTextureSize > 0)
+  {
+    size = size > 0 ? std::min(size, this->MaximumTextureSize) : this->MaximumTextureSize;
+  }
+  return size;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFParticleGPUSimulator::ComputeTextureSize(
+  vtkIdType n, int& width, int& height, std::string& msg)
+{
+  const long long side = this->GetEffectiveTextureSize();
+  if (side < 1)
+  {
+    msg = "the texture limit is unknown (no OpenGL context)";
+    return false;
+  }
+  const long long count = std::max<long long>(n, 1);
+  // Square-ish, so neither side reaches the limit before the area does.
+  long long w = static_cast<long long>(std::ceil(std::sqrt(static_cast<double>(count))));
+  w = std::min(std::max<long long>(w, 1), side);
+  const long long h = (count + w - 1) / w;
+  if (h > side)
+  {
+    std::ostringstream s;
+    s << n << " balls do not fit the particle textures: at most " << side << " x " << side
+      << " = " << side * side << " balls (one per texel; GL_MAX_TEXTURE_SIZE "
+      << this->ContextTextureSize << ")";
+    msg = s.str();
+    return false;
+  }
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFParticleGPUSimulator::SetState(const sdftrace::particles::State& state)
+{
+  if (!this->Initialize())
+  {
+    return false;
+  }
+  auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
+  const vtkIdType n = state.GetNumberOfBalls();
+  int w = 0;
+  int h = 0;
+  std::string msg;
+  if (!this->ComputeTextureSize(n, w, h, msg))
+  {
+    return this->Fail(msg);
+  }
+  // Padded to the whole texture; radius 0 marks the unused texels, which the step skips.
+  const size_t texels = static_cast<size_t>(w) * static_cast<size_t>(h);
+  std::vector<float> pr(texels * 4, 0.0f);
+  std::vector<float> vs(texels * 4, 0.0f);
+  std::copy(state.PositionRadius.begin(), state.PositionRadius.end(), pr.begin());
+  std::copy(state.VelocitySpare.begin(), state.VelocitySpare.end(), vs.begin());
+
+  float* data[2] = { pr.data(), vs.data() };
+  for (int set = 0; set < 2; ++set)
+  {
+    for (int i = 0; i < 2; ++i)
+    {
+      vtkTextureObject*& t = this->Textures[set][i];
+      if (!t)
+      {
+        t = vtkTextureObject::New();
+      }
+      t->SetContext(win);
+      t->SetInternalFormat(GL_RGBA32F);
+      t->SetFormat(GL_RGBA);
+      t->SetDataType(GL_FLOAT);
+      t->SetMinificationFilter(vtkTextureObject::Nearest);
+      t->SetMagnificationFilter(vtkTextureObject::Nearest);
+      t->SetWrapS(vtkTextureObject::ClampToEdge);
+      t->SetWrapT(vtkTextureObject::ClampToEdge);
+      // Set 0 starts with the balls; set 1 is written by the first step.
+      const bool ok = set == 0 ? t->Create2DFromRaw(static_cast<unsigned int>(w),
+                                   static_cast<unsigned int>(h), 4, VTK_FLOAT, data[i])
+                               : t->Create2D(static_cast<unsigned int>(w),
+                                   static_cast<unsigned int>(h), 4, VTK_FLOAT, false);
+      if (!ok)
+      {
+            return this->Fail("Could not create a ", w, " x ", h, " RGBA32F particle texture");
+      }
+    }
+  }
+
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushFramebufferBindings();
+  bool complete = true;
+  for (int set = 0; set < 2 && complete; ++set)
+  {
+    vtkOpenGLFramebufferObject*& fbo = this->Framebuffers[set];
+    if (!fbo)
+    {
+      fbo = vtkOpenGLFramebufferObject::New();
+    }
+    fbo->SetContext(win);
+    fbo->Bind();
+    fbo->AddColorAttachment(0, this->Textures[set][0]);
+    fbo->AddColorAttachment(1, this->Textures[set][1]);
+    fbo->ActivateDrawBuffers(2);
+    const char* desc = nullptr;
+    if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(
+          vtkOpenGLFramebufferObject::GetDrawMode(), desc))
+    {
+      this->Fail("The particle framebuffer is incomplete: ", (desc ? desc : "?"));
+      complete = false;
+    }
+  }
+  ostate->PopFramebufferBindings();
+  if (!complete)
+  {
+    return false;
+  }
+  this->Width = w;
+  this->Height = h;
+  this->Current = 0;
+  this->NumberOfBalls = n;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFParticleGPUSimulator::GetState(sdftrace::particles::State& state)
+{
+  if (!this->Framebuffers[this->Current] || !this->Initialize())
+  {
+    return this->Fail("No particle state on the GPU");
+  }
+  auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
+  const size_t texels = static_cast<size_t>(this->Width) * static_cast<size_t>(this->Height);
+  std::vector<float> buffer(texels * 4);
+  state.Resize(this->NumberOfBalls);
+  std::vector<float>* out[2] = { &state.PositionRadius, &state.VelocitySpare };
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushFramebufferBindings();
+  this->Framebuffers[this->Current]->Bind(vtkOpenGLFramebufferObject::GetReadMode());
+  for (int i = 0; i < 2; ++i)
+  {
+    this->Framebuffers[this->Current]->ActivateReadBuffer(static_cast<unsigned int>(i));
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, this->Width, this->Height, GL_RGBA, GL_FLOAT, buffer.data());
+    std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(out[i]->size()),
+      out[i]->begin());
+  }
+  ostate->PopFramebufferBindings();
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR)
+  {
+    return this->Fail("Reading the particle textures back failed (OpenGL error ", err, ")");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
+{
+  auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
+  // Emitting is cheap; the shader is rebuilt only when the source (the tree's structure)
+  // changes, and the writer always holds the tree whose values go up as sdfP.
+  this->Writer->Reset();
+  if (!this->Writer->AddScene(sdf, "sdfMap"))
+  {
+    return false;
+  }
+  std::string scene = this->Writer->GetSource();
+  if (this->Quad && this->Quad->Program && scene == this->BuiltStructure)
+  {
+    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+    return true;
+  }
+  GLint maxUniforms = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &maxUniforms);
+  if (maxUniforms > 0 && this->Writer->GetNumberOfUniformValues() > maxUniforms - 64)
+  {
+    return this->Fail("The SDF has ", this->Writer->GetNumberOfUniformValues(), " parameter values; the fragment shader holds at most ", maxUniforms - 64);
+  }
+  std::string fs = sdfParticlePassFS;
+  vtkShaderProgram::Substitute(fs, "//SDF::Scene::Dec", scene);
+  vtkShaderProgram::Substitute(fs, "//SDF::ParticleStep::Dec", sdfParticleStep);
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(win);
+    this->Quad.reset();
+  }
+  this->BuiltStructure.clear();
+  this->Quad.reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
+  if (!this->Quad->Program || !this->Quad->Program->GetCompiled())
+  {
+    this->Quad->ReleaseGraphicsResources(win);
+    this->Quad.reset();
+    return this->Fail("The particle shader did not compile or link");
+  }
+  this->BuiltStructure = scene;
+  win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFParticleGPUSimulator::BindSceneTextures(vtkOpenGLRenderWindow* win)
+{
+  vtkShaderProgram* program = this->Quad->Program;
+  const size_t n = static_cast<size_t>(this->Writer->GetNumberOfTextures());
+  while (this->SceneTextures.size() > n)
+  {
+    this->SceneTextures.back()->Texture->ReleaseGraphicsResources(win);
+    this->SceneTextures.back()->Texture->Delete();
+    this->SceneTextures.pop_back();
+  }
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (this->SceneTextures.size() <= i)
+    {
+      this->SceneTextures.emplace_back(new SceneTexture);
+      this->SceneTextures.back()->Texture = vtkTextureObject::New();
+    }
+    SceneTexture& t = *this->SceneTextures[i];
+    vtkImageData* im = this->Writer->GetTexture(static_cast<int>(i));
+    t.Texture->SetContext(win);
+    if (t.Image != im || t.Uploaded < im->GetMTime() || !t.Texture->GetHandle())
+    {
+      if (im->GetScalarType() != VTK_FLOAT || im->GetNumberOfScalarComponents() != 1)
+      {
+            return this->Fail("SDF texture ", i, " must hold one float per point");
+      }
+      int dims[3];
+      im->GetDimensions(dims);
+      t.Texture->SetInternalFormat(GL_R32F);
+      t.Texture->SetFormat(GL_RED);
+      t.Texture->SetDataType(GL_FLOAT);
+      t.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      t.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      t.Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+      t.Texture->SetMinificationFilter(vtkTextureObject::Linear);
+      t.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+      if (!t.Texture->Create3DFromRaw(
+            dims[0], dims[1], dims[2], 1, VTK_FLOAT, im->GetScalarPointer()))
+      {
+            return this->Fail("Could not upload SDF texture ", i);
+      }
+      t.Image = im;
+      t.Uploaded = im->GetMTime();
+    }
+    t.Texture->Activate();
+    program->SetUniformi(
+      vtkSDFGLSLWriter::GetTextureName(static_cast<int>(i)).c_str(), t.Texture->GetTextureUnit());
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFParticleGPUSimulator::ReleaseSceneTextures()
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(this->RenderWindow);
+  for (auto& t : this->SceneTextures)
+  {
+    if (win)
+    {
+      t->Texture->ReleaseGraphicsResources(win);
+    }
+    t->Texture->Delete();
+  }
+  this->SceneTextures.clear();
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles::Settings& s)
+{
+  if (!sdf)
+  {
+    return this->Fail("Step needs an SDF");
+  }
+  if (!this->Framebuffers[this->Current] || !this->Initialize())
+  {
+    return this->Fail("No particle state on the GPU: SetState first");
+  }
+  const double lipschitz = sdf->GetLipschitz();
+  if (!(lipschitz > 0.0) || !std::isfinite(lipschitz))
+  {
+    return this->Fail("Invalid Lipschitz constant ", lipschitz);
+  }
+  auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
+  if (!this->BuildProgram(sdf))
+  {
+    return false;
+  }
+  vtkShaderProgram* program = this->Quad->Program;
+  vtkOpenGLState* ostate = win->GetState();
+
+  // Leave the caller's state as it was: this may run in the middle of a render.
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  vtkOpenGLState::ScopedglColorMask savedColorMask(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedDepth(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedCull(ostate, GL_CULL_FACE);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+  const int src = this->Current;
+  const int dst = 1 - src;
+  ostate->PushFramebufferBindings();
+  this->Framebuffers[dst]->Bind();
+  this->Framebuffers[dst]->ActivateDrawBuffers(2);
+  ostate->vtkglViewport(0, 0, this->Width, this->Height);
+
+  this->Textures[src][0]->Activate();
+  this->Textures[src][1]->Activate();
+  program->SetUniformi("sdfParticlePositionRadius", this->Textures[src][0]->GetTextureUnit());
+  program->SetUniformi("sdfParticleVelocity", this->Textures[src][1]->GetTextureUnit());
+  program->SetUniform3f("sdfParticleGravity", s.Gravity);
+  program->SetUniformf("sdfParticleTimeStep", s.SubStepLength);
+  program->SetUniformf("sdfParticleRestitution", s.Restitution);
+  program->SetUniformf("sdfParticleFriction", s.Friction);
+  program->SetUniformf("sdfParticleDamping", s.Damping);
+  program->SetUniformf("sdfParticleInvLipschitz", static_cast<float>(1.0 / lipschitz));
+  program->SetUniformi("sdfParticlePushOutIterations", s.PushOutIterations);
+  program->SetUniformi("sdfParticleSubSteps", s.SubSteps);
+  this->Writer->CollectUniformValues(this->UniformValues);
+  program->SetUniform1fv(
+    "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
+  const bool texturesOK = this->BindSceneTextures(win);
+  if (texturesOK)
+  {
+    this->Quad->Render();
+  }
+  for (auto& t : this->SceneTextures)
+  {
+    t->Texture->Deactivate();
+  }
+  this->Textures[src][0]->Deactivate();
+  this->Textures[src][1]->Deactivate();
+  ostate->PopFramebufferBindings();
+  if (!texturesOK)
+  {
+    return false;
+  }
+  this->Current = dst;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFParticleGPUSimulator::ReleaseGraphicsResources()
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(this->RenderWindow);
+  const bool live = win && this->ContextOK;
+  if (live)
+  {
+    win->MakeCurrent();
+  }
+  if (this->Quad)
+  {
+    if (live)
+    {
+      this->Quad->ReleaseGraphicsResources(win);
+    }
+    this->Quad.reset();
+  }
+  this->BuiltStructure.clear();
+  for (auto& fbo : this->Framebuffers)
+  {
+    if (fbo)
+    {
+      if (live)
+      {
+        fbo->ReleaseGraphicsResources(win);
+      }
+      fbo->Delete();
+      fbo = nullptr;
+    }
+  }
+  for (auto& set : this->Textures)
+  {
+    for (auto& t : set)
+    {
+      if (t)
+      {
+        if (live)
+        {
+          t->ReleaseGraphicsResources(win);
+        }
+        t->Delete();
+        t = nullptr;
+      }
+    }
+  }
+  this->ReleaseSceneTextures();
+  this->Writer->Reset();
+  this->NumberOfBalls = 0;
+  this->Width = this->Height = 0;
+  this->Current = 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFParticleGPUSimulator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RenderWindow: " << this->RenderWindow << (this->OwnsWindow ? " (own)" : "")
+     << "\n";
+  os << indent << "MaximumTextureSize: " << this->MaximumTextureSize << "\n";
+  os << indent << "ContextTextureSize: " << this->ContextTextureSize << "\n";
+  os << indent << "Texture: " << this->Width << " x " << this->Height << "\n";
+  os << indent << "Current: " << this->Current << "\n";
+}

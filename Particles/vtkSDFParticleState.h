@@ -1,0 +1,58 @@
+/**
+ * @file   vtkSDFParticleState.h
+ * @brief  The state of a ball simulation and the settings of one step, as the filter
+ *         hands them to its simulators (private to SDFTrace::Particles).
+ *
+ * The layout is the GPU's: two RGBA float blocks, one texel per ball, (centre, radius)
+ * and (velocity, spare), so the CPU reference and the textures share one copy format.
+ */
+#ifndef vtkSDFParticleState_h
+#define vtkSDFParticleState_h
+
+#include "vtkType.h" // vtkIdType
+
+#include <cstddef> // size_t
+#include <vector>  // std::vector
+
+namespace sdftrace
+{
+namespace particles
+{
+
+/** Balls as two interleaved RGBA blocks of floats. */
+struct State
+{
+  std::vector<float> PositionRadius; // x, y, z, radius per ball
+  std::vector<float> VelocitySpare;  // vx, vy, vz, spare per ball
+
+  vtkIdType GetNumberOfBalls() const
+  {
+    return static_cast<vtkIdType>(this->PositionRadius.size() / 4);
+  }
+  size_t GetMemorySize() const
+  {
+    return (this->PositionRadius.size() + this->VelocitySpare.size()) * sizeof(float);
+  }
+  void Resize(vtkIdType n)
+  {
+    this->PositionRadius.assign(static_cast<size_t>(n) * 4, 0.0f);
+    this->VelocitySpare.assign(static_cast<size_t>(n) * 4, 0.0f);
+  }
+};
+
+/** Parameters of one time step (the SDF comes separately). */
+struct Settings
+{
+  float Gravity[3] = { 0.0f, -9.81f, 0.0f };
+  float SubStepLength = 1.0f / 240.0f; // TimeStep / SubSteps
+  int SubSteps = 4;
+  float Restitution = 0.5f;
+  float Friction = 0.3f;
+  float Damping = 0.0f;
+  int PushOutIterations = 4;
+};
+
+}
+}
+
+#endif

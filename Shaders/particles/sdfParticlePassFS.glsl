@@ -1,0 +1,60 @@
+// sdfParticlePassFS.glsl -- SDFTrace particle step: the fragment shader of one ping-pong
+// pass (seed item 14).
+//
+// Drawn by vtkSDFParticleGPUSimulator as a full-screen quad (vtkOpenGLQuadHelper) into a
+// framebuffer object whose two colour attachments are the "write" set of textures; one
+// fragment is one ball.
+// Fills: the SDF Scene Dec tag with vtkSDFGLSLWriter's source (uniform sdfP[], the shared
+// library, `float sdfMap(vec3 p)`) and the SDF ParticleStep Dec tag with
+// sdfParticleStep.glsl; VTK's System and Output Dec tags are filled by its shader cache.
+// Inputs: the "read" set, sdfParticlePositionRadius (xyz centre, w radius) and
+// sdfParticleVelocity (xyz velocity, w spare), RGBA32F, one ball per texel; the step's
+// parameters as uniforms.
+// Outputs: gl_FragData[0] the new centre and radius, gl_FragData[1] the new velocity
+// and spare channel.
+
+//VTK::System::Dec
+//VTK::Output::Dec
+
+uniform sampler2D sdfParticlePositionRadius;
+uniform sampler2D sdfParticleVelocity;
+uniform vec3 sdfParticleGravity;
+uniform float sdfParticleTimeStep;
+uniform float sdfParticleRestitution;
+uniform float sdfParticleFriction;
+uniform float sdfParticleDamping;
+uniform float sdfParticleInvLipschitz;
+uniform int sdfParticlePushOutIterations;
+uniform int sdfParticleSubSteps;
+
+//SDF::Scene::Dec
+
+//SDF::ParticleStep::Dec
+
+void main()
+{
+  // Exact texel fetches: no filtering, no texture coordinates to round.
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec4 pr = texelFetch(sdfParticlePositionRadius, texel, 0);
+  vec4 vs = texelFetch(sdfParticleVelocity, texel, 0);
+
+  SDFParticle b;
+  b.Position = pr.xyz;
+  b.Radius = pr.w;
+  b.Velocity = vs.xyz;
+  b.Spare = vs.w;
+
+  SDFParticleParameters k;
+  k.Gravity = sdfParticleGravity;
+  k.TimeStep = sdfParticleTimeStep;
+  k.Restitution = sdfParticleRestitution;
+  k.Friction = sdfParticleFriction;
+  k.Damping = sdfParticleDamping;
+  k.InvLipschitz = sdfParticleInvLipschitz;
+  k.PushOutIterations = sdfParticlePushOutIterations;
+  k.SubSteps = sdfParticleSubSteps;
+
+  b = sdfParticleStep(b, k);
+  gl_FragData[0] = vec4(b.Position, b.Radius);
+  gl_FragData[1] = vec4(b.Velocity, b.Spare);
+}

@@ -1,0 +1,254 @@
+// sdfParticleStep.glsl -- SDFTrace ball dynamics against an SDF: one time step of one ball
+// (seed items 13 and 14).
+//
+// One source, two compilers: included by the GPU pass (sdfParticlePassFS.glsl, one ball per
+// fragment) and, inside a namespace with `using namespace glm;`, by the CPU reference
+// (vtkSDFParticleCPUSimulator). Keep to the common subset: float literals with `f`, no
+// swizzles, no out/inout parameters (helpers return structs), declarations before use.
+//
+// Requires: `float sdfMap(vec3 p)`, the scene's distance (or distance bound), declared
+// before this file: the GPU side gets it from vtkSDFGLSLWriter, the CPU side calls the
+// node's Evaluate().
+// Inputs: an SDFParticle (centre, radius, velocity) and SDFParticleParameters.
+// Output: sdfParticleStep() returns the ball after Parameters.SubSteps sub-steps.
+//
+// Each sub-step of length h:
+//  1. damping; push-out of a ball that overlaps the surface (a seed, a moving SDF);
+//  2. a ball touching the surface at the start (d - r < skin) gets a contact response;
+//  3. the ball moves along its parabola for the rest of the sub-step; the chord from the
+//     old to the new centre is sphere traced (steps of (d - r) / L, never less than
+//     half a radius, so a thin wall cannot be crossed), and at a contact the velocity is
+//     reflected about the SDF normal with restitution and Coulomb friction and the
+//     remaining time continues from there (up to SDF_PARTICLE_SEGMENTS pieces);
+//  4. push-out along the normal, PushOutIterations times (one per face of a concave
+//     corner).
+// Resting contact: when gravity presses the ball into the surface and the rebound would
+// not outlast one sub-step, the normal velocity and acceleration are removed and the
+// support force feeds Coulomb friction, so a ball at rest stays exactly at rest.
+
+struct SDFParticle
+{
+  vec3 Position;
+  float Radius;   // <= 0 marks an unused texel: the ball is returned unchanged
+  vec3 Velocity;
+  float Spare;    // carried through unchanged (the fourth channel of the velocity texture)
+};
+
+struct SDFParticleParameters
+{
+  vec3 Gravity;
+  float TimeStep;        // length of one sub-step
+  float Restitution;     // normal velocity kept by a bounce, in [0, 1]
+  float Friction;        // Coulomb coefficient: tangential change <= Friction * normal change
+  float Damping;         // linear drag rate (1/s)
+  float InvLipschitz;    // 1 / Lipschitz constant of sdfMap: sdfMap * InvLipschitz <= distance
+  int PushOutIterations;
+  int SubSteps;
+};
+
+// Velocity and acceleration after a contact response.
+struct SDFParticleContact
+{
+  vec3 Velocity;
+  vec3 Acceleration;
+};
+
+// Pieces of motion per sub-step (bounces within one sub-step) and sphere-tracing steps
+// per piece.
+const int SDF_PARTICLE_SEGMENTS = 6;
+const int SDF_PARTICLE_MARCH_STEPS = 48;
+
+// Distance bound of the scene (1-Lipschitz): the sphere-tracing steps are safe.
+float sdfParticleDistance(vec3 p, float invLipschitz)
+{
+  return sdfMap(p) * invLipschitz;
+}
+
+// Unit normal from the SDF gradient by the tetrahedron technique (4 evaluations), or the
+// zero vector where the gradient vanishes.
+vec3 sdfParticleNormal(vec3 p, float e)
+{
+  float d0 = sdfMap(p + vec3(e, -e, -e));
+  float d1 = sdfMap(p + vec3(-e, -e, e));
+  float d2 = sdfMap(p + vec3(-e, e, -e));
+  float d3 = sdfMap(p + vec3(e, e, e));
+  vec3 g = vec3(d0 - d1 - d2 + d3, -d0 - d1 + d2 + d3, -d0 + d1 - d2 + d3);
+  float l = length(g);
+  return (l > 1e-30f) ? g * (1.0f / l) : vec3(0.0f);
+}
+
+// Contact response at normal n with `remaining` time left in the sub-step: reflection
+// with restitution, Coulomb friction limited by the normal impulse, resting contact.
+SDFParticleContact sdfParticleRespond(
+  vec3 v, vec3 a, vec3 n, float remaining, SDFParticleParameters k)
+{
+  SDFParticleContact c;
+  c.Velocity = v;
+  c.Acceleration = a;
+  if (dot(n, n) < 0.5f)
+  {
+    return c;
+  }
+  float vn = dot(v, n);
+  float support = max(-dot(a, n), 0.0f); // acceleration pressing the ball into the surface
+  float newVn = vn;
+  if (vn < 0.0f)
+  {
+    // A rebound slower than two sub-steps of gravity is not kept: it would only come
+    // back in the next sub-step (the jitter of a resting ball).
+    newVn = (-vn > 2.0f * support * k.TimeStep) ? -k.Restitution * vn : 0.0f;
+  }
+  float impulse = newVn - vn > 0.0f ? newVn - vn : 0.0f;
+  vec3 vt = v - n * vn;
+  vec3 at = a;
+  bool resting = support > 0.0f && newVn <= support * k.TimeStep;
+  if (resting)
+  {
+    // The support force cancels the normal acceleration for the rest of the sub-step and
+    // its impulse feeds friction; the tangential acceleration goes into the velocity
+    // before friction, so static friction holds a ball on a slope without creeping.
+    newVn = 0.0f;
+    at = vec3(0.0f);
+    vt = vt + (a + n * support) * remaining;
+    impulse = impulse + support * remaining;
+  }
+  float vtl = length(vt);
+  float keep = (vtl > 0.0f) ? max(1.0f - k.Friction * impulse / vtl, 0.0f) : 0.0f;
+  c.Velocity = vt * keep + n * newVn;
+  c.Acceleration = at;
+  return c;
+}
+
+// Pushes an overlapping ball out along the normal, once per iteration (a concave corner
+// needs one per face), and removes the velocity into the surface.
+SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
+{
+  float e = 0.01f * b.Radius;
+  for (int i = 0; i < k.PushOutIterations; ++i)
+  {
+    float d = sdfParticleDistance(b.Position, k.InvLipschitz) - b.Radius;
+    if (d >= 0.0f)
+    {
+      break;
+    }
+    vec3 n = sdfParticleNormal(b.Position, e);
+    if (dot(n, n) < 0.5f)
+    {
+      break;
+    }
+    // A little beyond contact, so that rounding leaves the ball outside.
+    b.Position = b.Position + n * (1e-5f * b.Radius - d);
+    float vn = dot(b.Velocity, n);
+    if (vn < 0.0f)
+    {
+      b.Velocity = b.Velocity - n * vn;
+    }
+  }
+  return b;
+}
+
+SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
+{
+  float r = b.Radius;
+  float skin = 1e-3f * r;    // contact tolerance
+  float minStep = 0.5f * r;  // smallest tracing step: below r, so no wall is crossed
+  float e = 0.01f * r;       // gradient step
+  float h = k.TimeStep;
+
+  b.Velocity = b.Velocity * (1.0f / (1.0f + k.Damping * h));
+  b = sdfParticlePushOut(b, k);
+  vec3 p = b.Position;
+  vec3 v = b.Velocity;
+  vec3 a = k.Gravity;
+
+  float d = sdfParticleDistance(p, k.InvLipschitz) - r;
+  if (d < skin)
+  {
+    SDFParticleContact c = sdfParticleRespond(v, a, sdfParticleNormal(p, e), h, k);
+    v = c.Velocity;
+    a = c.Acceleration;
+  }
+
+  float remaining = h;
+  bool clear = false; // the whole motion stayed clear of the surface
+  for (int seg = 0; seg < SDF_PARTICLE_SEGMENTS; ++seg)
+  {
+    vec3 delta = v * remaining + a * (0.5f * remaining * remaining);
+    float L = length(delta);
+    if (d >= L + skin || L <= 1e-6f * r)
+    {
+      // The ball cannot reach the surface in this piece (or does not move): no tracing.
+      p = p + delta;
+      v = v + a * remaining;
+      clear = seg == 0 && d >= L + skin;
+      remaining = 0.0f;
+      break;
+    }
+    float s = 0.0f;
+    float dPrev = d;
+    float sHit = -1.0f;
+    vec3 nHit = vec3(0.0f);
+    for (int i = 0; i < SDF_PARTICLE_MARCH_STEPS; ++i)
+    {
+      float sNext = min(s + max(dPrev, minStep) / L, 1.0f);
+      vec3 q = p + delta * sNext;
+      float dNext = sdfParticleDistance(q, k.InvLipschitz) - r;
+      // A contact is a distance below the skin that is still decreasing, or a real
+      // overlap; a ball sliding along the surface keeps its distance and goes on.
+      if (dNext < skin && (dNext < dPrev - 0.25f * skin || dNext < -skin))
+      {
+        float w = (dPrev > dNext) ? clamp(max(dPrev, 0.0f) / (dPrev - dNext), 0.0f, 1.0f) : 0.0f;
+        sHit = s + (sNext - s) * w;
+        // The normal where the overlap is: the surface that was hit.
+        nHit = sdfParticleNormal(q, e);
+        break;
+      }
+      s = sNext;
+      dPrev = dNext;
+      if (s >= 1.0f)
+      {
+        break;
+      }
+    }
+    if (sHit < 0.0f)
+    {
+      // No contact (or out of tracing steps: the ball stops where tracing stopped).
+      p = p + delta * s;
+      v = v + a * (remaining * s);
+      d = dPrev;
+      remaining = 0.0f;
+      break;
+    }
+    // Time is taken proportional to the chord: exact for straight motion and close for
+    // the short parabola of one sub-step.
+    float t = remaining * sHit;
+    p = p + delta * sHit;
+    v = v + a * t;
+    remaining = remaining - t;
+    SDFParticleContact c = sdfParticleRespond(v, a, nHit, remaining, k);
+    v = c.Velocity;
+    a = c.Acceleration;
+    d = sdfParticleDistance(p, k.InvLipschitz) - r;
+  }
+
+  b.Position = p;
+  b.Velocity = v;
+  if (!clear)
+  {
+    b = sdfParticlePushOut(b, k);
+  }
+  return b;
+}
+
+SDFParticle sdfParticleStep(SDFParticle b, SDFParticleParameters k)
+{
+  if (!(b.Radius > 0.0f))
+  {
+    return b;
+  }
+  for (int i = 0; i < k.SubSteps; ++i)
+  {
+    b = sdfParticleSubStep(b, k);
+  }
+  return b;
+}

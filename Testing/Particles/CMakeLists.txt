@@ -1,0 +1,28 @@
+# Particle tests (label particles): physics invariants on both paths, GPU against CPU,
+# bad input, and balls drawn with the sphere-traced scene. The GPU cases need an X
+# server: xvfb-run -a -s "-screen 0 1024x768x24" ctest -L particles.
+set(_sdftrace_particle_libs
+  SDFTrace::Particles
+  SDFTrace::Core
+  SDFTrace::Rendering
+  VTK::RenderingOpenGL2
+  VTK::InteractionStyle
+  VTK::FiltersSources
+  VTK::IOImage)
+
+find_package(X11 QUIET)
+
+foreach (_test
+    TestSDFParticleFilter
+    TestSDFParticlePhysics
+    TestSDFParticleRender)
+  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_test}.cxx")
+    sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFParticleTestUtilities.cxx
+      LIBRARIES ${_sdftrace_particle_libs} LABELS particles)
+    vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+    if (X11_FOUND)
+      target_link_libraries(${_test} PRIVATE X11::X11)
+      target_compile_definitions(${_test} PRIVATE SDFTRACE_TEST_HAVE_X11)
+    endif ()
+  endif ()
+endforeach ()
