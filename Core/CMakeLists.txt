@@ -1,5 +1,6 @@
 set(classes
   vtkSDFAffine
+  vtkSDFFoldNode
   vtkSDFFromImplicitFunction
   vtkSDFImplicitFunction
   vtkSDFBend

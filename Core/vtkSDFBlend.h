@@ -1,29 +1,30 @@
 /**
  * @class   vtkSDFBlend
- * @brief   Linear blend (1 - factor) * a + factor * b of two children, the seed's time-varying box/torus morph (a bound).
+ * @brief   Linear blend (1 - factor) * a + factor * b of two children, the seed's time-varying
+ * box/torus morph (a bound).
  *
  * Children: exactly two. Parameter `factor` (unit interval, default 0.5).
- * JSON: `{"type": "blend", "factor": "sin(t)*0.5+0.5", "children": [{"type": "roundedBox", "size": [6, 3, 3], "radius": 0.5}, {"type": "torus", "majorRadius": 5, "minorRadius": 3}]}`
- * The operator is written once in Shaders/sdf/sdfOperators.glsl (sdfBlend, sdfBlendC).
+ * JSON: `{"type": "blend", "factor": "sin(t)*0.5+0.5", "children": [{"type": "roundedBox", "size":
+ * [6, 3, 3], "radius": 0.5}, {"type": "torus", "majorRadius": 5, "minorRadius": 3}]}` The operator
+ * is written once in Shaders/sdf/sdfOperators.glsl (sdfBlend, sdfBlendC).
  */
 #ifndef vtkSDFBlend_h
 #define vtkSDFBlend_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFFoldNode.h"
 
-class SDFTRACECORE_EXPORT vtkSDFBlend : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFBlend : public vtkSDFFoldNode
 {
 public:
   static vtkSDFBlend* New();
-  vtkTypeMacro(vtkSDFBlend, vtkSDFNode);
+  vtkTypeMacro(vtkSDFBlend, vtkSDFFoldNode);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "blend"; }
-  double GetLipschitz() override;
-  bool ComputeBounds(double bounds[6]) override;
   int GetMinimumNumberOfChildren() override { return 2; }
   int GetMaximumNumberOfChildren() override { return 2; }
+  double GetLipschitz() override;
 
   ///@{
   /** Typed access to the `factor` parameter. */
@@ -31,18 +32,17 @@ public:
   double GetFactor() { return this->GetParameter("factor"); }
   ///@}
 
-#ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-#endif
-
 protected:
   vtkSDFBlend();
   ~vtkSDFBlend() override = default;
+
+  int GetBoundsRule() const override { return UNION_BOUNDS; }
+  const char* GetOperatorName() const override { return "sdfBlend"; }
+  bool HasOperatorParameter() const override { return true; }
 #ifndef __VTK_WRAP__
-  glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+  float Combine(float a, float b) const override;
+  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
 #endif
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
 
 private:
   vtkSDFBlend(const vtkSDFBlend&) = delete;

@@ -1,8 +1,6 @@
 #include "vtkSDFDifference.h"
 
 #include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
 #include "vtkSDFShared.h"
 
 #include <algorithm>
@@ -14,64 +12,14 @@ vtkStandardNewMacro(vtkSDFDifference);
 vtkSDFDifference::vtkSDFDifference() = default;
 
 //------------------------------------------------------------------------------
-double vtkSDFDifference::GetLipschitz()
+float vtkSDFDifference::Combine(float a, float b) const
 {
-  // The operator's gradient is a convex combination of (or equal to one of) the
-  // children's, so the largest child constant holds.
-  double l = 1.0;
-  for (vtkSDFNode* c : this->Children)
-  {
-    l = std::max(l, c->GetLipschitz());
-  }
-  return l;
+  return sdftrace::glsl::sdfDifference(a, b);
 }
 
-//------------------------------------------------------------------------------
-float vtkSDFDifference::Evaluate(const glm::vec3& p) const
+glm::vec4 vtkSDFDifference::CombineColor(const glm::vec4& a, const glm::vec4& b) const
 {
-  using namespace sdftrace::glsl;
-  float d = this->Children[0]->Evaluate(p);
-  for (size_t i = 1; i < this->Children.size(); ++i)
-  {
-    d = sdfDifference(d, this->Children[i]->Evaluate(p));
-  }
-  return d;
-}
-
-//------------------------------------------------------------------------------
-glm::vec4 vtkSDFDifference::EvaluateChildrenColor(const glm::vec3& p) const
-{
-  using namespace sdftrace::glsl;
-  vec4 d = this->Children[0]->EvaluateColor(p);
-  for (size_t i = 1; i < this->Children.size(); ++i)
-  {
-    d = sdfDifferenceC(d, this->Children[i]->EvaluateColor(p));
-  }
-  return d;
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFDifference::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-  std::string& floatBody, std::string& colorBody)
-{
-  (void)w;
-  (void)o;
-  floatBody = "  float d = " + children[0] + "(p);\n";
-  colorBody = "  vec4 d = " + children[0] + "c(p);\n";
-  for (size_t i = 1; i < children.size(); ++i)
-  {
-    floatBody += "  d = sdfDifference(d, " + children[i] + "(p));\n";
-    colorBody += "  d = sdfDifferenceC(d, " + children[i] + "c(p));\n";
-  }
-  floatBody += "  return d;\n";
-  colorBody += "  return d;\n";
-}
-
-//------------------------------------------------------------------------------
-bool vtkSDFDifference::ComputeBounds(double b[6])
-{
-  this->Update();
-  return !this->Children.empty() && this->Children[0]->ComputeBounds(b);
+  return sdftrace::glsl::sdfDifferenceC(a, b);
 }
 
 //------------------------------------------------------------------------------

@@ -10,33 +10,29 @@
 #define vtkSDFDifference_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFFoldNode.h"
 
-class SDFTRACECORE_EXPORT vtkSDFDifference : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFDifference : public vtkSDFFoldNode
 {
 public:
   static vtkSDFDifference* New();
-  vtkTypeMacro(vtkSDFDifference, vtkSDFNode);
+  vtkTypeMacro(vtkSDFDifference, vtkSDFFoldNode);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "difference"; }
-  double GetLipschitz() override;
-  bool ComputeBounds(double bounds[6]) override;
   int GetMinimumNumberOfChildren() override { return 2; }
   int GetMaximumNumberOfChildren() override { return 2; }
-
-#ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-#endif
 
 protected:
   vtkSDFDifference();
   ~vtkSDFDifference() override = default;
+
+  int GetBoundsRule() const override { return FIRST_CHILD_BOUNDS; }
+  const char* GetOperatorName() const override { return "sdfDifference"; }
 #ifndef __VTK_WRAP__
-  glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+  float Combine(float a, float b) const override;
+  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
 #endif
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
 
 private:
   vtkSDFDifference(const vtkSDFDifference&) = delete;

@@ -3,25 +3,24 @@
  * @brief   Smooth difference of two children with blend radius `radius` (a bound).
  *
  * Children: exactly two. Parameter `radius` (positive, default 0.5).
- * JSON: `{"type": "smoothDifference", "radius": 0.2, "children": [{"type": "box"}, {"type": "sphere", "radius": 1.2}]}`
- * The operator is written once in Shaders/sdf/sdfOperators.glsl (sdfSmoothDifference, sdfSmoothDifferenceC).
+ * JSON: `{"type": "smoothDifference", "radius": 0.2, "children": [{"type": "box"}, {"type":
+ * "sphere", "radius": 1.2}]}` The operator is written once in Shaders/sdf/sdfOperators.glsl
+ * (sdfSmoothDifference, sdfSmoothDifferenceC).
  */
 #ifndef vtkSDFSmoothDifference_h
 #define vtkSDFSmoothDifference_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFFoldNode.h"
 
-class SDFTRACECORE_EXPORT vtkSDFSmoothDifference : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFSmoothDifference : public vtkSDFFoldNode
 {
 public:
   static vtkSDFSmoothDifference* New();
-  vtkTypeMacro(vtkSDFSmoothDifference, vtkSDFNode);
+  vtkTypeMacro(vtkSDFSmoothDifference, vtkSDFFoldNode);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "smoothDifference"; }
-  double GetLipschitz() override;
-  bool ComputeBounds(double bounds[6]) override;
   int GetMinimumNumberOfChildren() override { return 2; }
   int GetMaximumNumberOfChildren() override { return 2; }
 
@@ -31,18 +30,17 @@ public:
   double GetRadius() { return this->GetParameter("radius"); }
   ///@}
 
-#ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-#endif
-
 protected:
   vtkSDFSmoothDifference();
   ~vtkSDFSmoothDifference() override = default;
+
+  int GetBoundsRule() const override { return FIRST_CHILD_BOUNDS; }
+  const char* GetOperatorName() const override { return "sdfSmoothDifference"; }
+  bool HasOperatorParameter() const override { return true; }
 #ifndef __VTK_WRAP__
-  glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+  float Combine(float a, float b) const override;
+  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
 #endif
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
 
 private:
   vtkSDFSmoothDifference(const vtkSDFSmoothDifference&) = delete;

@@ -10,33 +10,27 @@
 #define vtkSDFUnion_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFFoldNode.h"
 
-class SDFTRACECORE_EXPORT vtkSDFUnion : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFUnion : public vtkSDFFoldNode
 {
 public:
   static vtkSDFUnion* New();
-  vtkTypeMacro(vtkSDFUnion, vtkSDFNode);
+  vtkTypeMacro(vtkSDFUnion, vtkSDFFoldNode);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "union"; }
-  double GetLipschitz() override;
-  bool ComputeBounds(double bounds[6]) override;
-  int GetMinimumNumberOfChildren() override { return 1; }
-  int GetMaximumNumberOfChildren() override { return -1; }
-
-#ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-#endif
 
 protected:
   vtkSDFUnion();
   ~vtkSDFUnion() override = default;
+
+  int GetBoundsRule() const override { return UNION_BOUNDS; }
+  const char* GetOperatorName() const override { return "sdfUnion"; }
 #ifndef __VTK_WRAP__
-  glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+  float Combine(float a, float b) const override;
+  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
 #endif
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
 
 private:
   vtkSDFUnion(const vtkSDFUnion&) = delete;

@@ -35,7 +35,7 @@ TEST(SDFFactory, CreatesEveryTypeByName)
 {
   vtkNew<vtkStringArray> names;
   vtkSDFNodeFactory::GetNodeTypes(names);
-  ASSERT_EQ(names->GetNumberOfValues(), 26);
+  ASSERT_EQ(names->GetNumberOfValues(), 27);
   for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i) {
     const std::string type = names->GetValue(i);
     NodePtr n = vtkSmartPointer<vtkSDFNode>::Take(vtkSDFNodeFactory::CreateNode(type.c_str()));

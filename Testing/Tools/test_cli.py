@@ -61,13 +61,15 @@ class RenderTest(unittest.TestCase):
         self.assertLess(bg.std(axis=0).max(), 1.0)
 
     def test_time_changes_the_twist(self):
-        a = os.path.join(OUT, "t0.vti")
-        b = os.path.join(OUT, "t1.vti")
+        # t = 0: no twist and the blend is half box, half torus; t = 0.4: twisted, and
+        # mostly torus. The silhouettes move, so many pixels change colour.
+        a = os.path.join(OUT, "t0.png")
+        b = os.path.join(OUT, "t1.png")
         for t, path in (("0", a), ("0.4", b)):
-            res = run("render", "--size", "96", "72", "--time", t, "--out",
-                      os.path.join(OUT, "t.png"), "--depth", path)
+            res = run("render", "--size", "96", "72", "--time", t, "--out", path)
             self.assertEqual(res.returncode, 0, res.stderr)
-        self.assertGreater((abs(read_depth(a) - read_depth(b)) > 1e-4).mean(), 0.01)
+        diff = abs(read_png(a).astype(int) - read_png(b).astype(int)).max(axis=2)
+        self.assertGreater((diff > 24).mean(), 0.01)
 
     def test_scene_file_and_parallel(self):
         png = os.path.join(OUT, "csg.png")

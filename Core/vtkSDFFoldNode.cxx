@@ -1,0 +1,155 @@
+#include "vtkSDFFoldNode.h"
+
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeUtilities.h"
+#include "vtkSDFShared.h"
+
+#include <algorithm>
+
+vtkSDFFoldNode::vtkSDFFoldNode() = default;
+vtkSDFFoldNode::~vtkSDFFoldNode() = default;
+
+//------------------------------------------------------------------------------
+double vtkSDFFoldNode::GetLipschitz()
+{
+  double l = 1.0;
+  for (vtkSDFNode* c : this->Children)
+  {
+    l = std::max(l, c->GetLipschitz());
+  }
+  return l;
+}
+
+//------------------------------------------------------------------------------
+float vtkSDFFoldNode::Evaluate(const glm::vec3& p) const
+{
+  float d = this->Children[0]->Evaluate(p);
+  for (size_t i = 1; i < this->Children.size(); ++i)
+  {
+    d = this->Combine(d, this->Children[i]->Evaluate(p));
+  }
+  if (this->RegionAt >= 0)
+  {
+    d = sdftrace::glsl::sdfClampToRegion(
+      d, p, this->PackedVec3(this->RegionAt), this->PackedVec3(this->RegionAt + 3), 1.0f);
+  }
+  return d;
+}
+
+//------------------------------------------------------------------------------
+glm::vec4 vtkSDFFoldNode::EvaluateChildrenColor(const glm::vec3& p) const
+{
+  glm::vec4 d = this->Children[0]->EvaluateColor(p);
+  for (size_t i = 1; i < this->Children.size(); ++i)
+  {
+    d = this->CombineColor(d, this->Children[i]->EvaluateColor(p));
+  }
+  if (this->RegionAt >= 0)
+  {
+    d.x = sdftrace::glsl::sdfClampToRegion(
+      d.x, p, this->PackedVec3(this->RegionAt), this->PackedVec3(this->RegionAt + 3), 1.0f);
+  }
+  return d;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
+  std::string& floatBody, std::string& colorBody)
+{
+  const std::string op = this->GetOperatorName();
+  const std::string extra = this->HasOperatorParameter() ? ", " + w->Uniform(o) : "";
+  floatBody = "  float d = " + children[0] + "(p);\n";
+  colorBody = "  vec4 d = " + children[0] + "c(p);\n";
+  for (size_t i = 1; i < children.size(); ++i)
+  {
+    floatBody += "  d = " + op + "(d, " + children[i] + "(p)" + extra + ");\n";
+    colorBody += "  d = " + op + "C(d, " + children[i] + "c(p)" + extra + ");\n";
+  }
+  if (this->RegionAt >= 0)
+  {
+    const std::string region =
+      w->UniformVec3(o + this->RegionAt) + ", " + w->UniformVec3(o + this->RegionAt + 3);
+    floatBody += "  d = sdfClampToRegion(d, p, " + region + ", 1.0f);\n";
+    colorBody += "  d.x = sdfClampToRegion(d.x, p, " + region + ", 1.0f);\n";
+  }
+  floatBody += "  return d;\n";
+  colorBody += "  return d;\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFoldNode::ComputeDerivedValues(std::vector<float>& packed)
+{
+  this->RegionAt = -1;
+  if (this->GetBoundsRule() == INTERSECTION_BOUNDS)
+  {
+    // The max of the children only underestimates the distance to the intersection's
+    // box (by up to sqrt(3) where different children are nearest along different axes);
+    // its max with that distance keeps the zero set, which lies in the box, and keeps the
+    // value at least the distance to the box outside it, which round, onion and smooth
+    // union (and rotate, through them) rely on.
+    double b[6];
+    const bool bounded = this->ComputeChildBounds(b);
+    this->RegionAt = static_cast<int>(packed.size());
+    sdftrace::PushRegion(packed, bounded, b);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFFoldNode::ComputeChildBounds(double b[6])
+{
+  if (this->Children.empty())
+  {
+    return false;
+  }
+  if (this->GetBoundsRule() == FIRST_CHILD_BOUNDS)
+  {
+    return this->Children[0]->ComputeBounds(b);
+  }
+  const bool intersect = this->GetBoundsRule() == INTERSECTION_BOUNDS;
+  bool any = false;
+  for (vtkSDFNode* c : this->Children)
+  {
+    double cb[6];
+    if (!c->ComputeBounds(cb))
+    {
+      if (intersect)
+      {
+        continue; // an unbounded child does not limit an intersection
+      }
+      return false;
+    }
+    if (!any)
+    {
+      std::copy(cb, cb + 6, b);
+      any = true;
+    }
+    else if (intersect)
+    {
+      sdftrace::IntersectBox(b, cb);
+    }
+    else
+    {
+      sdftrace::MergeBox(b, cb);
+    }
+  }
+  return any;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFFoldNode::ComputeBounds(double b[6])
+{
+  this->Update();
+  if (!this->ComputeChildBounds(b))
+  {
+    return false;
+  }
+  sdftrace::PadBox(b, this->GetBoundsPadding());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFoldNode::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Operator: " << this->GetOperatorName() << "\n";
+}
