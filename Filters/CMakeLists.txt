@@ -2,6 +2,7 @@
 set(sampling_classes)   # sampling, meshing, mesh accuracy (Filters/Sampling.cmake)
 set(openvdb_classes)    # OpenVDB level-set IO (Filters/OpenVDB.cmake)
 include("${CMAKE_CURRENT_SOURCE_DIR}/Sampling.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/Sources.cmake" OPTIONAL)
 if (SDFTRACE_HAVE_OPENVDB)
   include("${CMAKE_CURRENT_SOURCE_DIR}/OpenVDB.cmake" OPTIONAL)
 endif ()

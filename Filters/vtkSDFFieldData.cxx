@@ -1,0 +1,265 @@
+#include "vtkSDFFieldData.h"
+
+#include "vtkCellArray.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSDFNode.h"
+#include "vtkSDFSceneIO.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkSDFFieldData);
+
+namespace
+{
+bool OwnSDF(vtkDataObject* data)
+{
+  auto* fd = data ? data->GetFieldData() : nullptr;
+  auto* a = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("SDF")) : nullptr;
+  return a && a->GetNumberOfValues() > 0;
+}
+
+bool ValidBox(const double b[6])
+{
+  for (int i = 0; i < 6; ++i)
+  {
+    if (!std::isfinite(b[i]))
+    {
+      return false;
+    }
+  }
+  return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFieldData::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Arrays: " << GetSDFArrayName() << ", " << GetTimeArrayName() << ", "
+     << GetBoundsArrayName() << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkDataObject* vtkSDFFieldData::FindSDFData(vtkDataObject* data)
+{
+  if (!data)
+  {
+    return nullptr;
+  }
+  if (OwnSDF(data))
+  {
+    return data;
+  }
+  if (auto* cd = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (OwnSDF(it->GetCurrentDataObject()))
+      {
+        return it->GetCurrentDataObject();
+      }
+    }
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSDFFieldData::GetSDFText(vtkDataObject* data)
+{
+  vtkDataObject* d = FindSDFData(data);
+  if (!d)
+  {
+    return std::string();
+  }
+  return vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray("SDF"))->GetValue(0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFFieldData::GetTime(vtkDataObject* data, double& time)
+{
+  vtkDataObject* d = FindSDFData(data);
+  if (!d)
+  {
+    d = data;
+  }
+  if (!d)
+  {
+    return false;
+  }
+  auto* t = vtkDoubleArray::SafeDownCast(d->GetFieldData()->GetArray(GetTimeArrayName()));
+  if (t && t->GetNumberOfValues() > 0)
+  {
+    time = t->GetValue(0);
+    return true;
+  }
+  if (d->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    time = d->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
+    return true;
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFFieldData::GetRegion(vtkDataObject* data, double bounds[6])
+{
+  vtkDataObject* d = FindSDFData(data);
+  if (!d)
+  {
+    return false;
+  }
+  auto* b = vtkDoubleArray::SafeDownCast(d->GetFieldData()->GetArray(GetBoundsArrayName()));
+  if (!b || b->GetNumberOfValues() < 6)
+  {
+    return false;
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    bounds[i] = b->GetValue(i);
+  }
+  return ValidBox(bounds);
+}
+
+//------------------------------------------------------------------------------
+vtkSDFNode* vtkSDFFieldData::ReadNode(vtkDataObject* data, double time, std::string& error)
+{
+  vtkDataObject* d = FindSDFData(data);
+  if (!d)
+  {
+    error = "the input carries no SDF (a string field array named \"SDF\")";
+    return nullptr;
+  }
+  const std::string json =
+    vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray("SDF"))->GetValue(0);
+  std::string msg;
+  vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, msg, "", time);
+  if (!node)
+  {
+    error = "the input's SDF is not a valid node tree: " + msg;
+    return nullptr;
+  }
+  node->SetTime(time);
+  return node;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFieldData::MakeBox(const double b[6], vtkPolyData* output)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (int i = 0; i < 8; ++i)
+  {
+    pts->InsertNextPoint(b[(i & 1) ? 1 : 0], b[(i & 2) ? 3 : 2], b[(i & 4) ? 5 : 4]);
+  }
+  // Corner i has bit 0 = +x, bit 1 = +y, bit 2 = +z; each face is two triangles wound
+  // counter-clockwise seen from outside, as vtkSDFMapper draws its own proxy.
+  const vtkIdType tris[12][3] = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 }, { 0, 1, 5 },
+    { 0, 5, 4 }, { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 }, { 1, 7, 5 } };
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : tris)
+  {
+    polys->InsertNextCell(3, t);
+  }
+  output->SetPoints(pts);
+  output->SetPolys(polys);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFFieldData::MakeProxy(vtkSDFNode* node, double time, const double region[6], int piece,
+  int numberOfPieces, vtkPolyData* output, std::string& error)
+{
+  output->Initialize();
+  if (!node)
+  {
+    error = "no SDF";
+    return false;
+  }
+  std::string msg;
+  if (!node->Validate(msg))
+  {
+    error = "invalid SDF: " + msg;
+    return false;
+  }
+  node->SetTime(time);
+  double b[6];
+  if (!node->ComputeBounds(b))
+  {
+    if (!region || !ValidBox(region))
+    {
+      error = "the SDF is unbounded (e.g. a plane): give a region (ProxyBounds) to output";
+      return false;
+    }
+    std::copy(region, region + 6, b);
+  }
+  else if (region && ValidBox(region))
+  {
+    // A region also limits a bounded SDF, as vtkSDFMapper's ProxyBounds do.
+    for (int i = 0; i < 3; ++i)
+    {
+      b[2 * i] = std::max(b[2 * i], region[2 * i]);
+      b[2 * i + 1] = std::min(b[2 * i + 1], region[2 * i + 1]);
+    }
+  }
+  if (!ValidBox(b))
+  {
+    error = "the SDF's box is empty or not finite";
+    return false;
+  }
+
+  vtkNew<vtkStringArray> text;
+  text->SetName(GetSDFArrayName());
+  text->InsertNextValue(vtkSDFSceneIO::WriteNode(node));
+  vtkNew<vtkDoubleArray> t;
+  t->SetName(GetTimeArrayName());
+  t->InsertNextValue(time);
+  vtkNew<vtkDoubleArray> whole;
+  whole->SetName(GetBoundsArrayName());
+  for (int i = 0; i < 6; ++i)
+  {
+    whole->InsertNextValue(b[i]);
+  }
+
+  if (numberOfPieces > 1)
+  {
+    if (piece < 0 || piece >= numberOfPieces)
+    {
+      // A piece beyond the split is empty but still knows the SDF.
+      output->GetFieldData()->AddArray(text);
+      output->GetFieldData()->AddArray(t);
+      output->GetFieldData()->AddArray(whole);
+      return true;
+    }
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+    {
+      if (b[2 * i + 1] - b[2 * i] > b[2 * axis + 1] - b[2 * axis])
+      {
+        axis = i;
+      }
+    }
+    const double lo = b[2 * axis];
+    const double len = b[2 * axis + 1] - lo;
+    b[2 * axis] = lo + len * piece / numberOfPieces;
+    b[2 * axis + 1] =
+      piece + 1 == numberOfPieces ? lo + len : lo + len * (piece + 1) / numberOfPieces;
+  }
+  MakeBox(b, output);
+  output->GetFieldData()->AddArray(text);
+  output->GetFieldData()->AddArray(t);
+  output->GetFieldData()->AddArray(whole);
+  return true;
+}

@@ -1,0 +1,5 @@
+# SDF sources and SDF-to-SDF filters (label filters): vtkSDFSceneSource,
+# vtkSDFPrimitiveSource, vtkSDFCombine, vtkSDFTransformFilter and vtkSDFFieldData.
+sdftrace_add_gtest(TestSDFSources SOURCES TestSDFSources.cxx
+  LIBRARIES SDFTrace::Filters SDFTrace::Core VTK::CommonExecutionModel VTK::CommonDataModel
+  LABELS filters)
