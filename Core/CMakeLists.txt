@@ -15,6 +15,7 @@ set(classes
   vtkSDFDifference
   vtkSDFEllipsoid
   vtkSDFGLSLWriter
+  vtkSDFGrid
   vtkSDFIntersection
   vtkSDFNode
   vtkSDFNodeFactory

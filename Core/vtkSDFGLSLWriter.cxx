@@ -1,5 +1,6 @@
 #include "vtkSDFGLSLWriter.h"
 
+#include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkSDFNode.h"
 
@@ -7,6 +8,7 @@
 #include "sdfOperators.h"
 #include "sdfPrimitives.h"
 
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkSDFGLSLWriter);
@@ -25,6 +27,11 @@ void vtkSDFGLSLWriter::Reset()
     r->UnRegister(this);
   }
   this->Roots.clear();
+  for (vtkImageData* t : this->Textures)
+  {
+    t->UnRegister(this);
+  }
+  this->Textures.clear();
   this->Functions.clear();
   this->NumberOfValues = 0;
   this->NumberOfFunctions = 0;
@@ -60,6 +67,10 @@ std::string vtkSDFGLSLWriter::GetSource()
 {
   std::ostringstream s;
   s << "uniform float sdfP[" << this->GetNumberOfUniformValues() << "];\n";
+  for (size_t i = 0; i < this->Textures.size(); ++i)
+  {
+    s << "uniform sampler3D " << GetTextureName(static_cast<int>(i)) << ";\n";
+  }
   s << GetLibrarySource();
   s << this->Functions;
   return s.str();
@@ -118,10 +129,44 @@ std::string vtkSDFGLSLWriter::UniformMat3(int index)
   return s;
 }
 
+int vtkSDFGLSLWriter::AddTexture(vtkImageData* image)
+{
+  if (!image)
+  {
+    vtkErrorMacro(<< "AddTexture needs an image");
+    return -1;
+  }
+  auto it = std::find(this->Textures.begin(), this->Textures.end(), image);
+  if (it != this->Textures.end())
+  {
+    return static_cast<int>(it - this->Textures.begin());
+  }
+  image->Register(this);
+  this->Textures.push_back(image);
+  return static_cast<int>(this->Textures.size()) - 1;
+}
+
+int vtkSDFGLSLWriter::GetNumberOfTextures()
+{
+  return static_cast<int>(this->Textures.size());
+}
+
+vtkImageData* vtkSDFGLSLWriter::GetTexture(int i)
+{
+  return (i >= 0 && i < this->GetNumberOfTextures()) ? this->Textures[static_cast<size_t>(i)]
+                                                     : nullptr;
+}
+
+std::string vtkSDFGLSLWriter::GetTextureName(int i)
+{
+  return "sdfTex" + std::to_string(i);
+}
+
 void vtkSDFGLSLWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Trees: " << this->Roots.size() << "\n";
   os << indent << "UniformValues: " << this->NumberOfValues << "\n";
   os << indent << "Functions: " << this->NumberOfFunctions << "\n";
+  os << indent << "Textures: " << this->Textures.size() << "\n";
 }

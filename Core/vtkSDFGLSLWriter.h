@@ -8,9 +8,13 @@
  * (vtkSDFNode::AppendPackedValues), so a new parameter value is a new upload of the array
  * and only a new tree structure changes the source.
  *
+ * Nodes backed by voxel data (vtkSDFGrid) also register 3D textures with AddTexture():
+ * texture k is the uniform `sampler3D sdfTex<k>`, declared by GetSource(); the mapper
+ * uploads GetTexture(k)'s single float component of point scalars and binds it.
+ *
  * Usage: AddScene(root, "sdfMap") for each tree, then GetSource() for the declarations
- * (uniform array, shared library from Shaders/sdf, node functions, entry points) and
- * CollectUniformValues() each frame.
+ * (uniform array, textures, shared library from Shaders/sdf, node functions, entry
+ * points) and CollectUniformValues() each frame.
  */
 #ifndef vtkSDFGLSLWriter_h
 #define vtkSDFGLSLWriter_h
@@ -21,6 +25,7 @@
 #include <string> // std::string
 #include <vector> // std::vector
 
+class vtkImageData;
 class vtkSDFNode;
 
 class SDFTRACECORE_EXPORT vtkSDFGLSLWriter : public vtkObject
@@ -59,6 +64,19 @@ public:
   std::string Uniform(int index);
   std::string UniformVec3(int index);
   std::string UniformMat3(int index);
+  /**
+   * Registers an image whose point scalars (one float component) a node samples as a
+   * 3D texture; returns its index k, whose uniform is GetTextureName(k). The same
+   * image registered twice gets one texture.
+   */
+  int AddTexture(vtkImageData* image);
+  ///@}
+
+  ///@{
+  /** The textures registered since the last Reset(), in index order. */
+  int GetNumberOfTextures();
+  vtkImageData* GetTexture(int i);
+  static std::string GetTextureName(int i);
   ///@}
 
 protected:
@@ -70,6 +88,7 @@ private:
   void operator=(const vtkSDFGLSLWriter&) = delete;
 
   std::vector<vtkSDFNode*> Roots;
+  std::vector<vtkImageData*> Textures;
   std::string Functions;
   int NumberOfValues = 0;
   int NumberOfFunctions = 0;
