@@ -11,7 +11,7 @@
  * test comparing the result with the mapper's depth buffer checks the shader's ray
  * setup, its emitted GLSL and its depth output against independent code.
  *
- * Input: an SDF, a renderer whose active camera and viewport are set, the actor's
+ * Input: an SDF, a renderer (or a camera and an image size), the actor's
  * matrix. Output: per pixel the window depth of the hit (1 on a miss) and the step count.
  * Used by: TestSDFMapperDepth.cxx (and the benchmarks, as a CPU reference).
  */
@@ -71,9 +71,16 @@ public:
   static CPUTraceImage Trace(vtkSDFNode* sdf, vtkRenderer* ren, vtkMatrix4x4* actorMatrix,
     const CPUTraceOptions& options = CPUTraceOptions())
   {
-    CPUTraceImage out;
     int w, h, x0, y0;
     ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+    return Trace(sdf, ren->GetActiveCamera(), w, h, actorMatrix, options);
+  }
+
+  /** The same for a camera and an image size, without a renderer (e.g. a benchmark). */
+  static CPUTraceImage Trace(vtkSDFNode* sdf, vtkCamera* cam, int w, int h,
+    vtkMatrix4x4* actorMatrix, const CPUTraceOptions& options = CPUTraceOptions())
+  {
+    CPUTraceImage out;
     out.Width = w;
     out.Height = h;
     out.Depth.assign(static_cast<size_t>(w) * h, 1.0f);
@@ -97,8 +104,7 @@ public:
       box[2 * i + 1] += pad;
     }
 
-    vtkCamera* cam = ren->GetActiveCamera();
-    const double aspect = ren->GetTiledAspectRatio();
+    const double aspect = static_cast<double>(w) / h;
     vtkNew<vtkMatrix4x4> composite; // world -> clip
     composite->DeepCopy(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
     vtkNew<vtkMatrix4x4> clipToWorld;
