@@ -6,6 +6,7 @@
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -26,6 +27,7 @@
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
 #include "vtkStringArray.h"
+#include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
 #include "sdfShadeImpl.h"
@@ -57,6 +59,10 @@ vtkSDFMapper::~vtkSDFMapper()
 {
   this->SetSDF(nullptr);
   this->SetColorSDF(nullptr);
+  for (SceneTexture& t : this->Textures)
+  {
+    t.Texture->Delete();
+  }
   if (this->InputSDF)
   {
     this->InputSDF->Delete();
@@ -311,6 +317,14 @@ void vtkSDFMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
   ostate->vtkglCullFace(GL_FRONT);
   this->Superclass::RenderPieceDraw(ren, actor);
   ostate->vtkglCullFace(GL_BACK);
+  // Free the texture units BindTextures() took for the draw.
+  for (SceneTexture& t : this->Textures)
+  {
+    if (t.Texture)
+    {
+      t.Texture->Deactivate();
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -471,6 +485,7 @@ void vtkSDFMapper::SetMapperShaderParameters(
   this->Writer->CollectUniformValues(this->UniformValues);
   program->SetUniform1fv(
     "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
+  this->BindTextures(ren, program);
   const double* b = this->SceneBounds;
   const float lo[3] = { static_cast<float>(b[0]), static_cast<float>(b[2]),
     static_cast<float>(b[4]) };
@@ -524,8 +539,69 @@ void vtkSDFMapper::SetMapperShaderParameters(
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFMapper::BindTextures(vtkRenderer* ren, vtkShaderProgram* program)
+{
+  auto* win = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  const size_t n = static_cast<size_t>(this->Writer->GetNumberOfTextures());
+  for (size_t i = n; i < this->Textures.size(); ++i)
+  {
+    this->Textures[i].Texture->ReleaseGraphicsResources(win);
+    this->Textures[i].Texture->Delete();
+  }
+  this->Textures.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    vtkImageData* im = this->Writer->GetTexture(static_cast<int>(i));
+    SceneTexture& t = this->Textures[i];
+    if (!t.Texture)
+    {
+      t.Texture = vtkTextureObject::New();
+    }
+    t.Texture->SetContext(win);
+    if (t.Image != im || t.Uploaded < im->GetMTime() || !t.Texture->GetHandle())
+    {
+      int dims[3];
+      im->GetDimensions(dims);
+      if (im->GetScalarType() != VTK_FLOAT || im->GetNumberOfScalarComponents() != 1)
+      {
+        vtkErrorMacro(<< "SDF texture " << i << " must hold one float per point");
+        continue;
+      }
+      // One float channel, filtered trilinearly by the hardware; clamping to the edge
+      // makes the outermost texels the image's boundary points.
+      t.Texture->SetInternalFormat(GL_R32F);
+      t.Texture->SetFormat(GL_RED);
+      t.Texture->SetDataType(GL_FLOAT);
+      t.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      t.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      t.Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+      t.Texture->SetMinificationFilter(vtkTextureObject::Linear);
+      t.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+      if (!t.Texture->Create3DFromRaw(
+            dims[0], dims[1], dims[2], 1, VTK_FLOAT, im->GetScalarPointer()))
+      {
+        vtkErrorMacro(<< "Could not upload SDF texture " << i << " (" << dims[0] << " x " << dims[1]
+                      << " x " << dims[2] << ")");
+        continue;
+      }
+      t.Image = im;
+      t.Uploaded = im->GetMTime();
+    }
+    t.Texture->Activate();
+    program->SetUniformi(
+      vtkSDFGLSLWriter::GetTextureName(static_cast<int>(i)).c_str(), t.Texture->GetTextureUnit());
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkSDFMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
+  for (SceneTexture& t : this->Textures)
+  {
+    t.Texture->ReleaseGraphicsResources(win);
+    t.Texture->Delete();
+  }
+  this->Textures.clear();
   this->BuiltStructure.clear();
   this->OpenGLChecked = false;
   this->Superclass::ReleaseGraphicsResources(win);

@@ -28,6 +28,8 @@
 
 class vtkSDFNode;
 class vtkSDFGLSLWriter;
+class vtkImageData;
+class vtkTextureObject;
 class vtkPolyData;
 class vtkMatrix4x4;
 
@@ -156,6 +158,8 @@ protected:
   bool PrepareScene();
   bool ComputeSceneBounds(double bounds[6]);
   bool CheckOpenGL(vtkRenderer* ren);
+  /** Uploads the writer's 3D textures (vtkSDFGrid) when they changed and binds them. */
+  void BindTextures(vtkRenderer* ren, vtkShaderProgram* program);
 
   vtkSDFNode* SDF = nullptr;
   vtkSDFNode* ColorSDF = nullptr;
@@ -182,6 +186,13 @@ protected:
   std::vector<float> UniformValues;
   vtkMatrix4x4* MCVC = nullptr;
   vtkMatrix4x4* VCMC = nullptr;
+  struct SceneTexture
+  {
+    vtkTextureObject* Texture = nullptr;
+    vtkImageData* Image = nullptr;
+    vtkMTimeType Uploaded = 0;
+  };
+  std::vector<SceneTexture> Textures;
   bool OpenGLChecked = false;
   bool OpenGLOK = false;
 
