@@ -1,0 +1,359 @@
+#include "vtkSDFOpenVDBWriter.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSDFNode.h"
+#include "vtkSDFSceneIO.h"
+
+#include <openvdb/io/File.h>
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/Prune.h>
+#include <openvdb/tools/SignedFloodFill.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <glm/glm.hpp>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include <unistd.h>
+
+vtkStandardNewMacro(vtkSDFOpenVDBWriter);
+vtkCxxSetObjectMacro(vtkSDFOpenVDBWriter, SDF, vtkSDFNode);
+
+//------------------------------------------------------------------------------
+vtkSDFOpenVDBWriter::vtkSDFOpenVDBWriter()
+{
+  openvdb::initialize();
+  // OpenVDB's own default: zip is never applied to level sets (see the header).
+  this->Compression = IsBloscAvailable() ? BLOSC : ZIP;
+}
+
+vtkSDFOpenVDBWriter::~vtkSDFOpenVDBWriter()
+{
+  this->SetSDF(nullptr);
+  this->SetFileName(nullptr);
+}
+
+bool vtkSDFOpenVDBWriter::IsBloscAvailable()
+{
+  return openvdb::io::Archive::hasBloscCompression();
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFOpenVDBWriter::Write()
+{
+  using LeafT = openvdb::FloatTree::LeafNodeType;
+
+  if (!this->SDF)
+  {
+    vtkErrorMacro(<< "No SDF to write: call SetSDF()");
+    return 0;
+  }
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro(<< "No output file name: call SetFileName()");
+    return 0;
+  }
+  if (!(this->VoxelSize > 0.0) || !std::isfinite(this->VoxelSize))
+  {
+    vtkErrorMacro(<< "The voxel size must be a positive number, got " << this->VoxelSize);
+    return 0;
+  }
+  // OpenVDB's level-set tools need more than one voxel on each side of the surface.
+  if (!(this->HalfWidth > 1.0) || !std::isfinite(this->HalfWidth))
+  {
+    vtkErrorMacro(<< "The half width must be more than 1 voxel, got " << this->HalfWidth);
+    return 0;
+  }
+  if (this->GridName.empty())
+  {
+    vtkErrorMacro(<< "The grid name must not be empty");
+    return 0;
+  }
+  if (this->Compression == BLOSC && !IsBloscAvailable())
+  {
+    vtkErrorMacro(<< "This OpenVDB was built without Blosc compression: use zip or none");
+    return 0;
+  }
+
+  vtkSDFNode* sdf = this->SDF;
+  std::string msg;
+  if (!sdf->Validate(msg))
+  {
+    vtkErrorMacro(<< "Invalid SDF: " << msg);
+    return 0;
+  }
+  sdf->SetTime(this->Time);
+  sdf->Update();
+  const double lipschitz = sdf->GetLipschitz();
+  if (!(lipschitz > 0.0) || !std::isfinite(lipschitz))
+  {
+    vtkErrorMacro(<< "Invalid Lipschitz constant " << lipschitz);
+    return 0;
+  }
+  double b[6];
+  const bool hasRegion = this->Region[0] <= this->Region[1] && this->Region[2] <= this->Region[3] &&
+    this->Region[4] <= this->Region[5];
+  if (!sdf->ComputeBounds(b))
+  {
+    if (!hasRegion)
+    {
+      vtkErrorMacro(<< "The SDF is unbounded: set Region to the box to voxelize");
+      return 0;
+    }
+    std::copy(this->Region, this->Region + 6, b);
+  }
+  else if (hasRegion)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      b[2 * i] = std::max(b[2 * i], this->Region[2 * i]);
+      b[2 * i + 1] = std::min(b[2 * i + 1], this->Region[2 * i + 1]);
+    }
+  }
+  if (!(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
+  {
+    vtkErrorMacro(<< "The region to voxelize is empty");
+    return 0;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  const double h = this->VoxelSize;
+  // The band rule of tools::createLevelSetSphere: active where |d| < halfWidth voxels;
+  // background (and clamp) value halfWidth * voxelSize.
+  const float background = static_cast<float>(this->HalfWidth * h);
+  const double band = this->HalfWidth * h;
+
+  // Leaf-aligned index box covering the bounds padded by the band (one voxel more for
+  // rounding).
+  openvdb::Coord lo;
+  openvdb::Coord hi;
+  double leaves[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const double a = std::floor((b[2 * i] - band) / h) - 1.0;
+    const double z = std::ceil((b[2 * i + 1] + band) / h) + 1.0;
+    if (!(std::abs(a) < 1e9 && std::abs(z) < 1e9))
+    {
+      vtkErrorMacro(<< "The region spans too many voxels for voxel size " << h);
+      return 0;
+    }
+    lo[i] = static_cast<int>(a) & ~7;
+    hi[i] = static_cast<int>(z) & ~7;
+    leaves[i] = (hi[i] - lo[i]) / 8 + 1;
+  }
+  const double candidates = leaves[0] * leaves[1] * leaves[2];
+  if (candidates > this->MaximumCandidateLeaves)
+  {
+    vtkErrorMacro(<< "The region spans " << candidates << " leaf nodes at voxel size " << h
+                  << ", more than MaximumCandidateLeaves (" << this->MaximumCandidateLeaves
+                  << "): use a larger voxel size or a smaller Region");
+    return 0;
+  }
+  const size_t nx = static_cast<size_t>(leaves[0]);
+  const size_t ny = static_cast<size_t>(leaves[1]);
+  const size_t count = static_cast<size_t>(candidates);
+
+  // The farthest voxel centre of a leaf lies 3.5 sqrt(3) voxels from the leaf's centre;
+  // the small margin absorbs the float rounding of the evaluation.
+  const double reach = 3.5 * std::sqrt(3.0) * h + band;
+  auto originOf = [&](size_t c)
+  {
+    return openvdb::Coord(lo[0] + 8 * static_cast<int>(c % nx),
+      lo[1] + 8 * static_cast<int>((c / nx) % ny), lo[2] + 8 * static_cast<int>(c / (nx * ny)));
+  };
+  std::vector<LeafT*> built(count, nullptr);
+  // Leaves not built are tiles whose sign the SDF gives at their centre (-1 inside).
+  std::vector<signed char> sign(count, 0);
+  std::atomic<vtkIdType> skipped(0);
+  try
+  {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 16),
+      [&](const auto& range)
+      {
+        vtkIdType localSkipped = 0;
+        for (size_t c = range.begin(); c != range.end(); ++c)
+        {
+          const openvdb::Coord origin = originOf(c);
+          const glm::vec3 centre(static_cast<float>((origin[0] + 3.5) * h),
+            static_cast<float>((origin[1] + 3.5) * h), static_cast<float>((origin[2] + 3.5) * h));
+          const double dc = sdf->Evaluate(centre);
+          const double margin = 0.01 * h + 1e-6 * (std::abs(dc) + glm::length(centre));
+          if (std::abs(dc) / lipschitz > reach + margin)
+          {
+            sign[c] = dc < 0.0 ? -1 : 1;
+            ++localSkipped;
+            continue;
+          }
+          auto leaf = std::make_unique<LeafT>(origin, background, false);
+          for (openvdb::Index n = 0; n < LeafT::SIZE; ++n)
+          {
+            const openvdb::Coord ijk = leaf->offsetToGlobalCoord(n);
+            const glm::vec3 p(static_cast<float>(ijk[0] * h), static_cast<float>(ijk[1] * h),
+              static_cast<float>(ijk[2] * h));
+            const float d = sdf->Evaluate(p);
+            if (std::abs(d) < background)
+            {
+              leaf->setValueOn(n, d);
+            }
+            else
+            {
+              leaf->setValueOff(n, d > 0.0f ? background : -background);
+            }
+          }
+          if (!leaf->isEmpty())
+          {
+            built[c] = leaf.release();
+          }
+          else
+          {
+            sign[c] = dc < 0.0 ? -1 : 1;
+          }
+        }
+        skipped += localSkipped;
+      });
+  }
+  catch (const std::exception& e)
+  {
+    for (LeafT* leaf : built)
+    {
+      delete leaf;
+    }
+    vtkErrorMacro(<< "Building the level set failed: " << e.what());
+    return 0;
+  }
+
+  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
+  openvdb::FloatTree& tree = grid->tree();
+  for (size_t c = 0; c < count; ++c)
+  {
+    if (built[c])
+    {
+      tree.addLeaf(built[c]); // the tree takes ownership
+      built[c] = nullptr;
+    }
+    else if (sign[c] < 0)
+    {
+      tree.addTile(1, originOf(c), -background, false);
+    }
+  }
+  built.clear();
+  // The flood fill signs the inactive tiles from the band's leaves; for a closed surface
+  // inside the region it agrees with the SDF everywhere, and pruneLevelSet collapses the
+  // uniform nodes. Where the region cuts the surface open (a clipped plane, say) a node
+  // without leaves takes its first tile's sign, which may be wrong: those tiles get the
+  // SDF's sign back, and the exact tools::prune keeps nodes of mixed sign.
+  openvdb::tools::signedFloodFill(tree);
+  std::vector<size_t> wrong;
+  {
+    openvdb::FloatGrid::ConstAccessor acc = grid->getConstAccessor();
+    for (size_t c = 0; c < count; ++c)
+    {
+      if (sign[c] != 0 && (acc.getValue(originOf(c)) < 0.0f) != (sign[c] < 0))
+      {
+        wrong.push_back(c);
+      }
+    }
+  }
+  if (wrong.empty())
+  {
+    openvdb::tools::pruneLevelSet(tree);
+  }
+  else
+  {
+    for (size_t c : wrong)
+    {
+      tree.addTile(1, originOf(c), sign[c] < 0 ? -background : background, false);
+    }
+    openvdb::tools::prune(tree);
+  }
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(h));
+  grid->setGridClass(openvdb::GRID_LEVEL_SET);
+  grid->setName(this->GridName);
+  grid->setCreator("SDFTrace");
+  grid->setSaveFloatAsHalf(false);
+  grid->insertMeta("sdftrace:scene", openvdb::StringMetadata(vtkSDFSceneIO::WriteNode(sdf)));
+  grid->insertMeta("sdftrace:lipschitz", openvdb::DoubleMetadata(lipschitz));
+  grid->insertMeta("sdftrace:time", openvdb::DoubleMetadata(this->Time));
+  grid->insertMeta("sdftrace:half_width", openvdb::DoubleMetadata(this->HalfWidth));
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Write beside the target and rename: readers never see a partial file.
+  const std::string target = this->FileName;
+  const std::string tmp = target + ".tmp" + std::to_string(static_cast<long>(getpid()));
+  try
+  {
+    openvdb::io::File file(tmp);
+    uint32_t flags = openvdb::io::COMPRESS_ACTIVE_MASK;
+    flags |= this->Compression == ZIP ? openvdb::io::COMPRESS_ZIP : 0u;
+    flags |= this->Compression == BLOSC ? openvdb::io::COMPRESS_BLOSC : 0u;
+    file.setCompression(flags);
+    openvdb::MetaMap fileMeta;
+    fileMeta.insertMeta("creator", openvdb::StringMetadata("SDFTrace"));
+    file.write(openvdb::GridCPtrVec{ grid }, fileMeta);
+    file.close();
+    // A short check that what landed on disk opens and names the grid (a full disk
+    // can truncate a stream without an exception).
+    openvdb::io::File check(tmp);
+    check.open(false);
+    const bool ok = check.hasGrid(this->GridName);
+    check.close();
+    if (!ok)
+    {
+      throw std::runtime_error("the written file does not hold the grid");
+    }
+  }
+  catch (const std::exception& e)
+  {
+    std::remove(tmp.c_str());
+    vtkErrorMacro(<< "Cannot write " << target << ": " << e.what());
+    return 0;
+  }
+  if (std::rename(tmp.c_str(), target.c_str()) != 0)
+  {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    vtkErrorMacro(<< "Cannot write " << target << ": " << why);
+    return 0;
+  }
+
+  this->ActiveVoxelCount = static_cast<vtkIdType>(grid->activeVoxelCount());
+  this->LeafCount = static_cast<vtkIdType>(tree.leafCount());
+  this->SkippedLeafCount = skipped;
+  this->BuildTime = seconds;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SDF: " << this->SDF << "\n";
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "HalfWidth: " << this->HalfWidth << "\n";
+  os << indent << "GridName: " << this->GridName << "\n";
+  os << indent << "Time: " << this->Time << "\n";
+  os << indent << "Compression: "
+     << (this->Compression == NONE     ? "none"
+            : this->Compression == ZIP ? "zip"
+                                       : "blosc")
+     << "\n";
+  os << indent << "Region: " << this->Region[0] << " " << this->Region[1] << " " << this->Region[2]
+     << " " << this->Region[3] << " " << this->Region[4] << " " << this->Region[5] << "\n";
+  os << indent << "MaximumCandidateLeaves: " << this->MaximumCandidateLeaves << "\n";
+  os << indent << "ActiveVoxelCount: " << this->ActiveVoxelCount << "\n";
+  os << indent << "LeafCount: " << this->LeafCount << "\n";
+  os << indent << "SkippedLeafCount: " << this->SkippedLeafCount << "\n";
+  os << indent << "BuildTime: " << this->BuildTime << "\n";
+}

@@ -1,0 +1,166 @@
+/**
+ * @class   vtkSDFOpenVDBWriter
+ * @brief   Writes an SDF node tree as an OpenVDB narrow-band level set (.vdb).
+ *
+ * Input: SetSDF(node), evaluated at Time. Output: FileName, a .vdb file holding one
+ * openvdb::FloatGrid of class GRID_LEVEL_SET named GridName, whose active voxels are
+ * those with |d| < HalfWidth * VoxelSize (the rule of
+ * openvdb::tools::createLevelSetSphere) and whose other values are -/+ the background
+ * HalfWidth * VoxelSize, by sign. The transform is a linear one with the voxel size:
+ * voxel (i, j, k) is centred at world (i, j, k) * VoxelSize, i.e. VTK world
+ * coordinates. Grid metadata: "sdftrace:scene" (the tree as JSON, vtkSDFSceneIO),
+ * "sdftrace:lipschitz", "sdftrace:time", "sdftrace:half_width".
+ *
+ * The band is built leaf by leaf (8^3 voxels) in parallel over the SDF's bounds (or
+ * Region) padded by the band; a leaf whose centre value proves it empty
+ * (|d| / L > leaf half-diagonal + band) is never sampled. OpenVDB's own
+ * tools::signedFloodFill then gives the inactive tiles their sign, and
+ * tools::pruneLevelSet collapses uniform nodes. The file is written to a temporary
+ * name beside FileName and renamed, so a failed write leaves no partial file.
+ *
+ * Example:
+ * @code
+ * vtkNew<vtkSDFOpenVDBWriter> w;
+ * w->SetSDF(scene);
+ * w->SetVoxelSize(2.0 / 256);
+ * w->SetFileName("scene.vdb");
+ * if (!w->Write()) { ... } // errors also go to vtkErrorMacro
+ * @endcode
+ * CLI: `sdftrace vdb [SCENE.json] --voxel-size h --out f.vdb`.
+ * Tests: Testing/Filters/TestSDFOpenVDBWriter.cxx
+ */
+#ifndef vtkSDFOpenVDBWriter_h
+#define vtkSDFOpenVDBWriter_h
+
+#include "SDFTraceFiltersModule.h" // export macro
+#include "vtkObject.h"
+
+#include <string> // std::string
+
+class vtkSDFNode;
+
+class SDFTRACEFILTERS_EXPORT vtkSDFOpenVDBWriter : public vtkObject
+{
+public:
+  static vtkSDFOpenVDBWriter* New();
+  vtkTypeMacro(vtkSDFOpenVDBWriter, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** File compression (OpenVDB's io::COMPRESS_* with the active-mask scheme). */
+  enum CompressionModes
+  {
+    NONE = 0,
+    ZIP = 1,
+    BLOSC = 2
+  };
+
+  ///@{
+  /** The SDF to write. */
+  virtual void SetSDF(vtkSDFNode* sdf);
+  vtkGetObjectMacro(SDF, vtkSDFNode);
+  ///@}
+
+  ///@{
+  /** Output file (.vdb). */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /** Edge of a voxel in world units; must be set (> 0). */
+  vtkSetMacro(VoxelSize, double);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /** Half width of the narrow band in voxels (default 3, more than 1). */
+  vtkSetMacro(HalfWidth, double);
+  vtkGetMacro(HalfWidth, double);
+  ///@}
+
+  ///@{
+  /** Name of the grid in the file (default "sdf"). */
+  vtkSetStdStringFromCharMacro(GridName);
+  vtkGetCharFromStdStringMacro(GridName);
+  ///@}
+
+  ///@{
+  /** Time at which time-dependent parameters are evaluated (default 0). */
+  vtkSetMacro(Time, double);
+  vtkGetMacro(Time, double);
+  ///@}
+
+  ///@{
+  /**
+   * Compression (CompressionModes); default BLOSC when this OpenVDB has it, else ZIP.
+   * The voxel values are always stored with OpenVDB's active-mask scheme (inactive
+   * values as the sign of the background); note that OpenVDB never zips level sets
+   * (io::Archive drops COMPRESS_ZIP for them), so ZIP writes what NONE does. BLOSC
+   * fails when OpenVDB lacks it.
+   */
+  vtkSetClampMacro(Compression, int, NONE, BLOSC);
+  vtkGetMacro(Compression, int);
+  void SetCompressionToNone() { this->SetCompression(NONE); }
+  void SetCompressionToZip() { this->SetCompression(ZIP); }
+  void SetCompressionToBlosc() { this->SetCompression(BLOSC); }
+  /** Whether this OpenVDB was built with Blosc. */
+  static bool IsBloscAvailable();
+  ///@}
+
+  ///@{
+  /**
+   * Region to voxelize (world box); empty (the default) means the SDF's bounds. Needed
+   * for unbounded SDFs; it also limits bounded ones. It is padded by the band.
+   */
+  vtkSetVector6Macro(Region, double);
+  vtkGetVector6Macro(Region, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest number of leaf nodes (8^3 voxels) the region may span before Write()
+   * refuses, so a tiny voxel size is an error rather than an exhausted memory
+   * (default 1e8 leaves, i.e. about 5e10 voxels of bounding box).
+   */
+  vtkSetMacro(MaximumCandidateLeaves, double);
+  vtkGetMacro(MaximumCandidateLeaves, double);
+  ///@}
+
+  /** Builds the grid and writes the file; 1 on success, 0 (with an error) on failure. */
+  int Write();
+
+  ///@{
+  /** Statistics of the last successful Write(). */
+  vtkGetMacro(ActiveVoxelCount, vtkIdType);
+  vtkGetMacro(LeafCount, vtkIdType);
+  /** Leaves whose centre value ruled them out without sampling. */
+  vtkGetMacro(SkippedLeafCount, vtkIdType);
+  /** Seconds spent building the grid (sampling, flood fill, pruning), not writing. */
+  vtkGetMacro(BuildTime, double);
+  ///@}
+
+protected:
+  vtkSDFOpenVDBWriter();
+  ~vtkSDFOpenVDBWriter() override;
+
+  vtkSDFNode* SDF = nullptr;
+  char* FileName = nullptr;
+  double VoxelSize = 0.0;
+  double HalfWidth = 3.0;
+  std::string GridName = "sdf";
+  double Time = 0.0;
+  int Compression = ZIP; // BLOSC when available (constructor)
+  double Region[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
+  double MaximumCandidateLeaves = 1e8;
+
+  vtkIdType ActiveVoxelCount = 0;
+  vtkIdType LeafCount = 0;
+  vtkIdType SkippedLeafCount = 0;
+  double BuildTime = 0.0;
+
+private:
+  vtkSDFOpenVDBWriter(const vtkSDFOpenVDBWriter&) = delete;
+  void operator=(const vtkSDFOpenVDBWriter&) = delete;
+};
+
+#endif
