@@ -190,6 +190,22 @@ vtkMTimeType vtkSDFSampler::GetMTime()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkSDFSampler::GetSMPBackend()
+{
+  const char* name = nullptr;
+  RunParallel([&]() { name = vtkSMPTools::GetBackend(); });
+  return name;
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFSampler::GetSMPNumberOfThreads()
+{
+  int n = 1;
+  RunParallel([&]() { n = vtkSMPTools::GetEstimatedNumberOfThreads(); });
+  return n;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSDFSampler::ComputeGrid(int wholeExtent[6], double origin[3], double spacing[3])
 {
   Grid g;

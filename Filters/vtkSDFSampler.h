@@ -139,6 +139,16 @@ public:
    */
   bool ComputeGrid(int wholeExtent[6], double origin[3], double spacing[3]);
 
+  ///@{
+  /**
+   * The vtkSMPTools backend and thread count the filters of this module run their loops
+   * on. Debian's VTK defaults to "Sequential"; these filters then use "STDThread" for
+   * their own loops, unless VTK_SMP_BACKEND_IN_USE names a backend (that choice is kept).
+   */
+  static const char* GetSMPBackend();
+  static int GetSMPNumberOfThreads();
+  ///@}
+
   /** Includes the SDF's modification time. */
   vtkMTimeType GetMTime() override;
 

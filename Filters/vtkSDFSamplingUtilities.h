@@ -364,14 +364,6 @@ void RunParallel(F&& f)
   }
 }
 
-/** The backend RunParallel() runs on (what the benchmark reports). */
-inline std::string EffectiveBackend()
-{
-  std::string b;
-  RunParallel([&]() { b = vtkSMPTools::GetBackend(); });
-  return b;
-}
-
 }
 }
 

@@ -4,3 +4,5 @@ target_link_libraries(sdftrace_benchmark PRIVATE
   SDFTrace::Core SDFTrace::Rendering
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::ImagingHybrid VTK::FiltersCore)
 vtk_module_autoinit(TARGETS sdftrace_benchmark MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
+include(FiltersBenchmark.cmake OPTIONAL)

@@ -1,0 +1,5 @@
+# Sampling and meshing benchmark of SDFTrace::Filters (an executable, not a test).
+add_executable(sdftrace_filters_benchmark sdftrace_filters_benchmark.cxx)
+target_link_libraries(sdftrace_filters_benchmark PRIVATE
+  SDFTrace::Filters SDFTrace::Core
+  VTK::CommonCore VTK::CommonExecutionModel VTK::FiltersCore VTK::ImagingHybrid)

@@ -1,0 +1,406 @@
+// sdftrace_filters_benchmark -- sampling and meshing speed and memory of SDFTrace::Filters.
+//
+//   sdftrace_filters_benchmark [--machine "NAME"] [--sample 256] [--mesh 256,512]
+//                              [--time T] [--repeat N] [--no-vtk]
+//
+// On the embedded default scene's SDF at time T (default 0), over its padded bounds:
+// - sampling N^3 points: vtkSampleFunction (float output, normals off: the VTK way,
+//   one virtual EvaluateFunction(double*) per point, single-threaded) against
+//   vtkSDFSampler (vtkSMPTools, float Evaluate), dense and narrow band (3 voxels);
+// - meshing at each size: dense (vtkSDFSampler + vtkFlyingEdges3D) against the sparse
+//   vtkSDFMesher (narrow-band blocks only), and at the sampling size also
+//   vtkSampleFunction + vtkFlyingEdges3D.
+// Every measurement runs in a child process of its own (fork), so its peak memory is its
+// own: "peak MiB" is the growth of the resident set, getrusage's ru_maxrss at the end less
+// the resident size at the start of the child. "buffer MiB" is the largest grid buffer the
+// method holds (the sampled image; for the sparse mesher, its runs' images). Times are
+// wall-clock, the best of --repeat runs. Prints a Markdown table.
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSDFDefaultScene.h"
+#include "vtkSDFMesher.h"
+#include "vtkSDFNode.h"
+#include "vtkSDFSampler.h"
+#include "vtkSDFScene.h"
+#include "vtkSMPTools.h"
+#include "vtkSampleFunction.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace
+{
+struct Result
+{
+  bool Ok = false;
+  double Ms = 0.0;
+  double PeakMiB = 0.0;
+  double BufferMiB = 0.0;
+  long long Triangles = -1;
+  long long Evaluations = 0;
+};
+
+double Now()
+{
+  return std::chrono::duration<double, std::milli>(
+    std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+double ResidentMiB()
+{
+  long pages = 0, resident = 0;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f)
+  {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2)
+    {
+      resident = 0;
+    }
+    std::fclose(f);
+  }
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// Runs job in a child process and returns what it measured, with its peak memory.
+template <class Job>
+Result InChild(Job job)
+{
+  int fd[2];
+  if (pipe(fd) != 0)
+  {
+    return Result{};
+  }
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    close(fd[0]);
+    const double start = ResidentMiB();
+    Result r = job();
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    r.PeakMiB = usage.ru_maxrss / 1024.0 - start; // ru_maxrss is in KiB on Linux
+    const ssize_t written = write(fd[1], &r, sizeof(r));
+    _exit(written == static_cast<ssize_t>(sizeof(r)) ? 0 : 1);
+  }
+  close(fd[1]);
+  Result r;
+  if (pid < 0 || read(fd[0], &r, sizeof(r)) != static_cast<ssize_t>(sizeof(r)))
+  {
+    r = Result{};
+  }
+  close(fd[0]);
+  int status;
+  if (pid > 0)
+  {
+    waitpid(pid, &status, 0);
+  }
+  return r;
+}
+
+template <class Job>
+Result Best(int repeat, Job job)
+{
+  Result best;
+  for (int i = 0; i < repeat; ++i)
+  {
+    Result r = InChild(job);
+    if (r.Ok && (!best.Ok || r.Ms < best.Ms))
+    {
+      best = r;
+    }
+  }
+  return best;
+}
+
+std::vector<int> ParseList(const char* s)
+{
+  std::vector<int> v;
+  std::stringstream list(s);
+  std::string item;
+  while (std::getline(list, item, ','))
+  {
+    const int n = std::atoi(item.c_str());
+    if (n >= 8)
+    {
+      v.push_back(n);
+    }
+  }
+  return v;
+}
+
+const double MiB = 1024.0 * 1024.0;
+}
+
+int main(int argc, char** argv)
+{
+  std::string machine;
+  int sampleSize = 256;
+  std::vector<int> meshSizes = { 256, 512 };
+  double time = 0.0;
+  int repeat = 1;
+  bool withVTK = true;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const bool value = i + 1 < argc;
+    if (a == "--machine" && value)
+    {
+      machine = argv[++i];
+    }
+    else if (a == "--sample" && value)
+    {
+      sampleSize = std::atoi(argv[++i]);
+    }
+    else if (a == "--mesh" && value)
+    {
+      meshSizes = ParseList(argv[++i]);
+    }
+    else if (a == "--time" && value)
+    {
+      time = std::atof(argv[++i]);
+    }
+    else if (a == "--repeat" && value)
+    {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (a == "--no-vtk")
+    {
+      withVTK = false;
+    }
+    else
+    {
+      std::fprintf(stderr,
+        "usage: sdftrace_filters_benchmark [--machine NAME] [--sample 256] [--mesh 256,512]\n"
+        "                                  [--time T] [--repeat N] [--no-vtk]\n");
+      return 2;
+    }
+  }
+  if (sampleSize < 8)
+  {
+    std::fprintf(stderr, "sdftrace_filters_benchmark: --sample needs a size of at least 8\n");
+    return 2;
+  }
+  if (machine.empty())
+  {
+    char host[256] = "unknown";
+    gethostname(host, sizeof(host) - 1);
+    machine = std::string(host) + ", " + std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores";
+  }
+
+  vtkSmartPointer<vtkSDFScene> scene;
+  scene.TakeReference(vtkSDFDefaultScene::CreateScene());
+  scene->SetTime(time);
+  vtkSDFNode* sdf = scene->GetSDF();
+  sdf->Update();
+
+  // One region for every method: the grid vtkSDFSampler derives from the SDF's bounds.
+  auto bounds = [&](int n, double b[6])
+  {
+    vtkNew<vtkSDFSampler> s;
+    s->SetSDF(sdf);
+    s->SetSampleDimensions(n, n, n);
+    int ext[6];
+    double origin[3], spacing[3];
+    s->ComputeGrid(ext, origin, spacing);
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] = origin[a];
+      b[2 * a + 1] = origin[a] + ext[2 * a + 1] * spacing[a];
+    }
+  };
+
+  auto vtkSample = [&](int n, bool contour)
+  {
+    return [&, n, contour]()
+    {
+      Result r;
+      double b[6];
+      bounds(n, b);
+      const double t0 = Now();
+      vtkNew<vtkSampleFunction> sample;
+      sample->SetImplicitFunction(sdf);
+      sample->SetModelBounds(b);
+      sample->SetSampleDimensions(n, n, n);
+      sample->SetOutputScalarTypeToFloat();
+      sample->ComputeNormalsOff();
+      vtkNew<vtkFlyingEdges3D> fe;
+      if (contour)
+      {
+        fe->SetInputConnection(sample->GetOutputPort());
+        fe->SetValue(0, 0.0);
+        fe->ComputeNormalsOff();
+        fe->Update();
+        r.Triangles = fe->GetOutput()->GetNumberOfPolys();
+      }
+      else
+      {
+        sample->Update();
+      }
+      r.Ms = Now() - t0;
+      r.BufferMiB = sample->GetOutput()->GetNumberOfPoints() * 4.0 / MiB;
+      r.Evaluations = sample->GetOutput()->GetNumberOfPoints();
+      r.Ok = true;
+      return r;
+    };
+  };
+
+  auto ourSample = [&](int n, bool band)
+  {
+    return [&, n, band]()
+    {
+      Result r;
+      double b[6];
+      bounds(n, b);
+      const double t0 = Now();
+      vtkNew<vtkSDFSampler> sampler;
+      sampler->SetSDF(sdf);
+      sampler->SetModelBounds(b);
+      sampler->SetSampleDimensions(n, n, n);
+      sampler->SetNarrowBand(band);
+      sampler->Update();
+      r.Ms = Now() - t0;
+      r.BufferMiB = sampler->GetOutput()->GetNumberOfPoints() * 4.0 / MiB;
+      const double perBlock = std::pow(sampler->GetBlockSize(), 3);
+      r.Evaluations = static_cast<long long>(
+        (sampler->GetNumberOfBlocks() - sampler->GetNumberOfSkippedBlocks()) * perBlock +
+        sampler->GetNumberOfSkippedBlocks());
+      r.Ok = sampler->GetOutput()->GetNumberOfPoints() > 0;
+      return r;
+    };
+  };
+
+  auto ourMesh = [&](int n, bool sparse)
+  {
+    return [&, n, sparse]()
+    {
+      Result r;
+      double b[6];
+      bounds(n, b);
+      const double t0 = Now();
+      vtkNew<vtkSDFMesher> mesher;
+      mesher->SetSDF(sdf);
+      mesher->SetModelBounds(b);
+      mesher->SetSampleDimensions(n, n, n);
+      mesher->SetSparse(sparse);
+      mesher->ComputeNormalsOff(); // flying edges computes none either
+      mesher->MergePointsOff();    // nor merges; the sparse seams' duplicates stay
+      mesher->Update();
+      r.Ms = Now() - t0;
+      r.Triangles = mesher->GetOutput()->GetNumberOfPolys();
+      r.BufferMiB = mesher->GetGridBytes() / MiB;
+      r.Evaluations = mesher->GetNumberOfEvaluations();
+      r.Ok = r.Triangles > 0;
+      return r;
+    };
+  };
+
+  auto ourDenseFE = [&](int n)
+  {
+    return [&, n]()
+    {
+      Result r;
+      double b[6];
+      bounds(n, b);
+      const double t0 = Now();
+      vtkNew<vtkSDFSampler> sampler;
+      sampler->SetSDF(sdf);
+      sampler->SetModelBounds(b);
+      sampler->SetSampleDimensions(n, n, n);
+      vtkNew<vtkFlyingEdges3D> fe;
+      fe->SetInputConnection(sampler->GetOutputPort());
+      fe->SetValue(0, 0.0);
+      fe->ComputeNormalsOff();
+      // vtkFlyingEdges3D is threaded with vtkSMPTools too: give it the same threads.
+      vtkSMPTools::LocalScope(
+        vtkSMPTools::Config{ 0, vtkSDFSampler::GetSMPBackend(), false }, [&]() { fe->Update(); });
+      r.Ms = Now() - t0;
+      r.Triangles = fe->GetOutput()->GetNumberOfPolys();
+      r.BufferMiB = sampler->GetOutput()->GetNumberOfPoints() * 4.0 / MiB;
+      r.Evaluations = sampler->GetOutput()->GetNumberOfPoints();
+      r.Ok = r.Triangles > 0;
+      return r;
+    };
+  };
+
+  const char* env = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  std::printf("Machine: %s\n", machine.c_str());
+  std::printf("vtkSMPTools: global backend %s (VTK_SMP_BACKEND_IN_USE=%s); SDFTrace filters run "
+              "on %s with %d threads\n",
+    vtkSMPTools::GetBackend(), env ? env : "(unset)", vtkSDFSampler::GetSMPBackend(),
+    vtkSDFSampler::GetSMPNumberOfThreads());
+  std::printf("SDF: the default scene at t = %g (Lipschitz %.3f)\n\n", time, sdf->GetLipschitz());
+  std::printf("| task | grid | method | ms | speed-up | peak MiB | buffer MiB | evaluations | "
+              "triangles |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  auto row = [](const char* task, int n, const char* method, const Result& r, double baseMs)
+  {
+    if (!r.Ok)
+    {
+      std::printf("| %s | %d^3 | %s | failed | | | | | |\n", task, n, method);
+      return;
+    }
+    char speed[32] = "1.0x (base)";
+    if (baseMs > 0.0)
+    {
+      std::snprintf(speed, sizeof(speed), "%.1fx", baseMs / r.Ms);
+    }
+    char tris[32] = "-";
+    if (r.Triangles >= 0)
+    {
+      std::snprintf(tris, sizeof(tris), "%lld", r.Triangles);
+    }
+    std::printf("| %s | %d^3 | %s | %.0f | %s | %.0f | %.1f | %lld | %s |\n", task, n, method, r.Ms,
+      speed, r.PeakMiB, r.BufferMiB, r.Evaluations, tris);
+    std::fflush(stdout);
+  };
+
+  // Sampling.
+  Result base;
+  if (withVTK)
+  {
+    base = Best(repeat, vtkSample(sampleSize, false));
+    row("sampling", sampleSize, "vtkSampleFunction (float, no normals)", base, 0.0);
+  }
+  const Result dense = Best(repeat, ourSample(sampleSize, false));
+  row("sampling", sampleSize, "vtkSDFSampler", dense, base.Ok ? base.Ms : 0.0);
+  const Result band = Best(repeat, ourSample(sampleSize, true));
+  row("sampling", sampleSize, "vtkSDFSampler, narrow band 3 voxels", band, base.Ok ? base.Ms : 0.0);
+
+  // Meshing.
+  for (int n : meshSizes)
+  {
+    Result vtkMesh;
+    if (withVTK && n == sampleSize)
+    {
+      vtkMesh = Best(repeat, vtkSample(n, true));
+      row("meshing", n, "vtkSampleFunction + vtkFlyingEdges3D", vtkMesh, 0.0);
+    }
+    const Result denseMesh = Best(repeat, ourDenseFE(n));
+    row("meshing", n, "vtkSDFSampler + vtkFlyingEdges3D (dense)", denseMesh, 0.0);
+    const Result sparseMesh = Best(repeat, ourMesh(n, true));
+    row("meshing", n, "vtkSDFMesher sparse", sparseMesh, denseMesh.Ok ? denseMesh.Ms : 0.0);
+    if (vtkMesh.Ok && sparseMesh.Ok)
+    {
+      std::printf("|  |  | (sparse vs vtkSampleFunction + vtkFlyingEdges3D: %.1fx) | | | | | | |\n",
+        vtkMesh.Ms / sparseMesh.Ms);
+    }
+  }
+  std::printf("\npeak MiB: growth of the resident set of the process that ran the row "
+              "(ru_maxrss); buffer MiB: largest grid buffer held.\n");
+  return 0;
+}
