@@ -7,4 +7,4 @@ root=$(cd "$(dirname "$0")" && pwd)
 "$root/scripts/build.sh"
 build=${SDFTRACE_BUILD_DIR:-$root/build}
 cd "$build"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "${SDFTRACE_TEST_JOBS:-2}" "$@"
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j "${SDFTRACE_TEST_JOBS:-2}" "$@"

@@ -7,5 +7,5 @@ root=$(cd "$(dirname "$0")" && pwd)
 "$root/scripts/build.sh"
 build=${SDFTRACE_BUILD_DIR:-$root/build}
 mkdir -p "$root/out"
-xvfb-run -a -s "-screen 0 1280x1024x24" "$build/bin/sdftrace" render \
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$build/bin/sdftrace" render \
   --out "$root/out/default.png" --depth "$root/out/default-depth.vti"

@@ -25,6 +25,8 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataWriter.h"
 
+#include "sdftraceCommands.h"
+
 #include <cfenv>
 #include <cmath>
 #include <cstdio>
@@ -116,6 +118,11 @@ int Render(int argc, char** argv)
     const std::string a = argv[i];
     auto need = [&](int n) { return i + n < argc; };
     double v;
+    if (a == "--help" || a == "-h")
+    {
+      Usage();
+      return 0;
+    }
     if (a == "--size" && need(2))
     {
       double w, h;
@@ -316,23 +323,73 @@ int Render(int argc, char** argv)
 }
 }
 
+namespace
+{
+struct Command
+{
+  const char* Name;
+  int (*Run)(int, char**);
+  const char* Summary;
+};
+
+int RenderCommand(int argc, char** argv)
+{
+  return Render(argc, argv);
+}
+
+// Sub-commands whose sources are part of this build (see Tools/CMakeLists.txt).
+const Command Commands[] = {
+  { "render", RenderCommand, "render a scene offscreen to PNG (and depth .vti)" },
+#ifdef SDFTRACE_HAVE_SAMPLE_COMMANDS
+  { "sample", SampleCommand, "sample the SDF into a .vti image" },
+  { "mesh", MeshCommand, "marching-cubes mesh of the SDF (.vtp, .stl, .ply)" },
+  { "compare", CompareCommand, "sphere tracing vs marching cubes at several resolutions" },
+#endif
+#ifdef SDFTRACE_HAVE_VDB_COMMANDS
+  { "vdb", VdbCommand, "narrow-band OpenVDB level set (.vdb)" },
+  { "vdb-import", VdbImportCommand, "a .vdb level set to a .vti image" },
+#endif
+#ifdef SDFTRACE_HAVE_SIMULATE_COMMAND
+  { "simulate", SimulateCommand, "balls bouncing off the SDF (.pvd series and PNG frames)" },
+#endif
+};
+
+void ListCommands()
+{
+  std::cerr << "commands:\n";
+  for (const Command& c : Commands)
+  {
+    std::cerr << "  " << c.Name << std::string(12 - std::strlen(c.Name), ' ') << c.Summary
+              << "\n";
+  }
+  std::cerr << "run 'sdftrace COMMAND --help' for a command's options\n";
+}
+}
+
 int main(int argc, char** argv)
 {
   // Mesa's software rasterizer raises floating-point exceptions that are harmless.
   std::feclearexcept(FE_ALL_EXCEPT);
   if (argc < 2)
   {
-    return Usage("no command given");
+    std::cerr << "sdftrace: no command given\n";
+    ListCommands();
+    return 2;
   }
   const std::string command = argv[1];
-  if (command == "render")
+  for (const Command& c : Commands)
   {
-    return Render(argc - 2, argv + 2);
+    if (command == c.Name)
+    {
+      return c.Run(argc - 2, argv + 2);
+    }
   }
   if (command == "--help" || command == "-h" || command == "help")
   {
-    Usage();
+    ListCommands();
     return 0;
   }
-  return Usage(("unknown command '" + command + "'").c_str());
+  std::cerr << "sdftrace: unknown command '" << command << "'\n";
+  ListCommands();
+  return 2;
 }

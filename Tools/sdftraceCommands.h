@@ -9,5 +9,6 @@ int MeshCommand(int argc, char** argv);
 int VdbCommand(int argc, char** argv);
 int VdbImportCommand(int argc, char** argv);
 int CompareCommand(int argc, char** argv);
+int SimulateCommand(int argc, char** argv);
 
 #endif
