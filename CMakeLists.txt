@@ -109,3 +109,7 @@ if (SDFTRACE_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
 endif ()
+
+if (SDFTRACE_HAVE_PARAVIEW)
+  add_subdirectory(Plugin/ParaView)
+endif ()

@@ -58,12 +58,10 @@ vtkDataObject* vtkSDFFieldData::FindSDFData(vtkDataObject* data)
   {
     return nullptr;
   }
-  if (OwnSDF(data))
-  {
-    return data;
-  }
   if (auto* cd = vtkCompositeDataSet::SafeDownCast(data))
   {
+    // Leaves first: they hold the geometry (a piece's slab) the SDF comes with, while
+    // ParaView may also copy the field data onto the composite itself.
     vtkSmartPointer<vtkCompositeDataIterator> it;
     it.TakeReference(cd->NewIterator());
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
@@ -74,7 +72,7 @@ vtkDataObject* vtkSDFFieldData::FindSDFData(vtkDataObject* data)
       }
     }
   }
-  return nullptr;
+  return OwnSDF(data) ? data : nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -12,8 +12,8 @@
  * (vtkSDFSceneSource, vtkSDFPrimitiveSource, vtkSDFCombine, vtkSDFTransformFilter)
  * write all three with MakeProxy() and read their inputs with ReadNode().
  *
- * A composite data set carries an SDF when its own field data does or, failing that,
- * its first leaf that does (ParaView wraps data in multiblocks before rendering).
+ * A composite data set carries the SDF of its first leaf that has one or, failing that,
+ * of its own field data (ParaView wraps data in multiblocks before rendering).
  *
  * Pieces: MakeProxy() cuts the box along its longest side into numberOfPieces slabs
  * and outputs slab `piece`; every slab carries the whole tree, so a renderer that
@@ -46,8 +46,8 @@ public:
   ///@}
 
   /**
-   * The data object (data itself or a leaf of a composite) whose field data holds the
-   * "SDF" array, or nullptr.
+   * The data object whose field data holds the "SDF" array: data itself, or for a
+   * composite its first leaf with one, else the composite itself; nullptr if none.
    */
   static vtkDataObject* FindSDFData(vtkDataObject* data);
 
