@@ -20,7 +20,8 @@ foreach (_test
     TestSDFMapperDepth     # 1. depth buffer against the CPU tracer (SDFCPUTracer.h)
     TestSDFMapperImage     # 2-5. against mesh spheres and closed-form intersections
     TestSDFMapperBaselines # 6. baseline images through vtkTesting
-    TestSDFMapperErrors)   # 7. bad state
+    TestSDFMapperErrors    # 7. bad state
+    TestSDFMapperColoring) # distance colouring, time, the scene through the input
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
     LIBRARIES ${_sdftrace_render_libs} LABELS rendering)
   vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

@@ -1,0 +1,178 @@
+// Colouring by a second SDF, time-dependent parameters, and a scene that arrives as JSON
+// through the mapper's input: each checked against the geometry it must show.
+#include "SDFRenderTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkLookupTable.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSDFPlane.h"
+#include "vtkSDFSceneIO.h"
+#include "vtkSDFSphere.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+
+namespace
+{
+using namespace sdftest;
+using SDFMapperColoring = RenderTest;
+
+constexpr int Size = 160;
+constexpr double Scale = 1.6; // parallel scale: the view spans [-1.6, 1.6]
+
+// A parallel view down -z onto the origin: pixel (i, j) looks along the line through
+// x = (i + 0.5 - Size/2) * 2 Scale / Size, likewise y.
+void ParallelView(vtkRenderer* ren)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(0, 0, 10);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetViewUp(0, 1, 0);
+  cam->ParallelProjectionOn();
+  cam->SetParallelScale(Scale);
+  ren->ResetCameraClippingRange(-3, 3, -3, 3, -3, 3);
+}
+
+double PixelCoordinate(int i)
+{
+  return (i + 0.5 - 0.5 * Size) * 2.0 * Scale / Size;
+}
+
+size_t Covered(const RGBImage& img)
+{
+  return img.CountNonBackground();
+}
+
+// The tracer accepts a hit within PixelTolerance (0.5) pixels of the surface, so a
+// silhouette of radius r covers the disc of radius r + half a pixel.
+double SilhouetteArea(double r)
+{
+  const double grown = r + 0.5 * 2.0 * Scale / Size;
+  return M_PI * grown * grown;
+}
+}
+
+// DISTANCE mode: a unit sphere coloured by the distance to the plane y = 0 through a grey
+// ramp over [-1, 1]: the grey level of a pixel is (y + 1) / 2 of the point it shows.
+TEST_F(SDFMapperColoring, DistanceToASecondSDF)
+{
+  auto win = MakeWindow(Size, Size);
+  auto ren = AddRenderer(win);
+  vtkNew<vtkSDFSphere> sphere;
+  vtkNew<vtkSDFPlane> plane; // dot(p, (0, 1, 0)) - 0 = y
+  vtkSDFMapper* mapper = nullptr;
+  auto actor = SDFActor(sphere, &mapper);
+  FlatMaterial(actor->GetProperty(), 1, 1, 1);
+  vtkNew<vtkLookupTable> grey;
+  grey->SetNumberOfTableValues(256);
+  grey->SetRange(-1, 1);
+  for (int k = 0; k < 256; ++k)
+  {
+    grey->SetTableValue(k, k / 255.0, k / 255.0, k / 255.0, 1.0);
+  }
+  mapper->SetLookupTable(grey);
+  mapper->SetColorSDF(plane);
+  mapper->SetColoringModeToDistance();
+  mapper->SetColorRange(-1, 1);
+  ren->AddActor(actor);
+  ParallelView(ren);
+  win->Render();
+  const RGBImage img = GrabRGB(win);
+  int checked = 0;
+  for (int j = 0; j < Size; ++j)
+  {
+    for (int i = 0; i < Size; ++i)
+    {
+      const double x = PixelCoordinate(i);
+      const double y = PixelCoordinate(j);
+      if (x * x + y * y > 0.95) // skip the outline
+      {
+        continue;
+      }
+      const double expected = 255.0 * (y + 1.0) / 2.0;
+      ASSERT_NEAR(img.At(i, j)[0], expected, 6.0) << "pixel " << i << ", " << j;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 5000);
+
+  // The same sphere in solid colour is uniformly white: the colour did come from the field.
+  mapper->SetColoringModeToSolid();
+  win->Render();
+  const RGBImage solid = GrabRGB(win);
+  EXPECT_EQ(solid.At(Size / 2, Size / 4)[0], 255);
+}
+
+// A radius given as an expression of time: the silhouette's area follows r(t)^2.
+TEST_F(SDFMapperColoring, TimeDependentParameters)
+{
+  auto win = MakeWindow(Size, Size);
+  auto ren = AddRenderer(win);
+  vtkNew<vtkSDFSphere> sphere;
+  ASSERT_TRUE(sphere->SetParameterExpression("radius", 0, "0.6 + 0.4*t"));
+  vtkSDFMapper* mapper = nullptr;
+  auto actor = SDFActor(sphere, &mapper);
+  FlatMaterial(actor->GetProperty(), 1, 0, 0);
+  ren->AddActor(actor);
+  ParallelView(ren);
+  const double pixelArea = std::pow(2.0 * Scale / Size, 2);
+  for (double t : { 0.0, 1.0, 2.0 })
+  {
+    mapper->SetTime(t);
+    win->Render();
+    const double r = 0.6 + 0.4 * t;
+    const double area = Covered(GrabRGB(win)) * pixelArea;
+    EXPECT_NEAR(area, SilhouetteArea(r), 0.015 * SilhouetteArea(r)) << "t = " << t;
+  }
+}
+
+// The scene as data: a polydata whose field data holds the tree as JSON ("SDF") and the
+// time ("SDFTime"), as vtkSDFSceneSource produces, renders like SetSDF with SetTime.
+TEST_F(SDFMapperColoring, SceneFromInputFieldData)
+{
+  vtkNew<vtkSDFSphere> sphere;
+  ASSERT_TRUE(sphere->SetParameterExpression("radius", 0, "0.5 + 0.25*t"));
+  vtkNew<vtkPolyData> carrier;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(-1, -1, -1);
+  pts->InsertNextPoint(1, 1, 1);
+  carrier->SetPoints(pts);
+  vtkNew<vtkStringArray> json;
+  json->SetName("SDF");
+  json->InsertNextValue(vtkSDFSceneIO::WriteNode(sphere));
+  carrier->GetFieldData()->AddArray(json);
+  vtkNew<vtkDoubleArray> time;
+  time->SetName("SDFTime");
+  time->InsertNextValue(2.0);
+  carrier->GetFieldData()->AddArray(time);
+
+  auto win = MakeWindow(Size, Size);
+  auto ren = AddRenderer(win);
+  vtkNew<vtkSDFMapper> mapper;
+  mapper->SetInputData(carrier);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  FlatMaterial(actor->GetProperty(), 0, 1, 0);
+  ren->AddActor(actor);
+  ParallelView(ren);
+  win->Render();
+  const RGBImage fromInput = GrabRGB(win);
+
+  sphere->SetTime(2.0);
+  vtkNew<vtkSDFMapper> direct;
+  direct->SetSDF(sphere);
+  direct->SetTime(2.0);
+  actor->SetMapper(direct);
+  win->Render();
+  const RGBImage fromNode = GrabRGB(win);
+
+  const double r = 1.0;
+  const double area = Covered(fromInput) * std::pow(2.0 * Scale / Size, 2);
+  EXPECT_NEAR(area, SilhouetteArea(r), 0.015 * SilhouetteArea(r));
+  const ImageDiff d = Compare(fromInput, fromNode, 2);
+  EXPECT_EQ(d.Above, 0u) << d;
+}
