@@ -10,15 +10,18 @@
  * Lipschitz constant 1 and the same zero set.
  *
  * No children. Parameters: `lipschitz` (float, positive, default 1), `regionMin`,
- * `regionMax` (vec3). Input: SetFunction(vtkImplicitFunction*). The function is
- * evaluated on the CPU only: for the GPU, convert VTK's own functions with
- * vtkSDFFromImplicitFunction; this node's GLSL is a placeholder that reports an error.
+ * `regionMax` (vec3). Input: SetFunction(vtkImplicitFunction*). The CPU evaluates the
+ * function itself; the GPU cannot run arbitrary C++, so the tracer reads the same bound
+ * sampled on a GpuResolution^3 grid over the region from a 3D texture (trilinear).
+ * VTK's own functions convert exactly with vtkSDFFromImplicitFunction instead.
  */
 #ifndef vtkSDFImplicitFunction_h
 #define vtkSDFImplicitFunction_h
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
+
+class vtkImageData;
 
 class SDFTRACECORE_EXPORT vtkSDFImplicitFunction : public vtkSDFNode
 {
@@ -44,6 +47,12 @@ public:
   void SetRegion(const double b[6]);
   ///@}
 
+  ///@{
+  /** Samples per axis of the grid the GPU reads (default 64, at least 2). */
+  vtkSetClampMacro(GpuResolution, int, 2, 512);
+  vtkGetMacro(GpuResolution, int);
+  ///@}
+
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
 #endif
@@ -55,7 +64,11 @@ protected:
   void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
     std::string& floatBody, std::string& colorBody) override;
 
+  void ComputeDerivedValues(std::vector<float>& packed) override;
+
   vtkImplicitFunction* Function = nullptr;
+  int GpuResolution = 64;
+  vtkImageData* GpuGrid = nullptr;
 
 private:
   vtkSDFImplicitFunction(const vtkSDFImplicitFunction&) = delete;

@@ -9,9 +9,11 @@
 #include "vtkLookupTable.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSDFImplicitFunction.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkSDFSphere.h"
+#include "vtkSphere.h"
 #include "vtkStringArray.h"
 
 #include <cmath>
@@ -175,4 +177,28 @@ TEST_F(SDFMapperColoring, SceneFromInputFieldData)
   EXPECT_NEAR(area, SilhouetteArea(r), 0.015 * SilhouetteArea(r));
   const ImageDiff d = Compare(fromInput, fromNode, 2);
   EXPECT_EQ(d.Above, 0u) << d;
+}
+
+// Any vtkImplicitFunction through vtkSDFImplicitFunction: the GPU traces its bound from
+// the sampled grid; the silhouette matches the function's zero set.
+TEST_F(SDFMapperColoring, ImplicitFunctionAdapterTraces)
+{
+  vtkNew<vtkSphere> quadric; // |x|^2 - 1: not a distance
+  quadric->SetRadius(1.0);
+  vtkNew<vtkSDFImplicitFunction> adapter;
+  adapter->SetFunction(quadric);
+  const double region[6] = { -1.4, 1.4, -1.4, 1.4, -1.4, 1.4 };
+  adapter->SetRegion(region);
+  adapter->SetFunctionLipschitz(2.0 * 1.4 * std::sqrt(3.0)); // |grad| = 2|x| in the box
+  auto win = MakeWindow(Size, Size);
+  auto ren = AddRenderer(win);
+  auto actor = SDFActor(adapter);
+  FlatMaterial(actor->GetProperty(), 1, 1, 0);
+  ren->AddActor(actor);
+  ParallelView(ren);
+  win->Render();
+  const double area = Covered(GrabRGB(win)) * std::pow(2.0 * Scale / Size, 2);
+  // Trilinear interpolation of the 64^3 samples moves the zero set by a fraction of a
+  // grid step (0.044 here); allow 3% of the area.
+  EXPECT_NEAR(area, SilhouetteArea(1.0), 0.03 * SilhouetteArea(1.0));
 }
