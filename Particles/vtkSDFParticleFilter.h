@@ -226,7 +226,7 @@ protected:
   double Restitution = 0.5;
   double Friction = 0.3;
   double Damping = 0.0;
-  int PushOutIterations = 4;
+  int PushOutIterations = 8;
   bool UseGPU = true;
   bool AnimateSDF = true;
   vtkIdType NumberOfParticles = 1000;

@@ -49,7 +49,7 @@ struct Settings
   float Restitution = 0.5f;
   float Friction = 0.3f;
   float Damping = 0.0f;
-  int PushOutIterations = 4;
+  int PushOutIterations = 8;
 };
 
 }

@@ -16,6 +16,9 @@
 //VTK::System::Dec
 //VTK::Output::Dec
 
+// From VTK's full-screen quad vertex shader: (i + 0.5) / width at the centre of texel i.
+in vec2 texCoord;
+
 uniform sampler2D sdfParticlePositionRadius;
 uniform sampler2D sdfParticleVelocity;
 uniform vec3 sdfParticleGravity;
@@ -33,8 +36,8 @@ uniform int sdfParticleSubSteps;
 
 void main()
 {
-  // Exact texel fetches: no filtering, no texture coordinates to round.
-  ivec2 texel = ivec2(gl_FragCoord.xy);
+  // Exact texel fetches, no filtering: texCoord * size is the texel index plus one half.
+  ivec2 texel = ivec2(texCoord * vec2(textureSize(sdfParticlePositionRadius, 0)));
   vec4 pr = texelFetch(sdfParticlePositionRadius, texel, 0);
   vec4 vs = texelFetch(sdfParticleVelocity, texel, 0);
 

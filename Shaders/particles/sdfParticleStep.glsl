@@ -64,17 +64,27 @@ float sdfParticleDistance(vec3 p, float invLipschitz)
   return sdfMap(p) * invLipschitz;
 }
 
-// Unit normal from the SDF gradient by the tetrahedron technique (4 evaluations), or the
-// zero vector where the gradient vanishes.
+// Unit normal from the SDF gradient by central differences (6 evaluations, seed item 5),
+// or the zero vector where the gradient vanishes. Central differences are second-order
+// accurate, so the step e can be a good fraction of the radius; a large step keeps the
+// rounding of sdfMap (which differs by an ulp between GPU and CPU) from turning the
+// normal: its error is about ulp(d) / e.
 vec3 sdfParticleNormal(vec3 p, float e)
 {
-  float d0 = sdfMap(p + vec3(e, -e, -e));
-  float d1 = sdfMap(p + vec3(-e, -e, e));
-  float d2 = sdfMap(p + vec3(-e, e, -e));
-  float d3 = sdfMap(p + vec3(e, e, e));
-  vec3 g = vec3(d0 - d1 - d2 + d3, -d0 - d1 + d2 + d3, -d0 + d1 - d2 + d3);
+  vec3 g = vec3(sdfMap(p + vec3(e, 0.0f, 0.0f)) - sdfMap(p - vec3(e, 0.0f, 0.0f)),
+    sdfMap(p + vec3(0.0f, e, 0.0f)) - sdfMap(p - vec3(0.0f, e, 0.0f)),
+    sdfMap(p + vec3(0.0f, 0.0f, e)) - sdfMap(p - vec3(0.0f, 0.0f, e)));
   float l = length(g);
   return (l > 1e-30f) ? g * (1.0f / l) : vec3(0.0f);
+}
+
+// Normal of the surface a ball at p touches while moving along dir (unit, or zero): the
+// gradient a little beyond the centre along the motion. Where several surfaces are about
+// equally close (a concave corner) the gradient at the centre blends them; ahead of the
+// ball the one it moves into is the closest, and its normal is the one to respond to.
+vec3 sdfParticleContactNormal(vec3 p, vec3 dir, float e)
+{
+  return sdfParticleNormal(p + dir * (3.0f * e), e);
 }
 
 // Contact response at normal n with `remaining` time left in the sub-step: reflection
@@ -123,7 +133,7 @@ SDFParticleContact sdfParticleRespond(
 // needs one per face), and removes the velocity into the surface.
 SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
 {
-  float e = 0.01f * b.Radius;
+  float e = 0.1f * b.Radius;
   for (int i = 0; i < k.PushOutIterations; ++i)
   {
     float d = sdfParticleDistance(b.Position, k.InvLipschitz) - b.Radius;
@@ -136,8 +146,8 @@ SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
     {
       break;
     }
-    // A little beyond contact, so that rounding leaves the ball outside.
-    b.Position = b.Position + n * (1e-5f * b.Radius - d);
+    // A hair beyond contact, so that rounding leaves the ball outside.
+    b.Position = b.Position + n * (1e-6f * b.Radius - d);
     float vn = dot(b.Velocity, n);
     if (vn < 0.0f)
     {
@@ -152,7 +162,7 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   float r = b.Radius;
   float skin = 1e-3f * r;    // contact tolerance
   float minStep = 0.5f * r;  // smallest tracing step: below r, so no wall is crossed
-  float e = 0.01f * r;       // gradient step
+  float e = 0.1f * r;       // gradient step
   float h = k.TimeStep;
 
   b.Velocity = b.Velocity * (1.0f / (1.0f + k.Damping * h));
@@ -164,7 +174,10 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   float d = sdfParticleDistance(p, k.InvLipschitz) - r;
   if (d < skin)
   {
-    SDFParticleContact c = sdfParticleRespond(v, a, sdfParticleNormal(p, e), h, k);
+    vec3 motion = v * h + a * (0.5f * h * h);
+    float ml = length(motion);
+    vec3 dir = (ml > 0.0f) ? motion * (1.0f / ml) : vec3(0.0f);
+    SDFParticleContact c = sdfParticleRespond(v, a, sdfParticleContactNormal(p, dir, e), h, k);
     v = c.Velocity;
     a = c.Acceleration;
   }
@@ -199,8 +212,8 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
       {
         float w = (dPrev > dNext) ? clamp(max(dPrev, 0.0f) / (dPrev - dNext), 0.0f, 1.0f) : 0.0f;
         sHit = s + (sNext - s) * w;
-        // The normal where the overlap is: the surface that was hit.
-        nHit = sdfParticleNormal(q, e);
+        // The surface that was hit: the one ahead of the contact point.
+        nHit = sdfParticleContactNormal(p + delta * sHit, delta * (1.0f / L), e);
         break;
       }
       s = sNext;

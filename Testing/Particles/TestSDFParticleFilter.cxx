@@ -1,0 +1,369 @@
+// vtkSDFParticleFilter as a pipeline object: its output arrays and time steps, stepping
+// forward and backward, the emitter, the SDF from a data object, GPU against CPU,
+// reproducibility, and clear errors on bad input.
+#include "SDFParticleTestUtilities.h"
+
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkSDFSceneIO.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <cstring>
+#include <limits>
+
+using namespace sdfptest;
+
+namespace
+{
+Seeds DropSeeds(int n, double r, unsigned int seed = 1u)
+{
+  Seeds s;
+  for (int i = 0; i < n; ++i)
+  {
+    s.Add(-0.9 + 1.8 * Random01(seed), 0.2 + 1.0 * Random01(seed), -0.9 + 1.8 * Random01(seed),
+      -0.5 + Random01(seed), 0.0, -0.5 + Random01(seed), r);
+  }
+  return s;
+}
+}
+
+//------------------------------------------------------------------------------
+TEST_P(BothPaths, OutputHasPointsVerticesAndArrays)
+{
+  auto f = MakeFilter(SphereOnFloorScene(), this->GPU());
+  f->SetInputData(DropSeeds(100, 0.03).ToPolyData());
+  ASSERT_TRUE(f->UpdateTimeStep(0.0));
+  vtkPolyData* out = f->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPoints(), 100);
+  EXPECT_EQ(out->GetNumberOfVerts(), 100);
+  auto* v = out->GetPointData()->GetArray("Velocity");
+  auto* r = out->GetPointData()->GetArray("Radius");
+  auto* id = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray("Id"));
+  ASSERT_TRUE(v && r && id);
+  EXPECT_EQ(v->GetNumberOfComponents(), 3);
+  EXPECT_EQ(r->GetNumberOfComponents(), 1);
+  for (vtkIdType i = 0; i < 100; ++i)
+  {
+    EXPECT_EQ(id->GetValue(i), i);
+    EXPECT_FLOAT_EQ(static_cast<float>(r->GetComponent(i, 0)), 0.03f);
+  }
+  // The initial state is the seeds themselves.
+  Balls b = Read(f);
+  Seeds s = DropSeeds(100, 0.03);
+  for (size_t i = 0; i < 300; ++i)
+  {
+    EXPECT_FLOAT_EQ(b.P[i], static_cast<float>(s.P[i]));
+    EXPECT_FLOAT_EQ(b.V[i], static_cast<float>(s.V[i]));
+  }
+}
+
+//------------------------------------------------------------------------------
+TEST_P(BothPaths, AdvertisesTimeStepsAndStepsForward)
+{
+  auto f = MakeFilter(FloorScene(), this->GPU());
+  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  f->SetNumberOfTimeSteps(20);
+  f->SetTimeStep(0.02);
+  f->UpdateInformation();
+  vtkInformation* info = f->GetOutputInformation(0);
+  ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 21);
+  const double* t = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  EXPECT_DOUBLE_EQ(t[0], 0.0);
+  EXPECT_NEAR(t[20], 0.4, 1e-12);
+  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  EXPECT_NEAR(range[1], 0.4, 1e-12);
+
+  // Forward requests continue from the last state.
+  StepTo(f, 5);
+  EXPECT_EQ(f->GetCurrentStep(), 5);
+  EXPECT_EQ(f->GetStepsComputed(), 5);
+  Balls b10 = StepTo(f, 10);
+  EXPECT_EQ(f->GetStepsComputed(), 10);
+  EXPECT_NEAR(b10.Time, 0.2, 1e-12);
+  // A time between steps rounds to the nearest; beyond the range clamps.
+  ASSERT_TRUE(f->UpdateTimeStep(0.2 + 0.004));
+  EXPECT_EQ(f->GetCurrentStep(), 10);
+  ASSERT_TRUE(f->UpdateTimeStep(100.0));
+  EXPECT_EQ(f->GetCurrentStep(), 20);
+
+  // Backward: restarts from a checkpoint (or the start) and gives the same balls.
+  f->SetCheckpointInterval(0);
+  Balls again = StepTo(f, 10);
+  EXPECT_EQ(f->GetCurrentStep(), 10);
+  ASSERT_EQ(again.Size(), b10.Size());
+  EXPECT_EQ(0, std::memcmp(again.P.data(), b10.P.data(), again.P.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(again.V.data(), b10.V.data(), again.V.size() * sizeof(float)));
+}
+
+//------------------------------------------------------------------------------
+TEST_P(BothPaths, BackwardRequestUsesCheckpoint)
+{
+  auto f = MakeFilter(SphereOnFloorScene(), this->GPU());
+  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  f->SetNumberOfTimeSteps(40);
+  f->SetCheckpointInterval(10);
+  Balls b25 = StepTo(f, 25);
+  StepTo(f, 40);
+  const int before = f->GetStepsComputed();
+  Balls again = StepTo(f, 25);
+  // From the checkpoint at step 20: 5 steps, not 25.
+  EXPECT_EQ(f->GetStepsComputed() - before, 5);
+  EXPECT_EQ(0, std::memcmp(again.P.data(), b25.P.data(), again.P.size() * sizeof(float)));
+}
+
+//------------------------------------------------------------------------------
+TEST_P(BothPaths, ParameterChangeRestarts)
+{
+  auto f = MakeFilter(FloorScene(), this->GPU());
+  Seeds s;
+  s.Add(0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.05); // at rest on the floor
+  f->SetInputData(s.ToPolyData());
+  StepTo(f, 10);
+  f->SetRestitution(0.1);
+  Balls b = StepTo(f, 10);
+  EXPECT_EQ(f->GetStepsComputed(), 10); // from step 0 again
+  // A new SDF value restarts too.
+  auto plane = vtkSDFPlane::SafeDownCast(f->GetSDF());
+  plane->SetOffset(-0.5);
+  StepTo(f, 10);
+  EXPECT_EQ(f->GetStepsComputed(), 10);
+  Balls moved = Read(f);
+  EXPECT_FLOAT_EQ(b.P[1], 0.05f);
+  EXPECT_LT(moved.P[1], b.P[1] - 0.1f); // fell toward the lowered floor
+}
+
+//------------------------------------------------------------------------------
+TEST_P(BothPaths, EmitterPlacesBallsInRegionOutsideSDF)
+{
+  auto sdf = SphereOnFloorScene();
+  auto f = MakeFilter(sdf, this->GPU());
+  f->SetNumberOfParticles(500);
+  f->SetEmitterBounds(-0.6, 0.6, 0.05, 1.2, -0.6, 0.6);
+  f->SetRadiusRange(0.02, 0.04);
+  f->SetRandomSeed(42);
+  Balls b = StepTo(f, 0);
+  ASSERT_EQ(b.Size(), 500u);
+  double rmin = 1, rmax = 0;
+  for (size_t i = 0; i < b.Size(); ++i)
+  {
+    EXPECT_GE(b.P[3 * i], -0.6f);
+    EXPECT_LE(b.P[3 * i], 0.6f);
+    EXPECT_GE(b.P[3 * i + 1], 0.05f);
+    EXPECT_LE(b.P[3 * i + 1], 1.2f);
+    rmin = std::min<double>(rmin, b.R[i]);
+    rmax = std::max<double>(rmax, b.R[i]);
+  }
+  EXPECT_GE(rmin, 0.02 - 1e-7);
+  EXPECT_LE(rmax, 0.04 + 1e-7);
+  EXPECT_GT(rmax - rmin, 0.015);
+  EXPECT_GE(MinimumClearance(b, sdf), 0.0) << "emitted balls overlap the SDF";
+  // The same seed gives the same balls; the sphere emitter keeps to its ball.
+  auto g = MakeFilter(sdf, this->GPU());
+  g->SetNumberOfParticles(500);
+  g->SetEmitterBounds(-0.6, 0.6, 0.05, 1.2, -0.6, 0.6);
+  g->SetRadiusRange(0.02, 0.04);
+  g->SetRandomSeed(42);
+  Balls c = StepTo(g, 0);
+  EXPECT_EQ(0, std::memcmp(b.P.data(), c.P.data(), b.P.size() * sizeof(float)));
+  g->SetEmitterShapeToSphere();
+  g->SetEmitterCenter(0, 2, 0);
+  g->SetEmitterRadius(0.5);
+  Balls d = StepTo(g, 0);
+  for (size_t i = 0; i < d.Size(); ++i)
+  {
+    const double dx = d.P[3 * i], dy = d.P[3 * i + 1] - 2.0, dz = d.P[3 * i + 2];
+    EXPECT_LE(std::sqrt(dx * dx + dy * dy + dz * dz), 0.5 + 1e-5);
+  }
+}
+
+//------------------------------------------------------------------------------
+TEST_P(BothPaths, SDFFromFieldData)
+{
+  // A data object carrying the scene JSON, as the SDF sources emit it.
+  auto carrier = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkStringArray> text;
+  text->SetName("SDF");
+  text->InsertNextValue(vtkSDFSceneIO::WriteNode(FloorScene()));
+  carrier->GetFieldData()->AddArray(text);
+  auto f = vtkSmartPointer<vtkSDFParticleFilter>::New();
+  f->SetUseGPU(this->GPU());
+  f->SetInputData(DropSeeds(32, 0.05).ToPolyData());
+  f->SetInputData(1, carrier);
+  f->SetNumberOfTimeSteps(120);
+  Balls b = StepTo(f, 120);
+  ASSERT_EQ(b.Size(), 32u);
+  for (size_t i = 0; i < b.Size(); ++i)
+  {
+    EXPECT_GE(b.P[3 * i + 1], 0.05f * (1.0f - 1e-4f)); // on the floor, not through it
+  }
+}
+
+//------------------------------------------------------------------------------
+// GPU and CPU agree within 0.01 r after 50 steps: balls falling onto a sphere on the floor,
+// bouncing off it and rolling into the crevice around it. (The two compilers round sdfMap
+// differently by an ulp here and there, and bounces off curved surfaces amplify that; the
+// seeds start clear of the SDF, since pushing a ball out from deep inside a sphere
+// amplifies it most.)
+TEST_F(GPUOnly, GPUAgreesWithCPU)
+{
+  auto sdf = SphereOnFloorScene();
+  const double r = 0.03;
+  Seeds s = DropSeeds(1024, r, 9u);
+  s.RemoveOverlaps(sdf);
+  const size_t n = s.Size();
+  Balls out[2];
+  for (int gpu = 0; gpu < 2; ++gpu)
+  {
+    auto f = MakeFilter(sdf, gpu == 1);
+    f->SetInputData(s.ToPolyData());
+    f->SetRestitution(0.5);
+    f->SetFriction(0.3);
+    out[gpu] = StepTo(f, 50);
+    ASSERT_EQ(out[gpu].Size(), n);
+  }
+  double worst = 0.0;
+  size_t worstBall = 0;
+  for (size_t i = 0; i < out[0].Size(); ++i)
+  {
+    double d2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = out[0].P[3 * i + c] - out[1].P[3 * i + c];
+      d2 += d * d;
+    }
+    if (std::sqrt(d2) > worst)
+    {
+      worst = std::sqrt(d2);
+      worstBall = i;
+    }
+  }
+  std::cout << "largest GPU/CPU difference after 50 steps: " << worst / r << " radii (ball "
+            << worstBall << ")\n";
+  EXPECT_LE(worst, 0.01 * r);
+}
+
+//------------------------------------------------------------------------------
+TEST_F(GPUOnly, TwoRunsAreBitwiseIdentical)
+{
+  auto sdf = RoomScene(1.0);
+  Seeds s = DropSeeds(4096, 0.02, 4u);
+  Balls out[2];
+  for (int run = 0; run < 2; ++run)
+  {
+    auto f = MakeFilter(sdf, true);
+    f->SetInputData(s.ToPolyData());
+    out[run] = StepTo(f, 60);
+    ASSERT_EQ(out[run].Size(), 4096u);
+  }
+  EXPECT_EQ(0, std::memcmp(out[0].P.data(), out[1].P.data(), out[0].P.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(out[0].V.data(), out[1].V.data(), out[0].V.size() * sizeof(float)));
+}
+
+//------------------------------------------------------------------------------
+TEST_F(GPUOnly, RendersIntoAGivenWindow)
+{
+  // The filter shares a window (one context for simulation and drawing).
+  vtkSmartPointer<vtkRenderWindow> win;
+  auto f = MakeFilter(FloorScene(), true);
+  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  Balls own = StepTo(f, 30);
+  auto g = MakeFilter(FloorScene(), true);
+  g->SetRenderWindow(f->GetRenderWindow());
+  g->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  Balls shared = StepTo(g, 30);
+  EXPECT_EQ(g->GetRenderWindow(), f->GetRenderWindow());
+  EXPECT_EQ(0, std::memcmp(own.P.data(), shared.P.data(), own.P.size() * sizeof(float)));
+}
+
+//------------------------------------------------------------------------------
+// Bad input: a clear error from the filter, no output, no crash.
+namespace
+{
+void ExpectError(vtkSDFParticleFilter* f, const std::string& words)
+{
+  ErrorCatcher errors(f);
+  EXPECT_FALSE(f->UpdateTimeStep(0.0));
+  EXPECT_TRUE(errors.Contains(words)) << "expected an error with \"" << words << "\"; got:\n"
+                                      << errors.All();
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 0);
+}
+}
+
+TEST_P(BothPaths, ZeroBallsIsAnError)
+{
+  auto f = MakeFilter(FloorScene(), this->GPU());
+  f->SetNumberOfParticles(0);
+  ExpectError(f, "No balls");
+  // An empty seed input with no emitter count either.
+  f->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  ExpectError(f, "No balls");
+}
+
+TEST_P(BothPaths, NaNPositionIsAnError)
+{
+  Seeds s = DropSeeds(10, 0.05);
+  s.P[3 * 7 + 1] = std::numeric_limits<double>::quiet_NaN();
+  auto f = MakeFilter(FloorScene(), this->GPU());
+  f->SetInputData(s.ToPolyData());
+  ExpectError(f, "Seed point 7 has a non-finite position");
+  s = DropSeeds(10, 0.05);
+  s.V[3 * 2] = std::numeric_limits<double>::infinity();
+  f->SetInputData(s.ToPolyData());
+  ExpectError(f, "Seed point 2 has a non-finite velocity");
+}
+
+TEST_P(BothPaths, NonPositiveRadiusIsAnError)
+{
+  Seeds s = DropSeeds(10, 0.05);
+  s.R[4] = 0.0;
+  auto f = MakeFilter(FloorScene(), this->GPU());
+  f->SetInputData(s.ToPolyData());
+  ExpectError(f, "Seed point 4 has radius 0");
+  s.R[4] = -1.0;
+  f->SetInputData(s.ToPolyData());
+  ExpectError(f, "Seed point 4 has radius -1");
+  auto g = MakeFilter(FloorScene(), this->GPU());
+  g->SetRadiusRange(0.0, 0.1);
+  ExpectError(g, "RadiusRange");
+}
+
+TEST_P(BothPaths, NonPositiveTimeStepIsAnError)
+{
+  for (double dt : { 0.0, -0.01, std::numeric_limits<double>::quiet_NaN() })
+  {
+    auto f = MakeFilter(FloorScene(), this->GPU());
+    f->SetInputData(DropSeeds(10, 0.05).ToPolyData());
+    f->SetTimeStep(dt);
+    ExpectError(f, "TimeStep must be a positive number");
+  }
+  auto f = MakeFilter(FloorScene(), this->GPU());
+  f->SetInputData(DropSeeds(10, 0.05).ToPolyData());
+  f->SetSubSteps(0);
+  ExpectError(f, "SubSteps must be >= 1");
+  f->SetSubSteps(1);
+  f->SetRestitution(1.5);
+  ExpectError(f, "Restitution must be in [0, 1]");
+}
+
+TEST_P(BothPaths, MissingSDFIsAnError)
+{
+  auto f = MakeFilter(nullptr, this->GPU());
+  f->SetInputData(DropSeeds(10, 0.05).ToPolyData());
+  ExpectError(f, "No SDF");
+}
+
+TEST_F(GPUOnly, MoreBallsThanTexturesHoldIsAnError)
+{
+  auto f = MakeFilter(FloorScene(), true);
+  f->SetMaximumTextureSize(8); // 64 balls
+  f->SetInputData(DropSeeds(65, 0.05).ToPolyData());
+  ExpectError(f, "65 balls do not fit the particle textures: at most 8 x 8 = 64 balls");
+  // 64 fit, and the filter recovers.
+  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  EXPECT_TRUE(f->UpdateTimeStep(0.1));
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 64);
+}
+
+INSTANTIATE_TEST_SUITE_P(Particles, BothPaths, ::testing::Values(false, true), PathName);
