@@ -1,8 +1,9 @@
 #include "vtkSDFMesher.h"
 
-#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -10,7 +11,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkReverseSense.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFSampler.h"
 #include "vtkSDFSamplingUtilities.h"
@@ -159,6 +159,144 @@ struct ContourRuns
         this->Pieces[r] = contour->GetOutput();
       }
     }
+  }
+};
+
+// Reverses the winding of triangles in place: vtkFlyingEdges3D winds them towards
+// decreasing values, into the SDF's inside, and the output faces outwards. A parallel
+// swap of two ids per triangle; vtkReverseSense does the same serially, with a copy.
+template <typename Id>
+struct ReverseTriangles
+{
+  Id* Connectivity;
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    for (vtkIdType c = first; c < last; ++c)
+    {
+      std::swap(this->Connectivity[3 * c + 1], this->Connectivity[3 * c + 2]);
+    }
+  }
+};
+
+void Reverse(vtkPolyData* pd)
+{
+  vtkCellArray* polys = pd->GetPolys();
+  const vtkIdType n = polys->GetNumberOfCells();
+  if (polys->IsStorage64Bit())
+  {
+    ReverseTriangles<vtkTypeInt64> r{ polys->GetConnectivityArray64()->GetPointer(0) };
+    vtkSMPTools::For(0, n, r);
+  }
+  else
+  {
+    ReverseTriangles<vtkTypeInt32> r{ polys->GetConnectivityArray32()->GetPointer(0) };
+    vtkSMPTools::For(0, n, r);
+  }
+  polys->Modified();
+}
+
+// Concatenates the runs' triangle meshes into one, reversing the winding on the way.
+// Written by hand, in parallel, because vtkAppendPolyData + vtkReverseSense ran serially
+// over hundreds of small inputs and took a third of the sparse path's time.
+struct Concatenate
+{
+  const std::vector<vtkPolyData*>& Parts;
+  std::vector<vtkIdType> PointStart;
+  std::vector<vtkIdType> CellStart;
+  float* Points = nullptr;
+  vtkIdType* Connectivity = nullptr;
+
+  explicit Concatenate(const std::vector<vtkPolyData*>& parts)
+    : Parts(parts)
+    , PointStart(parts.size() + 1, 0)
+    , CellStart(parts.size() + 1, 0)
+  {
+    for (size_t i = 0; i < parts.size(); ++i)
+    {
+      this->PointStart[i + 1] = this->PointStart[i] + parts[i]->GetNumberOfPoints();
+      this->CellStart[i + 1] = this->CellStart[i] + parts[i]->GetNumberOfPolys();
+    }
+  }
+
+  template <typename Id>
+  void CopyCells(const Id* src, vtkIdType n, vtkIdType offset, vtkIdType* dst)
+  {
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      dst[3 * c] = static_cast<vtkIdType>(src[3 * c]) + offset;
+      dst[3 * c + 1] = static_cast<vtkIdType>(src[3 * c + 2]) + offset;
+      dst[3 * c + 2] = static_cast<vtkIdType>(src[3 * c + 1]) + offset;
+    }
+  }
+
+  void operator()(vtkIdType first, vtkIdType last)
+  {
+    for (vtkIdType p = first; p < last; ++p)
+    {
+      vtkPolyData* pd = this->Parts[static_cast<size_t>(p)];
+      const vtkIdType np = pd->GetNumberOfPoints();
+      float* xyz = this->Points + 3 * this->PointStart[static_cast<size_t>(p)];
+      if (auto* f = vtkFloatArray::FastDownCast(pd->GetPoints()->GetData()))
+      {
+        std::copy(f->GetPointer(0), f->GetPointer(0) + 3 * np, xyz);
+      }
+      else
+      {
+        for (vtkIdType i = 0; i < np; ++i)
+        {
+          double x[3];
+          pd->GetPoint(i, x);
+          xyz[3 * i] = static_cast<float>(x[0]);
+          xyz[3 * i + 1] = static_cast<float>(x[1]);
+          xyz[3 * i + 2] = static_cast<float>(x[2]);
+        }
+      }
+      vtkCellArray* polys = pd->GetPolys();
+      const vtkIdType nc = polys->GetNumberOfCells();
+      vtkIdType* dst = this->Connectivity + 3 * this->CellStart[static_cast<size_t>(p)];
+      const vtkIdType offset = this->PointStart[static_cast<size_t>(p)];
+      if (polys->IsStorage64Bit())
+      {
+        this->CopyCells(polys->GetConnectivityArray64()->GetPointer(0), nc, offset, dst);
+      }
+      else
+      {
+        this->CopyCells(polys->GetConnectivityArray32()->GetPointer(0), nc, offset, dst);
+      }
+    }
+  }
+
+  vtkSmartPointer<vtkPolyData> Run()
+  {
+    const vtkIdType np = this->PointStart.back();
+    const vtkIdType nc = this->CellStart.back();
+    vtkNew<vtkFloatArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    xyz->SetNumberOfTuples(np);
+    vtkNew<vtkIdTypeArray> connectivity;
+    connectivity->SetNumberOfValues(3 * nc);
+    vtkNew<vtkIdTypeArray> offsets;
+    offsets->SetNumberOfValues(nc + 1);
+    this->Points = xyz->GetPointer(0);
+    this->Connectivity = connectivity->GetPointer(0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(this->Parts.size()), 1, *this);
+    vtkIdType* o = offsets->GetPointer(0);
+    vtkSMPTools::For(0, nc + 1,
+      [o](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType c = first; c < last; ++c)
+        {
+          o[c] = 3 * c;
+        }
+      });
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    points->SetData(xyz);
+    out->SetPoints(points);
+    vtkNew<vtkCellArray> polys;
+    polys->SetData(offsets, connectivity);
+    out->SetPolys(polys);
+    return out;
   }
 };
 
@@ -340,31 +478,15 @@ int vtkSDFMesher::RequestData(
         this->GridBytes = static_cast<vtkIdType>(contour.LargestRun) *
           static_cast<vtkIdType>(sizeof(float)) * vtkSMPTools::GetEstimatedNumberOfThreads();
 
-        vtkNew<vtkAppendPolyData> append;
-        append->UserManagedInputsOn();
-        vtkIdType count = 0;
-        for (const auto& p : parts)
-        {
-          count += p ? 1 : 0;
-        }
-        append->SetNumberOfInputs(static_cast<int>(count));
-        int next = 0;
+        std::vector<vtkPolyData*> nonEmpty;
         for (const auto& p : parts)
         {
           if (p)
           {
-            append->SetInputDataByNumber(next++, p);
+            nonEmpty.push_back(p);
           }
         }
-        if (count > 0)
-        {
-          append->Update();
-          surface = append->GetOutput();
-        }
-        else
-        {
-          surface = vtkSmartPointer<vtkPolyData>::New();
-        }
+        surface = Concatenate(nonEmpty).Run();
       }
       else
       {
@@ -409,6 +531,7 @@ int vtkSDFMesher::RequestData(
         contour->ComputeScalarsOff();
         contour->Update();
         surface = contour->GetOutput();
+        Reverse(surface);
       }
 
       if (this->MergePoints && surface->GetNumberOfPoints() > 0)
@@ -419,17 +542,6 @@ int vtkSDFMesher::RequestData(
         clean->SetAbsoluteTolerance(0.0);
         clean->Update();
         surface = clean->GetOutput();
-      }
-      // vtkFlyingEdges3D winds its triangles towards decreasing values, into the SDF's
-      // inside; reverse them so that they face outwards, as STL and PLY readers expect.
-      if (surface->GetNumberOfCells() > 0)
-      {
-        vtkNew<vtkReverseSense> reverse;
-        reverse->SetInputData(surface);
-        reverse->ReverseCellsOn();
-        reverse->ReverseNormalsOff();
-        reverse->Update();
-        surface = reverse->GetOutput();
       }
       if (this->ComputeNormals && surface->GetNumberOfPoints() > 0)
       {

@@ -48,6 +48,7 @@ struct Result
 {
   bool Ok = false;
   double Ms = 0.0;
+  double CpuMs = 0.0;
   double PeakMiB = 0.0;
   double BufferMiB = 0.0;
   long long Triangles = -1;
@@ -90,10 +91,14 @@ Result InChild(Job job)
   {
     close(fd[0]);
     const double start = ResidentMiB();
+    rusage before;
+    getrusage(RUSAGE_SELF, &before);
     Result r = job();
     rusage usage;
     getrusage(RUSAGE_SELF, &usage);
     r.PeakMiB = usage.ru_maxrss / 1024.0 - start; // ru_maxrss is in KiB on Linux
+    auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+    r.CpuMs = ms(usage.ru_utime) + ms(usage.ru_stime) - ms(before.ru_utime) - ms(before.ru_stime);
     const ssize_t written = write(fd[1], &r, sizeof(r));
     _exit(written == static_cast<ssize_t>(sizeof(r)) ? 0 : 1);
   }
@@ -344,14 +349,14 @@ int main(int argc, char** argv)
     vtkSMPTools::GetBackend(), env ? env : "(unset)", vtkSDFSampler::GetSMPBackend(),
     vtkSDFSampler::GetSMPNumberOfThreads());
   std::printf("SDF: the default scene at t = %g (Lipschitz %.3f)\n\n", time, sdf->GetLipschitz());
-  std::printf("| task | grid | method | ms | speed-up | peak MiB | buffer MiB | evaluations | "
-              "triangles |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| task | grid | method | wall ms | speed-up | CPU ms | peak MiB | buffer MiB | "
+              "evaluations | triangles |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   auto row = [](const char* task, int n, const char* method, const Result& r, double baseMs)
   {
     if (!r.Ok)
     {
-      std::printf("| %s | %d^3 | %s | failed | | | | | |\n", task, n, method);
+      std::printf("| %s | %d^3 | %s | failed | | | | | | |\n", task, n, method);
       return;
     }
     char speed[32] = "1.0x (base)";
@@ -364,8 +369,8 @@ int main(int argc, char** argv)
     {
       std::snprintf(tris, sizeof(tris), "%lld", r.Triangles);
     }
-    std::printf("| %s | %d^3 | %s | %.0f | %s | %.0f | %.1f | %lld | %s |\n", task, n, method, r.Ms,
-      speed, r.PeakMiB, r.BufferMiB, r.Evaluations, tris);
+    std::printf("| %s | %d^3 | %s | %.0f | %s | %.0f | %.0f | %.1f | %lld | %s |\n", task, n,
+      method, r.Ms, speed, r.CpuMs, r.PeakMiB, r.BufferMiB, r.Evaluations, tris);
     std::fflush(stdout);
   };
 
@@ -396,11 +401,18 @@ int main(int argc, char** argv)
     row("meshing", n, "vtkSDFMesher sparse", sparseMesh, denseMesh.Ok ? denseMesh.Ms : 0.0);
     if (vtkMesh.Ok && sparseMesh.Ok)
     {
-      std::printf("|  |  | (sparse vs vtkSampleFunction + vtkFlyingEdges3D: %.1fx) | | | | | | |\n",
+      std::printf(
+        "|  |  | (sparse vs vtkSampleFunction + vtkFlyingEdges3D: %.1fx) | | | | | | | |\n",
         vtkMesh.Ms / sparseMesh.Ms);
     }
   }
-  std::printf("\npeak MiB: growth of the resident set of the process that ran the row "
-              "(ru_maxrss); buffer MiB: largest grid buffer held.\n");
+  std::printf("\nspeed-up: wall-clock ratio to the row marked base. CPU ms: user + system time "
+              "of all threads. peak MiB: growth of the resident set of the process that ran the "
+              "row (ru_maxrss); buffer MiB: largest grid buffer held.\n");
+  double load[3];
+  if (getloadavg(load, 3) == 3)
+  {
+    std::printf("load average at the end: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
+  }
   return 0;
 }
