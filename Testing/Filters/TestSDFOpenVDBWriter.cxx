@@ -1,0 +1,417 @@
+// vtkSDFOpenVDBWriter: the level set of a sphere against OpenVDB's own
+// tools::createLevelSetSphere, voxel for voxel; file metadata and compression; atomic
+// writes and every bad input.
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkSDFOpenVDBWriter.h"
+#include "vtkSDFPlane.h"
+#include "vtkSDFRoundedBox.h"
+#include "vtkSDFSceneIO.h"
+#include "vtkSDFSphere.h"
+#include "vtkSDFTwist.h"
+#include "vtkSmartPointer.h"
+
+#include <openvdb/io/File.h>
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/LevelSetSphere.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <dirent.h>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+std::string OutputPath(const std::string& name)
+{
+  return std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/" + name;
+}
+
+bool FileExists(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+long FileSize(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : -1;
+}
+
+/** Names in the test output folder that start with prefix (leftover temporaries). */
+std::vector<std::string> FilesStartingWith(const std::string& prefix)
+{
+  std::vector<std::string> names;
+  if (DIR* d = opendir(SDFTRACE_TEST_OUTPUT_DIR))
+  {
+    while (dirent* e = readdir(d))
+    {
+      const std::string n = e->d_name;
+      if (n.compare(0, prefix.size(), prefix) == 0)
+      {
+        names.push_back(n);
+      }
+    }
+    closedir(d);
+  }
+  return names;
+}
+
+/** Collects the ErrorEvent messages of one object while it lives. */
+class Errors
+{
+public:
+  explicit Errors(vtkObject* o)
+    : Object(o)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* data)
+      { static_cast<Errors*>(self)->Text += std::string(static_cast<const char*>(data)) + "\n"; });
+    this->Tag = o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+  ~Errors() { this->Object->RemoveObserver(this->Tag); }
+  bool Has(const std::string& s) const { return this->Text.find(s) != std::string::npos; }
+  std::string Text;
+
+private:
+  vtkObject* Object;
+  vtkNew<vtkCallbackCommand> Command;
+  unsigned long Tag = 0;
+};
+
+vtkSmartPointer<vtkSDFSphere> UnitSphere()
+{
+  auto s = vtkSmartPointer<vtkSDFSphere>::New();
+  s->SetCenter(0, 0, 0);
+  s->SetRadius(1.0);
+  return s;
+}
+
+openvdb::FloatGrid::Ptr ReadFloatGrid(const std::string& path, const std::string& name)
+{
+  openvdb::io::File file(path);
+  file.open(false);
+  openvdb::GridBase::Ptr base = file.readGrid(name);
+  file.close();
+  return openvdb::gridPtrCast<openvdb::FloatGrid>(base);
+}
+
+class OpenVDBWriter : public ::testing::Test
+{
+protected:
+  void SetUp() override { openvdb::initialize(); }
+};
+
+//------------------------------------------------------------------------------
+TEST_F(OpenVDBWriter, SphereMatchesCreateLevelSetSphere)
+{
+  const float h = 2.0f / 256.0f;
+  const float halfWidth = 3.0f;
+  const std::string path = OutputPath("sphere_256.vdb");
+  auto sphere = UnitSphere();
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(sphere);
+  writer->SetVoxelSize(h);
+  writer->SetHalfWidth(halfWidth);
+  writer->SetGridName("sphere");
+  writer->SetFileName(path.c_str());
+  const auto tw = std::chrono::steady_clock::now();
+  ASSERT_EQ(writer->Write(), 1);
+  std::cout << "Write() "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count()
+            << " s\n";
+
+  const auto t0 = std::chrono::steady_clock::now();
+  openvdb::FloatGrid::Ptr ref = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+    1.0f, openvdb::Vec3f(0.0f), h, halfWidth);
+  const double refSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "writer build " << writer->GetBuildTime() << " s (" << writer->GetLeafCount()
+            << " leaves, " << writer->GetSkippedLeafCount()
+            << " skipped unsampled); createLevelSetSphere " << refSeconds << " s\n";
+
+  openvdb::FloatGrid::Ptr ours = ReadFloatGrid(path, "sphere");
+  ASSERT_TRUE(ours);
+  EXPECT_EQ(ref->activeVoxelCount(), 1234086u);
+  EXPECT_EQ(ours->activeVoxelCount(), ref->activeVoxelCount());
+  EXPECT_EQ(static_cast<openvdb::Index64>(writer->GetActiveVoxelCount()), ours->activeVoxelCount());
+  EXPECT_EQ(ours->getGridClass(), openvdb::GRID_LEVEL_SET);
+  EXPECT_FLOAT_EQ(ours->background(), halfWidth * h);
+  EXPECT_FLOAT_EQ(ours->background(), ref->background());
+  EXPECT_TRUE(ours->transform() == ref->transform());
+  EXPECT_DOUBLE_EQ(ours->voxelSize()[0], h);
+  // Voxel (i, j, k) is centred at world (i, j, k) * h.
+  const openvdb::Vec3d w = ours->transform().indexToWorld(openvdb::Coord(10, -3, 7));
+  EXPECT_DOUBLE_EQ(w[0], 10.0 * h);
+  EXPECT_DOUBLE_EQ(w[1], -3.0 * h);
+  EXPECT_DOUBLE_EQ(w[2], 7.0 * h);
+
+  // Every active voxel of the reference is active in ours with the same value; with
+  // equal counts the active sets are then equal.
+  openvdb::FloatGrid::ConstAccessor acc = ours->getConstAccessor();
+  size_t missing = 0;
+  size_t differ = 0;
+  double maxDiff = 0.0;
+  for (auto it = ref->cbeginValueOn(); it; ++it)
+  {
+    const openvdb::Coord ijk = it.getCoord();
+    float v = 0.0f;
+    if (!acc.probeValue(ijk, v))
+    {
+      ++missing;
+      continue;
+    }
+    const double d = std::abs(static_cast<double>(v) - static_cast<double>(*it));
+    maxDiff = std::max(maxDiff, d);
+    differ += d > 1e-6 * h ? 1 : 0;
+  }
+  EXPECT_EQ(missing, 0u);
+  EXPECT_EQ(differ, 0u) << "largest difference " << maxDiff;
+  // Inactive values carry the sign: inside the sphere -background, outside +background.
+  EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(0, 0, 0)), -halfWidth * h);
+  EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(0, 60, 0)), -halfWidth * h);
+  EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(200, 0, 0)), halfWidth * h);
+  EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(100, 100, 100)), halfWidth * h);
+  // Most leaves are ruled out from their centre alone.
+  EXPECT_GT(writer->GetSkippedLeafCount(), 4 * writer->GetLeafCount());
+}
+
+//------------------------------------------------------------------------------
+TEST_F(OpenVDBWriter, MetadataNameAndCompression)
+{
+  auto sphere = UnitSphere();
+  sphere->SetCenter(0.25, -0.5, 0.15);
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(sphere);
+  writer->SetVoxelSize(0.05);
+  writer->SetHalfWidth(4.0);
+  writer->SetGridName("ball");
+  // OpenVDB never zips level sets (Archive::setGridCompression drops COMPRESS_ZIP for
+  // them), so zip and none both store the active mask only.
+  const char* expected[3] = { "active values", "active values", "blosc + active values" };
+  for (int mode = vtkSDFOpenVDBWriter::NONE; mode <= vtkSDFOpenVDBWriter::BLOSC; ++mode)
+  {
+    if (mode == vtkSDFOpenVDBWriter::BLOSC && !vtkSDFOpenVDBWriter::IsBloscAvailable())
+    {
+      continue;
+    }
+    const std::string path = OutputPath("ball_" + std::to_string(mode) + ".vdb");
+    writer->SetCompression(mode);
+    writer->SetFileName(path.c_str());
+    ASSERT_EQ(writer->Write(), 1) << "compression " << mode;
+    openvdb::FloatGrid::Ptr g = ReadFloatGrid(path, "ball");
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->metaValue<std::string>("file_compression"), expected[mode]);
+    EXPECT_EQ(g->getName(), "ball");
+    EXPECT_EQ(g->getGridClass(), openvdb::GRID_LEVEL_SET);
+    EXPECT_FLOAT_EQ(g->background(), 0.2f);
+    EXPECT_DOUBLE_EQ(g->metaValue<double>("sdftrace:lipschitz"), 1.0);
+    EXPECT_DOUBLE_EQ(g->metaValue<double>("sdftrace:half_width"), 4.0);
+    const std::string json = g->metaValue<std::string>("sdftrace:scene");
+    std::string error;
+    vtkSmartPointer<vtkSDFNode> back;
+    back.TakeReference(vtkSDFSceneIO::ReadNode(json, error));
+    ASSERT_TRUE(back) << error;
+    EXPECT_STREQ(back->GetNodeType(), "sphere");
+    EXPECT_DOUBLE_EQ(back->GetParameter("center", 1), -0.5);
+    // Values are the SDF's, within the band of 4 voxels.
+    openvdb::FloatGrid::ConstAccessor acc = g->getConstAccessor();
+    const openvdb::Coord surface(25, -10, 3); // (1.25, -0.5, 0.15)
+    float v = 0.0f;
+    EXPECT_TRUE(acc.probeValue(surface, v));
+    EXPECT_NEAR(v, 0.0f, 1e-6f);
+    for (int k = -3; k <= 3; ++k)
+    {
+      EXPECT_TRUE(acc.isValueOn(surface.offsetBy(k, 0, 0)));
+      EXPECT_NEAR(acc.getValue(surface.offsetBy(k, 0, 0)), 0.05f * k, 1e-6f);
+    }
+    EXPECT_FALSE(acc.isValueOn(surface.offsetBy(4, 0, 0)));
+  }
+  EXPECT_TRUE(FilesStartingWith("ball_0.vdb.tmp").empty());
+}
+
+//------------------------------------------------------------------------------
+TEST_F(OpenVDBWriter, BoundsOfTwistedScene)
+{
+  // A Lipschitz-corrected bound (L > 1): the skip rule divides by L, so no part of the
+  // band is lost; compare with a dense scan of the same voxels.
+  auto box = vtkSmartPointer<vtkSDFRoundedBox>::New();
+  box->SetSize(0.3, 1.0, 0.3);
+  box->SetRadius(0.05);
+  auto twist = vtkSmartPointer<vtkSDFTwist>::New();
+  twist->AddChild(box);
+  twist->SetRate(1.5);
+  ASSERT_GT(twist->GetLipschitz(), 1.0);
+  const double h = 0.04;
+  const std::string path = OutputPath("twist.vdb");
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(twist);
+  writer->SetVoxelSize(h);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  openvdb::FloatGrid::Ptr g = ReadFloatGrid(path, "sdf");
+  ASSERT_TRUE(g);
+  EXPECT_DOUBLE_EQ(g->metaValue<double>("sdftrace:lipschitz"), twist->GetLipschitz());
+  openvdb::FloatGrid::ConstAccessor acc = g->getConstAccessor();
+  const float bg = static_cast<float>(3 * h);
+  size_t expected = 0;
+  size_t wrong = 0;
+  for (int k = -30; k <= 30; ++k)
+  {
+    for (int j = -40; j <= 40; ++j)
+    {
+      for (int i = -30; i <= 30; ++i)
+      {
+        const float d = twist->Evaluate(glm::vec3(i * h, j * h, k * h));
+        const bool on = std::abs(d) < bg;
+        expected += on ? 1 : 0;
+        float v = 0.0f;
+        const bool active = acc.probeValue(openvdb::Coord(i, j, k), v);
+        wrong += (active != on || (on && v != d) || (!on && v != (d > 0 ? bg : -bg))) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(g->activeVoxelCount(), expected);
+}
+
+//------------------------------------------------------------------------------
+TEST_F(OpenVDBWriter, UnboundedSDFNeedsARegion)
+{
+  vtkNew<vtkSDFPlane> plane;
+  plane->SetNormal(0, 1, 0);
+  plane->SetOffset(0.2);
+  const std::string path = OutputPath("plane.vdb");
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(plane);
+  writer->SetVoxelSize(0.1);
+  writer->SetFileName(path.c_str());
+  {
+    Errors e(writer);
+    EXPECT_EQ(writer->Write(), 0);
+    EXPECT_TRUE(e.Has("unbounded")) << e.Text;
+  }
+  writer->SetRegion(-1, 1, -1, 1, -1, 1);
+  ASSERT_EQ(writer->Write(), 1);
+  openvdb::FloatGrid::Ptr g = ReadFloatGrid(path, "sdf");
+  ASSERT_TRUE(g);
+  openvdb::FloatGrid::ConstAccessor acc = g->getConstAccessor();
+  EXPECT_NEAR(acc.getValue(openvdb::Coord(0, 2, 0)), 0.0f, 1e-6f);
+  EXPECT_NEAR(acc.getValue(openvdb::Coord(5, 3, -5)), 0.1f, 1e-6f);
+  EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(0, -8, 0)), -0.3f);
+}
+
+//------------------------------------------------------------------------------
+TEST_F(OpenVDBWriter, BadInputsAreErrors)
+{
+  auto sphere = UnitSphere();
+  const std::string path = OutputPath("bad.vdb");
+  std::remove(path.c_str());
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  Errors e(writer);
+
+  writer->SetFileName(path.c_str());
+  writer->SetVoxelSize(0.1);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_TRUE(e.Has("No SDF")) << e.Text;
+
+  writer->SetSDF(sphere);
+  writer->SetFileName(nullptr);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_TRUE(e.Has("file name")) << e.Text;
+
+  writer->SetFileName(path.c_str());
+  for (double h : { 0.0, -1.0, std::nan("") })
+  {
+    writer->SetVoxelSize(h);
+    EXPECT_EQ(writer->Write(), 0);
+  }
+  EXPECT_TRUE(e.Has("voxel size must be a positive number")) << e.Text;
+  writer->SetVoxelSize(0.1);
+
+  writer->SetHalfWidth(1.0);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_TRUE(e.Has("half width")) << e.Text;
+  writer->SetHalfWidth(3.0);
+
+  writer->SetGridName("");
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_TRUE(e.Has("grid name")) << e.Text;
+  writer->SetGridName("sdf");
+
+  writer->SetVoxelSize(1e-6);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_TRUE(e.Has("MaximumCandidateLeaves")) << e.Text;
+  writer->SetVoxelSize(0.1);
+
+  writer->SetRegion(5, 6, 5, 6, 5, 6); // does not meet the sphere's bounds
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_TRUE(e.Has("empty")) << e.Text;
+  writer->SetRegion(0, -1, 0, -1, 0, -1);
+
+  if (!vtkSDFOpenVDBWriter::IsBloscAvailable())
+  {
+    writer->SetCompressionToBlosc();
+    EXPECT_EQ(writer->Write(), 0);
+    EXPECT_TRUE(e.Has("Blosc")) << e.Text;
+    writer->SetCompressionToZip();
+  }
+  EXPECT_FALSE(FileExists(path));
+
+  // Unwritable paths (as root, permissions do not stop us: use paths that cannot be).
+  for (const std::string bad : { std::string("/nonexistent-sdftrace-dir/x.vdb"),
+         OutputPath("bad.vdb/inside.vdb"), std::string(SDFTRACE_TEST_OUTPUT_DIR) })
+  {
+    e.Text.clear();
+    if (bad.find("bad.vdb/") != std::string::npos)
+    {
+      std::ofstream(path) << "a file, not a directory";
+    }
+    writer->SetFileName(bad.c_str());
+    EXPECT_EQ(writer->Write(), 0) << bad;
+    EXPECT_TRUE(e.Has("Cannot write " + bad)) << e.Text;
+  }
+  std::remove(path.c_str());
+}
+
+//------------------------------------------------------------------------------
+TEST_F(OpenVDBWriter, FailedWriteKeepsThePreviousFile)
+{
+  const std::string path = OutputPath("keep.vdb");
+  auto sphere = UnitSphere();
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(sphere);
+  writer->SetVoxelSize(0.1);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  const long size = FileSize(path);
+  ASSERT_GT(size, 0);
+  // A failure before writing and a failure of the rename (the target is a directory)
+  // both leave the old file and no temporary.
+  {
+    Errors e(writer);
+    writer->SetHalfWidth(0.5);
+    EXPECT_EQ(writer->Write(), 0);
+  }
+  EXPECT_EQ(FileSize(path), size);
+  writer->SetHalfWidth(3.0);
+  const std::string dir = OutputPath("keepdir.vdb");
+  mkdir(dir.c_str(), 0755);
+  {
+    Errors e(writer);
+    writer->SetFileName(dir.c_str());
+    EXPECT_EQ(writer->Write(), 0);
+    EXPECT_TRUE(e.Has("Cannot write")) << e.Text;
+  }
+  rmdir(dir.c_str());
+  EXPECT_TRUE(FilesStartingWith("keepdir.vdb.tmp").empty());
+  EXPECT_TRUE(ReadFloatGrid(path, "sdf"));
+}
+}
