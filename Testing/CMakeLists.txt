@@ -20,7 +20,7 @@ function (sdftrace_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${_t_LABELS}")
 endfunction ()
 
-foreach (_dir Core Rendering Filters Particles Tools Python Examples Benchmarks)
+foreach (_dir Core Rendering Filters Particles Tools Python Examples ParaView Benchmarks)
   if (_dir STREQUAL "Filters" AND NOT TARGET SDFTrace::Filters)
     continue ()
   endif ()

@@ -24,7 +24,7 @@
         <Hints><Widget type="multi_line"/></Hints>
         <Documentation>Inline scene or node JSON; takes precedence over the file.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="AnimationTimeRange" label="Time Range"
+      <DoubleVectorProperty name="AnimationTimeRange" label="Animation Time Range"
         command="SetTimeRange" number_of_elements="2" default_values="0 6.283185307179586">
         <Documentation>Time range advertised to the animation for a time-dependent SDF.</Documentation>
       </DoubleVectorProperty>
@@ -309,7 +309,7 @@
       <Hints><ShowInMenu category="SDF"/></Hints>
     </SourceProxy>
 
-    <SourceProxy name="SDFCylinder" class="vtkSDFPrimitiveSource" label="SDF Infinite Cylinder">
+    <SourceProxy name="SDFInfiniteCylinder" class="vtkSDFPrimitiveSource" label="SDF Infinite Cylinder">
       <Documentation short_help="An infinite cylinder along Y (unbounded: ProxyBounds is the box shown).">
         An infinite cylinder along Y (unbounded: ProxyBounds is the box shown). The output is the primitive's box carrying its SDF as field data; show it
         with the "SDF Surface" representation, or combine and transform it with the SDF

@@ -1,0 +1,68 @@
+# pvbatch and pvpython tests of the ParaView plugin (label paraview; the MPI one also
+# mpi). They need an X server for ParaView's (X-only) render windows:
+#   xvfb-run -a -s "-screen 0 1024x768x24" ctest -L paraview --output-on-failure
+# Baselines: Testing/Baselines/ParaView*.png; SDFTRACE_UPDATE_BASELINES=1 rewrites them,
+# a missing one fails.
+if (NOT SDFTRACE_HAVE_PARAVIEW)
+  return ()
+endif ()
+find_program(SDFTRACE_PVBATCH pvbatch)
+find_program(SDFTRACE_PVPYTHON pvpython)
+if (NOT SDFTRACE_PVBATCH OR NOT SDFTRACE_PVPYTHON)
+  message(STATUS "SDFTrace: pvbatch or pvpython not found, no ParaView tests")
+  return ()
+endif ()
+
+set(_pv_dir "${SDFTRACE_TEST_OUTPUT_DIR}/paraview")
+file(MAKE_DIRECTORY "${_pv_dir}")
+set(_pv_scene "${CMAKE_CURRENT_SOURCE_DIR}/paraview_scene.json")
+# The plugin target is defined after Testing/ (Plugin/ParaView): a generator expression
+# resolves it at generation time.
+set(_pv_args
+  --plugin "$<TARGET_FILE:SDFTrace>"
+  --scene "${_pv_scene}"
+  --baselines "${SDFTRACE_TEST_DATA_DIR}"
+  --out "${_pv_dir}")
+
+# The VTK path's frames of the same scene (vtkSDFSceneBuilder + vtkSDFMapper, through
+# the command-line tool), which the ParaView frames must match.
+add_test(NAME sdftrace.paraview.reference
+  COMMAND "${CMAKE_COMMAND}"
+    "-DSDFTRACE=$<TARGET_FILE:sdftrace>" "-DSCENE=${_pv_scene}" "-DOUT=${_pv_dir}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RenderReference.cmake")
+set_tests_properties(sdftrace.paraview.reference PROPERTIES
+  LABELS "paraview" TIMEOUT 120 FIXTURES_SETUP sdftrace_paraview_reference)
+
+# pvpython loads the plugin and finds its proxies and the representation type.
+add_test(NAME sdftrace.paraview.pvpython
+  COMMAND "${SDFTRACE_PVPYTHON}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_load_plugin.py" ${_pv_args})
+
+# pvbatch renders the scene, follows the animation time, runs the SDF filters and
+# mixes the SDF with a mesh; compared with baselines and the VTK path.
+add_test(NAME sdftrace.paraview.render
+  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_render.py" ${_pv_args}
+    --reference "t0=${_pv_dir}/reference-t0.png"
+    --reference "t1.5=${_pv_dir}/reference-t1.5.png")
+set_tests_properties(sdftrace.paraview.render PROPERTIES
+  FIXTURES_REQUIRED sdftrace_paraview_reference)
+
+# A saved state with SDF proxies reloads and renders the same frame.
+add_test(NAME sdftrace.paraview.state
+  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_state.py" ${_pv_args})
+
+set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
+  sdftrace.paraview.state PROPERTIES LABELS "paraview" TIMEOUT 300)
+
+# Two ranks composited by IceT equal the one-rank baseline.
+find_program(SDFTRACE_MPIEXEC NAMES mpiexec mpirun)
+if (SDFTRACE_MPIEXEC)
+  add_test(NAME sdftrace.paraview.mpi
+    COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+      "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_render.py" ${_pv_args} --mpi)
+  set_tests_properties(sdftrace.paraview.mpi PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 300)
+endif ()

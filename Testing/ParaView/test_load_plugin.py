@@ -1,0 +1,47 @@
+"""pvpython: the plugin loads, its sources and filters are proxies with the expected
+properties, the SDF Surface representation type is offered for polydata and for
+unstructured grids, and a bad scene file is an error, not a crash."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sdf_pv_test as T  # noqa: E402
+
+from paraview.simple import Show, CreateView, servermanager  # noqa: E402
+from paraview import simple  # noqa: E402
+
+args = T.parse_args()
+T.load_plugin(args.plugin)
+
+for name in ("SDFScene", "SDFSphere", "SDFBox", "SDFRoundedBox", "SDFTorus", "SDFCapsule",
+             "SDFCappedCylinder", "SDFInfiniteCylinder", "SDFCone", "SDFEllipsoid", "SDFPlane",
+             "SDFCombine", "SDFTransform"):
+    T.check(hasattr(simple, name), "paraview.simple has no %s after LoadPlugin" % name)
+
+scene = simple.SDFScene(FileName=args.scene)
+for prop in ("FileName", "SceneText", "AnimationTimeRange", "NumberOfTimeSteps",
+             "TimestepValues", "TimeRange", "ProxyBounds"):
+    T.check(prop in scene.ListProperties(), "SDF Scene has no property " + prop)
+scene.NumberOfTimeSteps = 5
+scene.UpdatePipelineInformation()
+T.check(len(scene.TimestepValues) == 5, "time steps: %s" % list(scene.TimestepValues))
+scene.UpdatePipeline(0.0)
+text = servermanager.Fetch(scene).GetFieldData().GetAbstractArray("SDF").GetValue(0)
+T.check('"type": "difference"' in text, "unexpected SDF: " + text[:100])
+
+view = CreateView("RenderView")
+display = Show(scene, view)
+T.check("SDF Surface" in display.Representation.Available,
+        "representation types: %s" % display.Representation.Available)
+
+# An unstructured grid carrying the SDF field is offered the type too.
+grid = simple.AppendDatasets(Input=scene)
+gd = Show(grid, view)
+T.check("SDF Surface" in gd.Representation.Available,
+        "unstructured grid representation types: %s" % gd.Representation.Available)
+
+# A missing file: an error reported by the source, an empty output, no crash.
+bad = simple.SDFScene(FileName="/nonexistent/scene.json")
+bad.UpdatePipeline()
+T.check(bad.GetDataInformation().GetNumberOfPoints() == 0, "a missing file gave points")
+print("OK")
