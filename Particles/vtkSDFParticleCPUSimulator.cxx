@@ -80,6 +80,7 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   k.InvLipschitz = static_cast<float>(1.0 / lipschitz);
   k.PushOutIterations = s.PushOutIterations;
   k.SubSteps = s.SubSteps;
+  k.SDFChanged = s.SDFChanged ? 1 : 0;
 
   float* pr = this->Balls.PositionRadius.data();
   float* vs = this->Balls.VelocitySpare.data();

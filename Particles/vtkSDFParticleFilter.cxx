@@ -74,6 +74,8 @@ struct vtkSDFParticleFilter::Internals
   vtkSmartPointer<vtkSDFNode> InputSDF; // the SDF read from port 1
   std::string InputSDFText;
   int LastRequestedStep = 0;
+  std::vector<float> LastPackedValues; // the SDF of the last step computed
+  vtkSDFNode* LastSDF = nullptr;       // (compared, never dereferenced)
 
   /** Balls from the seeds or the emitter, checked; false with an error on bad input. */
   static bool BuildInitialState(
@@ -486,9 +488,16 @@ int vtkSDFParticleFilter::RequestData(
   const double limit = this->CheckpointMemoryLimit * 1024.0 * 1024.0;
   State current;
   bool haveCurrent = false;
+  std::vector<float> packed;
   while (this->CurrentStep < target)
   {
     setTime(this->CurrentStep);
+    // A moved or edited SDF voids the clearance bounds the balls carry between steps.
+    packed.clear();
+    sdf->AppendPackedValues(packed);
+    settings.SDFChanged = packed != in.LastPackedValues || sdf != in.LastSDF;
+    in.LastPackedValues = packed;
+    in.LastSDF = sdf;
     if (!sim->Step(sdf, settings))
     {
       vtkErrorMacro(<< "Step " << this->CurrentStep << " failed: " << sim->GetLastError());

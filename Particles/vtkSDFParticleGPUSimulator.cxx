@@ -472,6 +472,7 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   program->SetUniformf("sdfParticleInvLipschitz", static_cast<float>(1.0 / lipschitz));
   program->SetUniformi("sdfParticlePushOutIterations", s.PushOutIterations);
   program->SetUniformi("sdfParticleSubSteps", s.SubSteps);
+  program->SetUniformi("sdfParticleSDFChanged", s.SDFChanged ? 1 : 0);
   this->Writer->CollectUniformValues(this->UniformValues);
   program->SetUniform1fv(
     "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());

@@ -23,7 +23,7 @@ namespace particles
 struct State
 {
   std::vector<float> PositionRadius; // x, y, z, radius per ball
-  std::vector<float> VelocitySpare;  // vx, vy, vz, spare per ball
+  std::vector<float> VelocitySpare;  // vx, vy, vz, clearance bound (0: unknown) per ball
 
   vtkIdType GetNumberOfBalls() const
   {
@@ -50,6 +50,8 @@ struct Settings
   float Friction = 0.3f;
   float Damping = 0.0f;
   int PushOutIterations = 8;
+  /** The SDF differs from the last step's: the clearance bounds cached per ball are void. */
+  bool SDFChanged = true;
 };
 
 }

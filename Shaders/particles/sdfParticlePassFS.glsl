@@ -8,10 +8,10 @@
 // library, `float sdfMap(vec3 p)`) and the SDF ParticleStep Dec tag with
 // sdfParticleStep.glsl; VTK's System and Output Dec tags are filled by its shader cache.
 // Inputs: the "read" set, sdfParticlePositionRadius (xyz centre, w radius) and
-// sdfParticleVelocity (xyz velocity, w spare), RGBA32F, one ball per texel; the step's
+// sdfParticleVelocity (xyz velocity, w clearance bound), RGBA32F, one ball per texel; the step's
 // parameters as uniforms.
 // Outputs: gl_FragData[0] the new centre and radius, gl_FragData[1] the new velocity
-// and spare channel.
+// and clearance bound.
 
 //VTK::System::Dec
 //VTK::Output::Dec
@@ -29,6 +29,7 @@ uniform float sdfParticleDamping;
 uniform float sdfParticleInvLipschitz;
 uniform int sdfParticlePushOutIterations;
 uniform int sdfParticleSubSteps;
+uniform int sdfParticleSDFChanged;
 
 //SDF::Scene::Dec
 
@@ -56,6 +57,7 @@ void main()
   k.InvLipschitz = sdfParticleInvLipschitz;
   k.PushOutIterations = sdfParticlePushOutIterations;
   k.SubSteps = sdfParticleSubSteps;
+  k.SDFChanged = sdfParticleSDFChanged;
 
   b = sdfParticleStep(b, k);
   gl_FragData[0] = vec4(b.Position, b.Radius);

@@ -9,10 +9,12 @@
 // Requires: `float sdfMap(vec3 p)`, the scene's distance (or distance bound), declared
 // before this file: the GPU side gets it from vtkSDFGLSLWriter, the CPU side calls the
 // node's Evaluate().
-// Inputs: an SDFParticle (centre, radius, velocity) and SDFParticleParameters.
+// Inputs: an SDFParticle (centre, radius, velocity, clearance bound) and
+// SDFParticleParameters.
 // Output: sdfParticleStep() returns the ball after Parameters.SubSteps sub-steps.
 //
 // Each sub-step of length h:
+//  0. a ball whose cached clearance bound exceeds its motion just moves (no evaluation);
 //  1. damping; push-out of a ball that overlaps the surface (a seed, a moving SDF);
 //  2. a ball touching the surface at the start (d - r < skin) gets a contact response;
 //  3. the ball moves along its parabola for the rest of the sub-step; the chord from the
@@ -31,7 +33,7 @@ struct SDFParticle
   vec3 Position;
   float Radius;   // <= 0 marks an unused texel: the ball is returned unchanged
   vec3 Velocity;
-  float Spare;    // carried through unchanged (the fourth channel of the velocity texture)
+  float Spare;    // a lower bound of (distance - radius) at the centre, 0 when unknown
 };
 
 struct SDFParticleParameters
@@ -44,6 +46,7 @@ struct SDFParticleParameters
   float InvLipschitz;    // 1 / Lipschitz constant of sdfMap: sdfMap * InvLipschitz <= distance
   int PushOutIterations;
   int SubSteps;
+  int SDFChanged;        // 1: the SDF changed since the last step, the bounds in Spare are void
 };
 
 // Velocity and acceleration after a contact response.
@@ -162,16 +165,35 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   float r = b.Radius;
   float skin = 1e-3f * r;    // contact tolerance
   float minStep = 0.5f * r;  // smallest tracing step: below r, so no wall is crossed
-  float e = 0.1f * r;       // gradient step
+  float e = 0.1f * r;        // gradient step
   float h = k.TimeStep;
 
   b.Velocity = b.Velocity * (1.0f / (1.0f + k.Damping * h));
-  b = sdfParticlePushOut(b, k);
   vec3 p = b.Position;
   vec3 v = b.Velocity;
   vec3 a = k.Gravity;
 
+  // Conservative advancement: Spare holds a lower bound of d - r at the centre from the
+  // last clear sub-step (0: unknown). While it exceeds the motion, the ball moves without
+  // evaluating the SDF at all; the result is the same as with the evaluation.
+  vec3 freeDelta = v * h + a * (0.5f * h * h);
+  float freeL = length(freeDelta);
+  if (b.Spare >= freeL + skin)
+  {
+    b.Position = p + freeDelta;
+    b.Velocity = v + a * h;
+    b.Spare = b.Spare - freeL;
+    return b;
+  }
+
   float d = sdfParticleDistance(p, k.InvLipschitz) - r;
+  if (d < 0.0f)
+  {
+    b = sdfParticlePushOut(b, k);
+    p = b.Position;
+    v = b.Velocity;
+    d = sdfParticleDistance(p, k.InvLipschitz) - r;
+  }
   if (d < skin)
   {
     vec3 motion = v * h + a * (0.5f * h * h);
@@ -183,7 +205,8 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   }
 
   float remaining = h;
-  bool clear = false; // the whole motion stayed clear of the surface
+  bool clear = false;      // the whole motion stayed clear of the surface
+  float clearBound = 0.0f; // then: the clearance bound at the new centre
   for (int seg = 0; seg < SDF_PARTICLE_SEGMENTS; ++seg)
   {
     vec3 delta = v * remaining + a * (0.5f * remaining * remaining);
@@ -194,6 +217,7 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
       p = p + delta;
       v = v + a * remaining;
       clear = seg == 0 && d >= L + skin;
+      clearBound = d - L; // the centre moved by L and the distance is 1-Lipschitz
       remaining = 0.0f;
       break;
     }
@@ -246,6 +270,7 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
 
   b.Position = p;
   b.Velocity = v;
+  b.Spare = clear ? clearBound : 0.0f;
   if (!clear)
   {
     b = sdfParticlePushOut(b, k);
@@ -258,6 +283,10 @@ SDFParticle sdfParticleStep(SDFParticle b, SDFParticleParameters k)
   if (!(b.Radius > 0.0f))
   {
     return b;
+  }
+  if (k.SDFChanged != 0)
+  {
+    b.Spare = 0.0f;
   }
   for (int i = 0; i < k.SubSteps; ++i)
   {

@@ -6,3 +6,4 @@ target_link_libraries(sdftrace_benchmark PRIVATE
 vtk_module_autoinit(TARGETS sdftrace_benchmark MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 include(FiltersBenchmark.cmake OPTIONAL)
+include(ParticlesBenchmark.cmake OPTIONAL)

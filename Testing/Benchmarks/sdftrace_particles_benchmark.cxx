@@ -1,0 +1,246 @@
+// sdftrace_particles_benchmark -- ball-steps per second of vtkSDFParticleFilter in the
+// default scene, GPU ping-pong path and CPU reference side by side in one run.
+//
+//   sdftrace_particles_benchmark [--counts 1024,16384,262144,1048576] [--seconds S]
+//                                [--substeps N] [--max-steps M] [--paths gpu,cpu]
+//
+// Balls (radius 0.1 .. 0.2) are emitted in and around the default scene's SDF (outside
+// it), so they fall onto, bounce off and roll on the sphere, the twisted column and the
+// box/torus blend. After a warm-up step (shader compilation, upload) each path is timed
+// over as many steps as fit in S seconds (at least 2, at most M), requested in one
+// update: the steps run back to back and the state is read back once at the end, as in
+// an animation that renders every few steps. A ball-step is one ball advanced by one
+// time step of N sub-steps (default 1). Prints a Markdown table. Not a test: numbers
+// depend on the machine; name the machine (and that the "GPU" may be llvmpipe).
+#include "vtkFloatingPointExceptions.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderWindow.h"
+#include "vtkSDFDefaultScene.h"
+#include "vtkSDFNode.h"
+#include "vtkSDFParticleFilter.h"
+#include "vtkSDFScene.h"
+#include "vtkSmartPointer.h"
+
+#include <cfenv>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <sys/resource.h>
+
+namespace
+{
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+// User + system time of the whole process (llvmpipe's threads and the SMP threads
+// included): on a shared machine this measures the work, the wall clock the waiting too.
+double CPUSeconds()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec +
+    1e-6 * u.ru_stime.tv_usec;
+}
+
+struct Result
+{
+  double BallSteps = 0.0;    // per second of wall-clock time
+  double BallStepsCPU = 0.0; // per second of CPU time (all threads)
+  double MsPerStep = 0.0;
+  int Steps = 0;
+  bool OK = false;
+};
+
+Result Run(vtkSDFNode* sdf, vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps,
+  vtkRenderWindow* win)
+{
+  Result res;
+  vtkNew<vtkSDFParticleFilter> f;
+  f->SetSDF(sdf);
+  f->SetUseGPU(gpu);
+  if (gpu)
+  {
+    f->SetRenderWindow(win);
+  }
+  f->SetNumberOfParticles(n);
+  f->SetEmitterBounds(-9.0, 9.0, -4.0, 12.0, -9.0, 9.0);
+  f->SetRadiusRange(0.1, 0.2);
+  f->SetRandomSeed(1);
+  f->SetTimeStep(1.0 / 60.0);
+  f->SetSubSteps(substeps);
+  f->SetRestitution(0.5);
+  f->SetFriction(0.3);
+  f->SetCheckpointInterval(0);
+  f->SetNumberOfTimeSteps(100000);
+  // Warm-up: emission, shader build, upload and one step.
+  if (!f->UpdateTimeStep(f->GetTimeStep()))
+  {
+    return res;
+  }
+  // One short timed run to size the measured one.
+  double t0 = Now();
+  if (!f->UpdateTimeStep(3 * f->GetTimeStep()))
+  {
+    return res;
+  }
+  const double perStep = (Now() - t0) / 2.0;
+  int steps = static_cast<int>(seconds / std::max(perStep, 1e-6));
+  steps = std::max(2, std::min(steps, maxSteps));
+  const int start = f->GetCurrentStep();
+  t0 = Now();
+  const double c0 = CPUSeconds();
+  if (!f->UpdateTimeStep((start + steps) * f->GetTimeStep()))
+  {
+    return res;
+  }
+  const double elapsed = Now() - t0;
+  const double cpu = CPUSeconds() - c0;
+  res.Steps = f->GetCurrentStep() - start;
+  res.MsPerStep = 1000.0 * elapsed / res.Steps;
+  res.BallSteps = static_cast<double>(n) * res.Steps / elapsed;
+  res.BallStepsCPU = static_cast<double>(n) * res.Steps / std::max(cpu, 1e-9);
+  res.OK = true;
+  return res;
+}
+
+std::string Format(const Result& r)
+{
+  if (!r.OK)
+  {
+    return "- | - | -";
+  }
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "%.3g | %.3g | %.2f", r.BallSteps, r.BallStepsCPU, r.MsPerStep);
+  return buf;
+}
+}
+
+int main(int argc, char** argv)
+{
+  vtkFloatingPointExceptions::Disable();
+  std::feclearexcept(FE_ALL_EXCEPT);
+  std::vector<long long> counts = { 1024, 16384, 262144, 1048576 };
+  double seconds = 2.0;
+  int substeps = 1;
+  int maxSteps = 200;
+  bool runGPU = true;
+  bool runCPU = true;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i];
+    const std::string v = argv[i + 1];
+    if (a == "--counts")
+    {
+      counts.clear();
+      std::stringstream s(v);
+      std::string item;
+      while (std::getline(s, item, ','))
+      {
+        counts.push_back(std::atoll(item.c_str()));
+      }
+    }
+    else if (a == "--seconds")
+    {
+      seconds = std::atof(v.c_str());
+    }
+    else if (a == "--substeps")
+    {
+      substeps = std::atoi(v.c_str());
+    }
+    else if (a == "--max-steps")
+    {
+      maxSteps = std::atoi(v.c_str());
+    }
+    else if (a == "--paths")
+    {
+      runGPU = v.find("gpu") != std::string::npos;
+      runCPU = v.find("cpu") != std::string::npos;
+    }
+    else
+    {
+      std::fprintf(stderr, "sdftrace_particles_benchmark: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  for (long long c : counts)
+  {
+    if (c <= 0)
+    {
+      std::fprintf(stderr, "sdftrace_particles_benchmark: counts must be positive\n");
+      return 2;
+    }
+  }
+
+  vtkSmartPointer<vtkSDFScene> scene;
+  scene.TakeReference(vtkSDFDefaultScene::CreateScene());
+  vtkSDFNode* sdf = scene->GetSDF();
+  // One window for every GPU run: one context, one shader compilation.
+  vtkSmartPointer<vtkRenderWindow> win = vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
+  win->SetOffScreenRendering(1);
+  win->SetSize(1, 1);
+  std::string renderer = "not run";
+  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(win);
+  if (runGPU && ogl && ogl->IsA("vtkXOpenGLRenderWindow") && !std::getenv("DISPLAY"))
+  {
+    std::fprintf(stderr, "sdftrace_particles_benchmark: no DISPLAY: run under xvfb-run, or "
+                         "--paths cpu\n");
+    return 1;
+  }
+  if (runGPU && ogl)
+  {
+    ogl->Initialize();
+    // "OpenGL renderer string: <name>" is one line of the capability report.
+    const std::string caps = ogl->ReportCapabilities();
+    const std::string key = "OpenGL renderer string:";
+    const size_t at = caps.find(key);
+    if (at != std::string::npos)
+    {
+      const size_t end = caps.find('\n', at);
+      renderer = caps.substr(at + key.size() + 1, end == std::string::npos ? end : end - at - key.size() - 1);
+    }
+  }
+
+  std::printf("Default scene, balls of radius 0.1-0.2 emitted in and around it, dt = 1/60 s, "
+              "%d sub-step(s) per step.\n",
+    substeps);
+  std::printf("GPU: %s; CPU reference: vtkSMPTools STDThread, %u hardware threads.\n",
+    renderer.c_str(), std::thread::hardware_concurrency());
+  double load[3] = { 0.0, 0.0, 0.0 };
+  if (FILE* f = std::fopen("/proc/loadavg", "r"))
+  {
+    if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3)
+    {
+      load[0] = -1.0;
+    }
+    std::fclose(f);
+  }
+  std::printf("Load average at start: %.2f (wall-clock rates share the cores with that load; "
+              "the per-CPU-second rates do not).\n\n",
+    load[0]);
+  std::printf("| balls | GPU ball-steps/s | GPU ball-steps/CPU-s | GPU ms/step | "
+              "CPU ball-steps/s | CPU ball-steps/CPU-s | CPU ms/step | GPU/CPU |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+  for (long long c : counts)
+  {
+    const Result g = runGPU ? Run(sdf, c, true, substeps, seconds, maxSteps, win) : Result();
+    const Result p = runCPU ? Run(sdf, c, false, substeps, seconds, maxSteps, win) : Result();
+    char ratio[32] = "-";
+    if (g.OK && p.OK)
+    {
+      std::snprintf(ratio, sizeof(ratio), "%.2f", g.BallSteps / p.BallSteps);
+    }
+    std::printf("| %lld | %s | %s | %s |\n", c, Format(g).c_str(), Format(p).c_str(), ratio);
+    std::fflush(stdout);
+  }
+  return 0;
+}
