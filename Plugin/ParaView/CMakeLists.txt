@@ -1,17 +1,20 @@
 # The SDFTrace ParaView plugin (built when ParaView is found, SDFTRACE_HAVE_PARAVIEW).
 #
-# Representation/ is a VTK module, SDFTrace::ParaView (the "SDF Surface" representation
-# and its mapper), built here like the project's other modules. SDFTrace/ is the plugin:
-# its paraview.plugin and the server-manager XML of the sources, filters and the
-# representation. The plugin wraps SDFTrace::ParaView and SDFTrace::Filters for ParaView's
-# client-server layer, so the XML proxies can create their classes.
+# Two VTK modules are built here like the project's other modules:
+# - Representation/: SDFTrace::ParaView, the "SDF Surface" representation and its mapper;
+# - Pipeline/: SDFTrace::ParaViewPipeline, pipeline forms (the SDF from an input) of the
+#   sampler, mesher, mesh accuracy and OpenVDB writer of SDFTrace::Filters.
+# SDFTrace/ is the plugin: its paraview.plugin and the server-manager XML. The plugin
+# wraps these modules and SDFTrace::Filters for ParaView's client-server layer, so the
+# XML proxies can create their classes.
 #
-# The module file is named sdftrace-paraview.module, not vtk.module, so that the
-# top-level scan of Plugin/ (vtk_module_find_modules) does not see a module that needs
-# ParaView.
+# The module files are not named vtk.module so that the top-level scan of Plugin/
+# (vtk_module_find_modules) does not see modules that need ParaView.
 vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/sdftrace-paraview.module"
-  REQUEST_MODULES SDFTrace::ParaView
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/Representation/sdftrace-paraview.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Pipeline/sdftrace-paraview-pipeline.module"
+  REQUEST_MODULES SDFTrace::ParaView SDFTrace::ParaViewPipeline
   PROVIDES_MODULES sdftrace_paraview_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

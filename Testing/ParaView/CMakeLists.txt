@@ -53,8 +53,13 @@ add_test(NAME sdftrace.paraview.state
   COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
     "${CMAKE_CURRENT_SOURCE_DIR}/test_state.py" ${_pv_args})
 
+# Sampling, meshing, mesh accuracy and OpenVDB proxies after the SDF Scene source.
+add_test(NAME sdftrace.paraview.pipeline
+  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_pipeline.py" ${_pv_args})
+
 set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
-  sdftrace.paraview.state PROPERTIES LABELS "paraview" TIMEOUT 300)
+  sdftrace.paraview.state sdftrace.paraview.pipeline PROPERTIES LABELS "paraview" TIMEOUT 300)
 
 # Two ranks composited by IceT equal the one-rank baseline.
 find_program(SDFTRACE_MPIEXEC NAMES mpiexec mpirun)

@@ -1,5 +1,7 @@
-<!-- Filters of SDFTrace that map SDFs to SDFs: their inputs and outputs are the boxes
-     carrying node trees in their field data (vtkSDFFieldData). -->
+<!-- Filters of SDFTrace. Combine and Transform map SDFs to SDFs: their inputs and
+     outputs are the boxes carrying node trees in their field data (vtkSDFFieldData).
+     Sample, Mesh and Mesh Accuracy turn the SDF an input carries into an image, a mesh
+     and mesh errors (SDFTrace::ParaViewPipeline over SDFTrace::Filters). -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="SDFCombine" class="vtkSDFCombine" label="SDF Combine">
@@ -166,6 +168,128 @@
       <DoubleVectorProperty name="ProxyBounds" command="SetProxyBounds" number_of_elements="6"
         default_values="0 -1 0 -1 0 -1" panel_visibility="advanced">
         <Documentation>Box output for an unbounded result, and a limit of a bounded one.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="SDF"/></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SDFSample" class="vtkSDFSampleFilter" label="SDF Sample">
+      <Documentation short_help="Samples an SDF on a regular grid.">
+        Samples the input's SDF on a grid over its padded bounds (vtkSDFSampler): point
+        data Distance (and Gradient). The image keeps the SDF arrays.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Documentation>Data carrying an SDF.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SampleDimensions" command="SetSampleDimensions"
+        number_of_elements="3" default_values="64 64 64">
+        <IntRangeDomain name="range" min="2 2 2"/>
+        <Documentation>Points of the grid along X, Y and Z.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BoundsPadding" command="SetBoundsPadding"
+        number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Growth of the SDF's bounds on each side, a fraction of the largest side.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ComputeGradients" command="SetComputeGradients"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also output the gradient.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NarrowBand" command="SetNarrowBand" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Exact values only within BandWidth of the surface, clamped beyond.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BandWidth" command="SetBandWidth" number_of_elements="1"
+        default_values="0">
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+          property="NarrowBand" value="1"/></Hints>
+        <Documentation>Half width of the band (0: three voxels).</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="SDF"/></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SDFMesh" class="vtkSDFMeshFilter" label="SDF Mesh">
+      <Documentation short_help="Triangulates an SDF's iso-surface.">
+        Meshes the input's SDF with flying edges on a grid over its padded bounds
+        (vtkSDFMesher, sparse narrow-band blocks by default). The mesh keeps the SDF
+        arrays, so SDF Mesh Accuracy can compare the two.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Documentation>Data carrying an SDF.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SampleDimensions" command="SetSampleDimensions"
+        number_of_elements="3" default_values="64 64 64">
+        <IntRangeDomain name="range" min="2 2 2"/>
+        <Documentation>Points of the grid along X, Y and Z.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BoundsPadding" command="SetBoundsPadding"
+        number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Growth of the SDF's bounds on each side, a fraction of the largest side.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="IsoValue" command="SetIsoValue" number_of_elements="1"
+        default_values="0">
+        <Documentation>The level of the surface (0: the SDF's own surface).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Sparse" command="SetSparse" number_of_elements="1"
+        default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Sample only the blocks that may hold the surface.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeNormals" command="SetComputeNormals"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Point normals from the SDF's gradient.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="SDF"/></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SDFMeshAccuracy" class="vtkSDFMeshAccuracyFilter"
+      label="SDF Mesh Accuracy">
+      <Documentation short_help="Distance and normal errors of a mesh against an SDF.">
+        Adds DistanceError and NormalError point arrays (and summary field arrays) to a
+        surface mesh, measured against an SDF: the SDF input when given, else the mesh's
+        own SDF arrays (SDF Mesh keeps them).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The surface mesh.</Documentation>
+      </InputProperty>
+      <InputProperty name="SDF" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Data carrying the SDF (optional).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="IsoValue" command="SetIsoValue" number_of_elements="1"
+        default_values="0">
+        <Documentation>The level the mesh represents.</Documentation>
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="SDF"/></Hints>
     </SourceProxy>

@@ -1,0 +1,13 @@
+# Pipeline forms of the Filters classes that take their SDF through SetSDF(): each reads
+# the SDF from an input's field data (vtkSDFFieldData), so ParaView can chain them after
+# the SDF sources. Wrapped for ParaView by the plugin (SDFTrace/CMakeLists.txt).
+set(classes
+  vtkSDFMeshAccuracyFilter
+  vtkSDFMeshFilter
+  vtkSDFSampleFilter)
+if (SDFTRACE_HAVE_OPENVDB)
+  list(APPEND classes vtkSDFOpenVDBFileWriter)
+endif ()
+vtk_module_add_module(SDFTrace::ParaViewPipeline
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkSDFPipelineUtilities.h)
