@@ -166,6 +166,7 @@ int vtkSDFOpenVDBWriter::Write()
   // The farthest voxel centre of a leaf lies 3.5 sqrt(3) voxels from the leaf's centre;
   // the small margin absorbs the float rounding of the evaluation.
   const double reach = 3.5 * std::sqrt(3.0) * h + band;
+  const double octantReach = 1.5 * std::sqrt(3.0) * h + band;
   auto originOf = [&](size_t c)
   {
     return openvdb::Coord(lo[0] + 8 * static_cast<int>(c % nx),
@@ -194,20 +195,43 @@ int vtkSDFOpenVDBWriter::Write()
             ++localSkipped;
             continue;
           }
+          // The same test on the leaf's eight 4^3 octants skips most of the voxels of
+          // a leaf the surface only grazes; a skipped octant keeps its centre's sign.
           auto leaf = std::make_unique<LeafT>(origin, background, false);
-          for (openvdb::Index n = 0; n < LeafT::SIZE; ++n)
+          for (int octant = 0; octant < 8; ++octant)
           {
-            const openvdb::Coord ijk = leaf->offsetToGlobalCoord(n);
-            const glm::vec3 p(static_cast<float>(ijk[0] * h), static_cast<float>(ijk[1] * h),
-              static_cast<float>(ijk[2] * h));
-            const float d = sdf->Evaluate(p);
-            if (std::abs(d) < background)
+            const openvdb::Coord corner =
+              origin.offsetBy((octant & 4) ? 4 : 0, (octant & 2) ? 4 : 0, (octant & 1) ? 4 : 0);
+            const glm::vec3 mid(static_cast<float>((corner[0] + 1.5) * h),
+              static_cast<float>((corner[1] + 1.5) * h), static_cast<float>((corner[2] + 1.5) * h));
+            const double dm = sdf->Evaluate(mid);
+            if (std::abs(dm) / lipschitz >
+              octantReach + 0.01 * h + 1e-6 * (std::abs(dm) + glm::length(mid)))
             {
-              leaf->setValueOn(n, d);
+              if (dm < 0.0)
+              {
+                for (openvdb::Index n = 0; n < 64; ++n)
+                {
+                  leaf->setValueOff(corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3), -background);
+                }
+              }
+              continue;
             }
-            else
+            for (openvdb::Index n = 0; n < 64; ++n)
             {
-              leaf->setValueOff(n, d > 0.0f ? background : -background);
+              const openvdb::Coord ijk = corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3);
+              const glm::vec3 p(static_cast<float>(ijk[0] * h), static_cast<float>(ijk[1] * h),
+                static_cast<float>(ijk[2] * h));
+              const float d = sdf->Evaluate(p);
+              const openvdb::Index offset = LeafT::coordToOffset(ijk);
+              if (std::abs(d) < background)
+              {
+                leaf->setValueOn(offset, d);
+              }
+              else
+              {
+                leaf->setValueOff(offset, d > 0.0f ? background : -background);
+              }
             }
           }
           if (!leaf->isEmpty())
@@ -240,10 +264,6 @@ int vtkSDFOpenVDBWriter::Write()
     {
       tree.addLeaf(built[c]); // the tree takes ownership
       built[c] = nullptr;
-    }
-    else if (sign[c] < 0)
-    {
-      tree.addTile(1, originOf(c), -background, false);
     }
   }
   built.clear();

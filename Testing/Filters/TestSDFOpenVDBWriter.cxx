@@ -20,6 +20,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <dirent.h>
 #include <fstream>
 #include <string>
@@ -122,20 +123,27 @@ TEST_F(OpenVDBWriter, SphereMatchesCreateLevelSetSphere)
   writer->SetHalfWidth(halfWidth);
   writer->SetGridName("sphere");
   writer->SetFileName(path.c_str());
+  // Wall and process CPU time (all threads): the machine may be shared, CPU time is the
+  // steadier measure of work.
   const auto tw = std::chrono::steady_clock::now();
+  const std::clock_t cw = std::clock();
   ASSERT_EQ(writer->Write(), 1);
+  const double writeCPU = double(std::clock() - cw) / CLOCKS_PER_SEC;
   std::cout << "Write() "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count()
-            << " s\n";
+            << " s wall including the file\n";
 
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   openvdb::FloatGrid::Ptr ref = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
     1.0f, openvdb::Vec3f(0.0f), h, halfWidth);
+  const double refCPU = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const double refSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "writer build " << writer->GetBuildTime() << " s (" << writer->GetLeafCount()
-            << " leaves, " << writer->GetSkippedLeafCount()
-            << " skipped unsampled); createLevelSetSphere " << refSeconds << " s\n";
+  std::cout << "writer build " << writer->GetBuildTime() << " s wall (" << writer->GetLeafCount()
+            << " leaves, " << writer->GetSkippedLeafCount() << " skipped unsampled), Write() CPU "
+            << writeCPU << " s; createLevelSetSphere " << refSeconds << " s wall, CPU " << refCPU
+            << " s\n";
 
   openvdb::FloatGrid::Ptr ours = ReadFloatGrid(path, "sphere");
   ASSERT_TRUE(ours);
