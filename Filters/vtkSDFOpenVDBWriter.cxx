@@ -10,6 +10,7 @@
 #include <openvdb/tools/SignedFloodFill.h>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <glm/glm.hpp>
@@ -22,6 +23,7 @@
 #include <cstring>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -163,57 +165,67 @@ int vtkSDFOpenVDBWriter::Write()
   const size_t ny = static_cast<size_t>(leaves[1]);
   const size_t count = static_cast<size_t>(candidates);
 
-  // The farthest voxel centre of a leaf lies 3.5 sqrt(3) voxels from the leaf's centre;
-  // the small margin absorbs the float rounding of the evaluation.
+  // A leaf's farthest voxel centre lies 3.5 sqrt(3) voxels from the leaf's centre, an
+  // octant's 1.5 sqrt(3) voxels from its own; the small margin absorbs the float
+  // rounding of the evaluation.
   const double reach = 3.5 * std::sqrt(3.0) * h + band;
   const double octantReach = 1.5 * std::sqrt(3.0) * h + band;
+  auto ruledOut = [&](const glm::vec3& p, double d, double r)
+  { return std::abs(d) / lipschitz > r + 0.01 * h + 1e-6 * (std::abs(d) + glm::length(p)); };
   auto originOf = [&](size_t c)
   {
     return openvdb::Coord(lo[0] + 8 * static_cast<int>(c % nx),
       lo[1] + 8 * static_cast<int>((c / nx) % ny), lo[2] + 8 * static_cast<int>(c / (nx * ny)));
   };
-  std::vector<LeafT*> built(count, nullptr);
-  // Leaves not built are tiles whose sign the SDF gives at their centre (-1 inside).
-  std::vector<signed char> sign(count, 0);
+  auto centreOf = [&](const openvdb::Coord& corner, double half)
+  {
+    return glm::vec3(static_cast<float>((corner[0] + half) * h),
+      static_cast<float>((corner[1] + half) * h), static_cast<float>((corner[2] + half) * h));
+  };
+  using LeafList = std::vector<LeafT*>;
+  tbb::enumerable_thread_specific<LeafList> built;
   std::atomic<vtkIdType> skipped(0);
+  auto deleteBuilt = [&]()
+  {
+    for (LeafList& list : built)
+    {
+      for (LeafT* leaf : list)
+      {
+        delete leaf;
+      }
+      list.clear();
+    }
+  };
   try
   {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 16),
       [&](const auto& range)
       {
+        LeafList& mine = built.local();
         vtkIdType localSkipped = 0;
         for (size_t c = range.begin(); c != range.end(); ++c)
         {
           const openvdb::Coord origin = originOf(c);
-          const glm::vec3 centre(static_cast<float>((origin[0] + 3.5) * h),
-            static_cast<float>((origin[1] + 3.5) * h), static_cast<float>((origin[2] + 3.5) * h));
-          const double dc = sdf->Evaluate(centre);
-          const double margin = 0.01 * h + 1e-6 * (std::abs(dc) + glm::length(centre));
-          if (std::abs(dc) / lipschitz > reach + margin)
+          const glm::vec3 centre = centreOf(origin, 3.5);
+          if (ruledOut(centre, sdf->Evaluate(centre), reach))
           {
-            sign[c] = dc < 0.0 ? -1 : 1;
             ++localSkipped;
             continue;
           }
-          // The same test on the leaf's eight 4^3 octants skips most of the voxels of
-          // a leaf the surface only grazes; a skipped octant keeps its centre's sign.
+          // The same test on the leaf's eight 4^3 octants skips most of the voxels of a
+          // leaf the surface only grazes; a skipped octant keeps its centre's sign.
           auto leaf = std::make_unique<LeafT>(origin, background, false);
           for (int octant = 0; octant < 8; ++octant)
           {
             const openvdb::Coord corner =
               origin.offsetBy((octant & 4) ? 4 : 0, (octant & 2) ? 4 : 0, (octant & 1) ? 4 : 0);
-            const glm::vec3 mid(static_cast<float>((corner[0] + 1.5) * h),
-              static_cast<float>((corner[1] + 1.5) * h), static_cast<float>((corner[2] + 1.5) * h));
-            const double dm = sdf->Evaluate(mid);
-            if (std::abs(dm) / lipschitz >
-              octantReach + 0.01 * h + 1e-6 * (std::abs(dm) + glm::length(mid)))
+            const glm::vec3 mid = centreOf(corner, 1.5);
+            const float dm = sdf->Evaluate(mid);
+            if (ruledOut(mid, dm, octantReach))
             {
-              if (dm < 0.0)
+              for (openvdb::Index n = 0; n < 64 && dm < 0.0f; ++n)
               {
-                for (openvdb::Index n = 0; n < 64; ++n)
-                {
-                  leaf->setValueOff(corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3), -background);
-                }
+                leaf->setValueOff(corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3), -background);
               }
               continue;
             }
@@ -236,11 +248,7 @@ int vtkSDFOpenVDBWriter::Write()
           }
           if (!leaf->isEmpty())
           {
-            built[c] = leaf.release();
-          }
-          else
-          {
-            sign[c] = dc < 0.0 ? -1 : 1;
+            mine.push_back(leaf.release());
           }
         }
         skipped += localSkipped;
@@ -248,53 +256,63 @@ int vtkSDFOpenVDBWriter::Write()
   }
   catch (const std::exception& e)
   {
-    for (LeafT* leaf : built)
-    {
-      delete leaf;
-    }
+    deleteBuilt();
     vtkErrorMacro(<< "Building the level set failed: " << e.what());
     return 0;
   }
 
   openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
   openvdb::FloatTree& tree = grid->tree();
-  for (size_t c = 0; c < count; ++c)
+  for (LeafList& list : built)
   {
-    if (built[c])
+    for (LeafT*& leaf : list)
     {
-      tree.addLeaf(built[c]); // the tree takes ownership
-      built[c] = nullptr;
+      tree.addLeaf(leaf); // the tree takes ownership
+      leaf = nullptr;
     }
   }
-  built.clear();
   // The flood fill signs the inactive tiles from the band's leaves; for a closed surface
   // inside the region it agrees with the SDF everywhere, and pruneLevelSet collapses the
   // uniform nodes. Where the region cuts the surface open (a clipped plane, say) a node
-  // without leaves takes its first tile's sign, which may be wrong: those tiles get the
-  // SDF's sign back, and the exact tools::prune keeps nodes of mixed sign.
+  // without leaves takes its first tile's sign, which may be wrong: each leaf-sized tile
+  // whose sign differs from the SDF's at its centre gets the SDF's, and the exact
+  // tools::prune keeps nodes of mixed sign.
   openvdb::tools::signedFloodFill(tree);
-  std::vector<size_t> wrong;
-  {
-    openvdb::FloatGrid::ConstAccessor acc = grid->getConstAccessor();
-    for (size_t c = 0; c < count; ++c)
+  tbb::enumerable_thread_specific<std::vector<std::pair<openvdb::Coord, bool>>> wrong;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 64),
+    [&](const auto& range)
     {
-      if (sign[c] != 0 && (acc.getValue(originOf(c)) < 0.0f) != (sign[c] < 0))
+      openvdb::FloatGrid::ConstAccessor acc = grid->getConstAccessor();
+      auto& mine = wrong.local();
+      for (size_t c = range.begin(); c != range.end(); ++c)
       {
-        wrong.push_back(c);
+        const openvdb::Coord origin = originOf(c);
+        if (!acc.probeConstLeaf(origin))
+        {
+          const bool in = sdf->Evaluate(centreOf(origin, 3.5)) < 0.0f;
+          if ((acc.getValue(origin) < 0.0f) != in)
+          {
+            mine.emplace_back(origin, in);
+          }
+        }
       }
+    });
+  bool repaired = false;
+  for (const auto& list : wrong)
+  {
+    for (const auto& tile : list)
+    {
+      tree.addTile(1, tile.first, tile.second ? -background : background, false);
+      repaired = true;
     }
   }
-  if (wrong.empty())
+  if (repaired)
   {
-    openvdb::tools::pruneLevelSet(tree);
+    openvdb::tools::prune(tree);
   }
   else
   {
-    for (size_t c : wrong)
-    {
-      tree.addTile(1, originOf(c), sign[c] < 0 ? -background : background, false);
-    }
-    openvdb::tools::prune(tree);
+    openvdb::tools::pruneLevelSet(tree);
   }
   grid->setTransform(openvdb::math::Transform::createLinearTransform(h));
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
