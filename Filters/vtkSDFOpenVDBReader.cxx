@@ -87,6 +87,8 @@ bool vtkSDFOpenVDBReader::CanReadFile(const char* fileName)
 bool vtkSDFOpenVDBReader::ReadGrid()
 {
   Internals& in = *this->Internal;
+  // The error code is set directly: SetErrorCode() would modify the reader (and so
+  // invalidate this cache and the pipeline's) from inside a request.
   const std::string file = this->FileName ? this->FileName : "";
   if (in.Grid && in.File == file && in.Name == this->GridName && in.ReadTime > this->GetMTime())
   {
@@ -98,7 +100,7 @@ bool vtkSDFOpenVDBReader::ReadGrid()
   if (file.empty())
   {
     vtkErrorMacro(<< "No file name: call SetFileName()");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    this->ErrorCode = vtkErrorCode::NoFileNameError;
     return false;
   }
   std::string name = this->GridName;
@@ -129,7 +131,7 @@ bool vtkSDFOpenVDBReader::ReadGrid()
       {
         vtkErrorMacro(<< file << " holds no level-set grid (grids: " << (all.empty() ? "none" : all)
                       << ")");
-        this->SetErrorCode(vtkErrorCode::FileFormatError);
+        this->ErrorCode = vtkErrorCode::FileFormatError;
         return false;
       }
     }
@@ -137,7 +139,7 @@ bool vtkSDFOpenVDBReader::ReadGrid()
     {
       vtkErrorMacro(<< file << " has no grid named '" << name
                     << "' (grids: " << (all.empty() ? "none" : all) << ")");
-      this->SetErrorCode(vtkErrorCode::FileFormatError);
+      this->ErrorCode = vtkErrorCode::FileFormatError;
       return false;
     }
     base = vdb.readGrid(name);
@@ -146,13 +148,13 @@ bool vtkSDFOpenVDBReader::ReadGrid()
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< "Cannot read " << file << ": " << e.what());
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    this->ErrorCode = vtkErrorCode::CannotOpenFileError;
     return false;
   }
   if (!base)
   {
     vtkErrorMacro(<< "Cannot read grid '" << name << "' of " << file);
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    this->ErrorCode = vtkErrorCode::FileFormatError;
     return false;
   }
   openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
@@ -160,7 +162,7 @@ bool vtkSDFOpenVDBReader::ReadGrid()
   {
     vtkErrorMacro(<< "Grid '" << name << "' of " << file << " is of type " << base->type()
                   << ", not a float level set");
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    this->ErrorCode = vtkErrorCode::FileFormatError;
     return false;
   }
   if (grid->getGridClass() != openvdb::GRID_LEVEL_SET)
@@ -168,7 +170,7 @@ bool vtkSDFOpenVDBReader::ReadGrid()
     vtkErrorMacro(<< "Grid '" << name << "' of " << file << " is of class "
                   << openvdb::GridBase::gridClassToString(grid->getGridClass())
                   << ", not a level set");
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    this->ErrorCode = vtkErrorCode::FileFormatError;
     return false;
   }
   // An image has axis-aligned voxels: accept scale and translation only.
@@ -187,14 +189,14 @@ bool vtkSDFOpenVDBReader::ReadGrid()
     vtkErrorMacro(<< "Grid '" << name << "' of " << file
                   << " has a rotated, flipped or non-linear transform; only scale and "
                      "translation map to an image");
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    this->ErrorCode = vtkErrorCode::FileFormatError;
     return false;
   }
   const openvdb::CoordBBox box = grid->evalActiveVoxelBoundingBox();
   if (box.empty())
   {
     vtkErrorMacro(<< "Grid '" << name << "' of " << file << " has no active voxels");
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    this->ErrorCode = vtkErrorCode::FileFormatError;
     return false;
   }
   const openvdb::Vec3d origin = xform.indexToWorld(box.min());
@@ -214,7 +216,7 @@ bool vtkSDFOpenVDBReader::ReadGrid()
   in.ReadTime.Modified();
   this->ReadGridName = name;
   this->Background = grid->background();
-  this->SetErrorCode(vtkErrorCode::NoError);
+  this->ErrorCode = vtkErrorCode::NoError;
   return true;
 }
 
@@ -222,9 +224,9 @@ bool vtkSDFOpenVDBReader::ReadGrid()
 int vtkSDFOpenVDBReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  this->SDFValid = false;
   if (!this->ReadGrid())
   {
+    this->SDFValid = false;
     return 0;
   }
   const Internals& in = *this->Internal;

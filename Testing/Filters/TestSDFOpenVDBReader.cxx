@@ -248,6 +248,23 @@ TEST_F(OpenVDBReader, ChoosesTheFirstLevelSetOrTheNamedGrid)
   ASSERT_TRUE(reader->GetSDF());
   EXPECT_NEAR(reader->GetSDF()->EvaluateFunction(2.5, 0.0, 0.0), 0.0, 1e-6);
   EXPECT_TRUE(vtkSDFOpenVDBReader::CanReadFile(path.c_str()));
+  EXPECT_FALSE(vtkSDFOpenVDBReader::CanReadFile(OutputPath("no-such.vdb").c_str()));
+
+  // After an error the reader recovers once given a good name.
+  vtkNew<vtkCallbackCommand> quiet;
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  {
+    Errors e(reader);
+    reader->SetGridName("zzz");
+    reader->Update();
+    EXPECT_TRUE(e.Has("no grid named 'zzz'")) << e.Text;
+    EXPECT_EQ(reader->GetSDF(), nullptr);
+  }
+  reader->SetGridName("a");
+  reader->Update();
+  EXPECT_EQ(reader->GetErrorCode(), 0u);
+  ASSERT_TRUE(reader->GetSDF());
+  EXPECT_NEAR(reader->GetSDF()->EvaluateFunction(1.0, 0.0, 0.0), 0.0, 1e-6);
 }
 
 //------------------------------------------------------------------------------
@@ -315,6 +332,7 @@ TEST_P(OpenVDBReaderErrors, IsAClearError)
   reader->SetGridName(c.GridName.c_str());
   reader->Update();
   EXPECT_TRUE(e.Has(c.Message)) << e.Text;
+  EXPECT_NE(reader->GetErrorCode(), 0u);
   EXPECT_EQ(reader->GetSDF(), nullptr);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
   std::cout << e.Text;
