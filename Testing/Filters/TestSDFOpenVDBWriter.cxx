@@ -182,6 +182,8 @@ TEST_F(OpenVDBWriter, SphereMatchesCreateLevelSetSphere)
   }
   EXPECT_EQ(missing, 0u);
   EXPECT_EQ(differ, 0u) << "largest difference " << maxDiff;
+  std::cout << "largest difference of an active value from createLevelSetSphere's: " << maxDiff
+            << "\n";
   // Inactive values carry the sign: inside the sphere -background, outside +background.
   EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(0, 0, 0)), -halfWidth * h);
   EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(0, 60, 0)), -halfWidth * h);
