@@ -85,30 +85,34 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   float* pr = this->Balls.PositionRadius.data();
   float* vs = this->Balls.VelocitySpare.data();
   const vtkSDFNode* node = sdf;
-  RunOnThreads([&]() {
-    vtkSMPTools::For(0, this->NumberOfBalls, [&](vtkIdType begin, vtkIdType end) {
-      SetCurrentNode(node);
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        float* x = pr + 4 * i;
-        float* u = vs + 4 * i;
-        SDFParticle b;
-        b.Position = glm::vec3(x[0], x[1], x[2]);
-        b.Radius = x[3];
-        b.Velocity = glm::vec3(u[0], u[1], u[2]);
-        b.Spare = u[3];
-        b = sdfParticleStep(b, k);
-        x[0] = b.Position.x;
-        x[1] = b.Position.y;
-        x[2] = b.Position.z;
-        x[3] = b.Radius;
-        u[0] = b.Velocity.x;
-        u[1] = b.Velocity.y;
-        u[2] = b.Velocity.z;
-        u[3] = b.Spare;
-      }
+  RunOnThreads(
+    [&]()
+    {
+      vtkSMPTools::For(0, this->NumberOfBalls,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          SetCurrentNode(node);
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            float* x = pr + 4 * i;
+            float* u = vs + 4 * i;
+            SDFParticle b;
+            b.Position = glm::vec3(x[0], x[1], x[2]);
+            b.Radius = x[3];
+            b.Velocity = glm::vec3(u[0], u[1], u[2]);
+            b.Spare = u[3];
+            b = sdfParticleStep(b, k);
+            x[0] = b.Position.x;
+            x[1] = b.Position.y;
+            x[2] = b.Position.z;
+            x[3] = b.Radius;
+            u[0] = b.Velocity.x;
+            u[1] = b.Velocity.y;
+            u[2] = b.Velocity.z;
+            u[3] = b.Spare;
+          }
+        });
     });
-  });
   return true;
 }
 

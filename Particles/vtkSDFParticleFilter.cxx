@@ -5,9 +5,9 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
-#include "vtkMath.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -335,6 +335,10 @@ int vtkSDFParticleFilter::RequestData(
   {
     bad << "Damping must be a number >= 0, got " << this->Damping;
   }
+  else if (!std::isfinite(this->SDFTimeOffset))
+  {
+    bad << "SDFTimeOffset must be finite";
+  }
   else if (this->PushOutIterations < 0)
   {
     bad << "PushOutIterations must be >= 0, got " << this->PushOutIterations;
@@ -353,8 +357,8 @@ int vtkSDFParticleFilter::RequestData(
   sig << this->TimeStep << ' ' << this->SubSteps << ' ' << this->Gravity[0] << ' '
       << this->Gravity[1] << ' ' << this->Gravity[2] << ' ' << this->Restitution << ' '
       << this->Friction << ' ' << this->Damping << ' ' << this->PushOutIterations << ' '
-      << this->UseGPU << ' ' << this->AnimateSDF << ' ' << this->NumberOfParticles << ' '
-      << this->EmitterShape << ' ';
+      << this->UseGPU << ' ' << this->AnimateSDF << ' ' << this->SDFTimeOffset << ' '
+      << this->NumberOfParticles << ' ' << this->EmitterShape << ' ';
   for (double b : this->EmitterBounds)
   {
     sig << b << ' ';
@@ -376,10 +380,11 @@ int vtkSDFParticleFilter::RequestData(
 
   const double savedTime = sdf->GetTime();
   const bool animate = this->AnimateSDF && sdf->IsTimeDependent();
-  auto setTime = [&](int step) {
+  auto setTime = [&](int step)
+  {
     if (animate)
     {
-      sdf->SetTime(static_cast<double>(step) * this->TimeStep);
+      sdf->SetTime(this->SDFTimeOffset + static_cast<double>(step) * this->TimeStep);
     }
     sdf->Update();
   };
@@ -554,20 +559,22 @@ int vtkSDFParticleFilter::RequestData(
   vtkIdType* conn = connectivity->GetPointer(0);
   const float* pr = current.PositionRadius.data();
   const float* vs = current.VelocitySpare.data();
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      for (int c = 0; c < 3; ++c)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        xyz[3 * i + c] = pr[4 * i + c];
-        uvw[3 * i + c] = vs[4 * i + c];
+        for (int c = 0; c < 3; ++c)
+        {
+          xyz[3 * i + c] = pr[4 * i + c];
+          uvw[3 * i + c] = vs[4 * i + c];
+        }
+        rad[i] = pr[4 * i + 3];
+        id[i] = i;
+        off[i] = i;
+        conn[i] = i;
       }
-      rad[i] = pr[4 * i + 3];
-      id[i] = i;
-      off[i] = i;
-      conn[i] = i;
-    }
-  });
+    });
   off[n] = n;
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, connectivity);
@@ -591,9 +598,10 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
   const vtkIdType n = emit ? self->NumberOfParticles : nseeds;
   if (n <= 0)
   {
-    vtkErrorWithObjectMacro(self, << "No balls to simulate: "
-                  << (seeds ? "the seed input has no points and " : "no seed input and ")
-                  << "NumberOfParticles is " << self->NumberOfParticles);
+    vtkErrorWithObjectMacro(
+      self, << "No balls to simulate: "
+            << (seeds ? "the seed input has no points and " : "no seed input and ")
+            << "NumberOfParticles is " << self->NumberOfParticles);
     return false;
   }
   if (!Finite3(self->InitialVelocity))
@@ -606,8 +614,8 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
     (!(self->RadiusRange[0] > 0.0) || !(self->RadiusRange[1] >= self->RadiusRange[0]) ||
       !std::isfinite(self->RadiusRange[1])))
   {
-    vtkErrorWithObjectMacro(self, << "RadiusRange must satisfy 0 < min <= max, got [" << self->RadiusRange[0]
-                  << ", " << self->RadiusRange[1] << "]");
+    vtkErrorWithObjectMacro(self, << "RadiusRange must satisfy 0 < min <= max, got ["
+                                  << self->RadiusRange[0] << ", " << self->RadiusRange[1] << "]");
     return false;
   }
   if (emit)
@@ -620,7 +628,8 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
           !std::isfinite(self->EmitterBounds[2 * i + 1]) ||
           self->EmitterBounds[2 * i] > self->EmitterBounds[2 * i + 1])
         {
-          vtkErrorWithObjectMacro(self, << "EmitterBounds must be finite with min <= max on each axis");
+          vtkErrorWithObjectMacro(
+            self, << "EmitterBounds must be finite with min <= max on each axis");
           return false;
         }
       }
@@ -628,7 +637,8 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
     else if (!Finite3(self->EmitterCenter) || !(self->EmitterRadius >= 0.0) ||
       !std::isfinite(self->EmitterRadius))
     {
-      vtkErrorWithObjectMacro(self, << "The sphere emitter needs a finite EmitterCenter and EmitterRadius >= 0");
+      vtkErrorWithObjectMacro(
+        self, << "The sphere emitter needs a finite EmitterCenter and EmitterRadius >= 0");
       return false;
     }
   }
@@ -637,7 +647,7 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
   if (bytes > 64.0 * 1024.0 * 1024.0 * 1024.0)
   {
     vtkErrorWithObjectMacro(self, << n << " balls need about " << bytes / (1024.0 * 1024.0 * 1024.0)
-                  << " GiB; refusing more than 64 GiB");
+                                  << " GiB; refusing more than 64 GiB");
     return false;
   }
 
@@ -650,14 +660,15 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
     rad = seeds->GetPointData()->GetArray("Radius");
     if (vel && vel->GetNumberOfComponents() != 3)
     {
-      vtkErrorWithObjectMacro(self, << "The seeds' \"Velocity\" array must have 3 components, it has "
-                    << vel->GetNumberOfComponents());
+      vtkErrorWithObjectMacro(
+        self, << "The seeds' \"Velocity\" array must have 3 components, it has "
+              << vel->GetNumberOfComponents());
       return false;
     }
     if (rad && rad->GetNumberOfComponents() != 1)
     {
       vtkErrorWithObjectMacro(self, << "The seeds' \"Radius\" array must have 1 component, it has "
-                    << rad->GetNumberOfComponents());
+                                    << rad->GetNumberOfComponents());
       return false;
     }
   }
@@ -727,8 +738,8 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
           p[1] = self->EmitterCenter[1] + rho * s * std::sin(phi);
           p[2] = self->EmitterCenter[2] + rho * z;
         }
-        const glm::vec3 q(static_cast<float>(p[0]), static_cast<float>(p[1]),
-          static_cast<float>(p[2]));
+        const glm::vec3 q(
+          static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
         if (sdf->Evaluate(q) * invL >= r)
         {
           break;
@@ -747,8 +758,8 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
   {
     double p[3];
     seeds->GetPoint(firstBad[0], p);
-    vtkErrorWithObjectMacro(self, << "Seed point " << firstBad[0] << " has a non-finite position (" << p[0]
-                  << ", " << p[1] << ", " << p[2] << ")");
+    vtkErrorWithObjectMacro(self, << "Seed point " << firstBad[0] << " has a non-finite position ("
+                                  << p[0] << ", " << p[1] << ", " << p[2] << ")");
     return false;
   }
   if (firstBad[1] < n)
@@ -758,8 +769,9 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
   }
   if (firstBad[2] < n)
   {
-    vtkErrorWithObjectMacro(self, << "Seed point " << firstBad[2] << " has radius " << rad->GetComponent(firstBad[2], 0)
-                  << "; radii must be positive and finite");
+    vtkErrorWithObjectMacro(self, << "Seed point " << firstBad[2] << " has radius "
+                                  << rad->GetComponent(firstBad[2], 0)
+                                  << "; radii must be positive and finite");
     return false;
   }
   // Floats must hold the values too (a finite double may overflow a float).
@@ -790,6 +802,7 @@ void vtkSDFParticleFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PushOutIterations: " << this->PushOutIterations << "\n";
   os << indent << "UseGPU: " << this->UseGPU << "\n";
   os << indent << "AnimateSDF: " << this->AnimateSDF << "\n";
+  os << indent << "SDFTimeOffset: " << this->SDFTimeOffset << "\n";
   os << indent << "NumberOfParticles: " << this->NumberOfParticles << "\n";
   os << indent << "EmitterShape: " << (this->EmitterShape == EMITTER_BOX ? "box" : "sphere")
      << "\n";
@@ -801,8 +814,8 @@ void vtkSDFParticleFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmitterRadius: " << this->EmitterRadius << "\n";
   os << indent << "RadiusRange: " << this->RadiusRange[0] << " " << this->RadiusRange[1] << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
-  os << indent << "InitialVelocity: " << this->InitialVelocity[0] << " "
-     << this->InitialVelocity[1] << " " << this->InitialVelocity[2] << "\n";
+  os << indent << "InitialVelocity: " << this->InitialVelocity[0] << " " << this->InitialVelocity[1]
+     << " " << this->InitialVelocity[2] << "\n";
   os << indent << "CheckpointInterval: " << this->CheckpointInterval << "\n";
   os << indent << "CheckpointMemoryLimit: " << this->CheckpointMemoryLimit << " MiB\n";
   os << indent << "MaximumTextureSize: " << this->MaximumTextureSize << "\n";

@@ -30,7 +30,7 @@
  * from the nearest checkpoint (every CheckpointInterval steps, within
  * CheckpointMemoryLimit) or from the start. Any change of parameters, seeds or SDF
  * restarts the simulation. With AnimateSDF on, time-dependent SDF parameters follow the
- * simulation time (evaluated at the start of each step).
+ * simulation time (plus SDFTimeOffset), evaluated at the start of each step.
  *
  * UseGPU on (the default): two sets of two RGBA32F textures, ping-pong fragment passes
  * in the render window given by SetRenderWindow(), or in an offscreen one it makes
@@ -134,10 +134,16 @@ public:
   ///@}
 
   ///@{
-  /** Time-dependent SDF parameters follow the simulation time (on) or keep the node's. */
+  /**
+   * Time-dependent SDF parameters follow the simulation time (on) or keep the node's.
+   * With it on, step k sees the SDF at SDFTimeOffset + k * TimeStep (a scene file's own
+   * "time" is a natural offset); the output's times start at 0 either way.
+   */
   vtkSetMacro(AnimateSDF, bool);
   vtkGetMacro(AnimateSDF, bool);
   vtkBooleanMacro(AnimateSDF, bool);
+  vtkSetMacro(SDFTimeOffset, double);
+  vtkGetMacro(SDFTimeOffset, double);
   ///@}
 
   ///@{
@@ -229,6 +235,7 @@ protected:
   int PushOutIterations = 8;
   bool UseGPU = true;
   bool AnimateSDF = true;
+  double SDFTimeOffset = 0.0;
   vtkIdType NumberOfParticles = 1000;
   int EmitterShape = EMITTER_BOX;
   double EmitterBounds[6] = { -1.0, 1.0, 1.0, 2.0, -1.0, 1.0 };

@@ -110,7 +110,8 @@ bool vtkSDFParticleGPUSimulator::Initialize()
   auto* win = vtkOpenGLRenderWindow::SafeDownCast(this->RenderWindow);
   if (!win)
   {
-    return this->Fail("The GPU path needs an OpenGL render window, not a ", this->RenderWindow->GetClassName());
+    return this->Fail(
+      "The GPU path needs an OpenGL render window, not a ", this->RenderWindow->GetClassName());
   }
   // An X window without a display aborts the process inside VTK: refuse first.
   if (win->IsA("vtkXOpenGLRenderWindow"))
@@ -118,8 +119,8 @@ bool vtkSDFParticleGPUSimulator::Initialize()
     const char* display = std::getenv("DISPLAY");
     if (!display || !*display)
     {
-        return this->Fail("The GPU path needs an X display here (DISPLAY is not set): run under "
-                       "xvfb-run, or turn UseGPU off for the CPU reference");
+      return this->Fail("The GPU path needs an X display here (DISPLAY is not set): run under "
+                        "xvfb-run, or turn UseGPU off for the CPU reference");
     }
   }
   win->Initialize();
@@ -130,7 +131,8 @@ bool vtkSDFParticleGPUSimulator::Initialize()
   glGetIntegerv(GL_MINOR_VERSION, &minor);
   if (major < 3 || (major == 3 && minor < 2))
   {
-    return this->Fail("The GPU particle path needs OpenGL 3.2; the context offers ", major, ".", minor);
+    return this->Fail(
+      "The GPU particle path needs OpenGL 3.2; the context offers ", major, ".", minor);
   }
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
@@ -138,7 +140,8 @@ bool vtkSDFParticleGPUSimulator::Initialize()
   glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxDraw);
   if (maxSize < 1 || maxDraw < 2)
   {
-    return this->Fail("The context cannot hold the particle textures (max texture size ", maxSize, ", draw buffers ", maxDraw, ")");
+    return this->Fail("The context cannot hold the particle textures (max texture size ", maxSize,
+      ", draw buffers ", maxDraw, ")");
   }
   this->ContextTextureSize = maxSize;
   this->ContextOK = true;
@@ -174,9 +177,9 @@ bool vtkSDFParticleGPUSimulator::ComputeTextureSize(
   if (h > side)
   {
     std::ostringstream s;
-    s << n << " balls do not fit the particle textures: at most " << side << " x " << side
-      << " = " << side * side << " balls (one per texel; GL_MAX_TEXTURE_SIZE "
-      << this->ContextTextureSize << ")";
+    s << n << " balls do not fit the particle textures: at most " << side << " x " << side << " = "
+      << side * side << " balls (one per texel; GL_MAX_TEXTURE_SIZE " << this->ContextTextureSize
+      << ")";
     msg = s.str();
     return false;
   }
@@ -233,7 +236,7 @@ bool vtkSDFParticleGPUSimulator::SetState(const sdftrace::particles::State& stat
                                    static_cast<unsigned int>(h), 4, VTK_FLOAT, false);
       if (!ok)
       {
-            return this->Fail("Could not create a ", w, " x ", h, " RGBA32F particle texture");
+        return this->Fail("Could not create a ", w, " x ", h, " RGBA32F particle texture");
       }
     }
   }
@@ -326,7 +329,8 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &maxUniforms);
   if (maxUniforms > 0 && this->Writer->GetNumberOfUniformValues() > maxUniforms - 64)
   {
-    return this->Fail("The SDF has ", this->Writer->GetNumberOfUniformValues(), " parameter values; the fragment shader holds at most ", maxUniforms - 64);
+    return this->Fail("The SDF has ", this->Writer->GetNumberOfUniformValues(),
+      " parameter values; the fragment shader holds at most ", maxUniforms - 64);
   }
   std::string fs = sdfParticlePassFS;
   vtkShaderProgram::Substitute(fs, "//SDF::Scene::Dec", scene);
@@ -374,7 +378,7 @@ bool vtkSDFParticleGPUSimulator::BindSceneTextures(vtkOpenGLRenderWindow* win)
     {
       if (im->GetScalarType() != VTK_FLOAT || im->GetNumberOfScalarComponents() != 1)
       {
-            return this->Fail("SDF texture ", i, " must hold one float per point");
+        return this->Fail("SDF texture ", i, " must hold one float per point");
       }
       int dims[3];
       im->GetDimensions(dims);
@@ -389,7 +393,7 @@ bool vtkSDFParticleGPUSimulator::BindSceneTextures(vtkOpenGLRenderWindow* win)
       if (!t.Texture->Create3DFromRaw(
             dims[0], dims[1], dims[2], 1, VTK_FLOAT, im->GetScalarPointer()))
       {
-            return this->Fail("Could not upload SDF texture ", i);
+        return this->Fail("Could not upload SDF texture ", i);
       }
       t.Image = im;
       t.Uploaded = im->GetMTime();

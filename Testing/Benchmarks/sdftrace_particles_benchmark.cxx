@@ -37,8 +37,7 @@ namespace
 {
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // User + system time of the whole process (llvmpipe's threads and the SMP threads
@@ -184,15 +183,17 @@ int main(int argc, char** argv)
   scene.TakeReference(vtkSDFDefaultScene::CreateScene());
   vtkSDFNode* sdf = scene->GetSDF();
   // One window for every GPU run: one context, one shader compilation.
-  vtkSmartPointer<vtkRenderWindow> win = vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
+  vtkSmartPointer<vtkRenderWindow> win =
+    vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
   win->SetOffScreenRendering(1);
   win->SetSize(1, 1);
   std::string renderer = "not run";
   auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(win);
   if (runGPU && ogl && ogl->IsA("vtkXOpenGLRenderWindow") && !std::getenv("DISPLAY"))
   {
-    std::fprintf(stderr, "sdftrace_particles_benchmark: no DISPLAY: run under xvfb-run, or "
-                         "--paths cpu\n");
+    std::fprintf(stderr,
+      "sdftrace_particles_benchmark: no DISPLAY: run under xvfb-run, or "
+      "--paths cpu\n");
     return 1;
   }
   if (runGPU && ogl)
@@ -205,7 +206,8 @@ int main(int argc, char** argv)
     if (at != std::string::npos)
     {
       const size_t end = caps.find('\n', at);
-      renderer = caps.substr(at + key.size() + 1, end == std::string::npos ? end : end - at - key.size() - 1);
+      renderer = caps.substr(
+        at + key.size() + 1, end == std::string::npos ? end : end - at - key.size() - 1);
     }
   }
 

@@ -26,3 +26,18 @@ foreach (_test
     endif ()
   endif ()
 endforeach ()
+
+# The simulate command, called as a function: its source is built into the test.
+if (EXISTS "${PROJECT_SOURCE_DIR}/Tools/sdftraceSimulateCommand.cxx")
+  sdftrace_add_gtest(TestSDFSimulateCommand
+    SOURCES TestSDFSimulateCommand.cxx SDFParticleTestUtilities.cxx
+      "${PROJECT_SOURCE_DIR}/Tools/sdftraceSimulateCommand.cxx"
+    LIBRARIES ${_sdftrace_particle_libs} VTK::IOXML LABELS particles)
+  target_include_directories(TestSDFSimulateCommand PRIVATE "${PROJECT_SOURCE_DIR}/Tools")
+  vtk_module_autoinit(TARGETS TestSDFSimulateCommand
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  if (X11_FOUND)
+    target_link_libraries(TestSDFSimulateCommand PRIVATE X11::X11)
+    target_compile_definitions(TestSDFSimulateCommand PRIVATE SDFTRACE_TEST_HAVE_X11)
+  endif ()
+endif ()

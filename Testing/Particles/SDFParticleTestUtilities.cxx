@@ -4,7 +4,9 @@
 #include "vtkCellArray.h"
 #include "vtkFloatingPointExceptions.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkPNGWriter.h"
 
 #include <cfenv>
 #include <cstdlib>
@@ -206,6 +208,19 @@ double MinimumClearance(const Balls& b, vtkSDFNode* sdf, size_t* worst)
     }
   }
   return m;
+}
+
+void WritePNG(const std::vector<unsigned char>& rgb, int w, int h, const std::string& name)
+{
+  vtkNew<vtkImageData> im;
+  im->SetDimensions(w, h, 1);
+  im->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(im->GetScalarPointer()));
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(im);
+  const std::string path = std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/" + name + ".png";
+  writer->SetFileName(path.c_str());
+  writer->Write();
 }
 
 vtkSmartPointer<vtkSDFParticleFilter> MakeFilter(vtkSDFNode* sdf, bool gpu)

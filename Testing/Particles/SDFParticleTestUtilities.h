@@ -91,8 +91,15 @@ struct Seeds
   std::vector<double> P, V, R;
   void Add(double x, double y, double z, double vx, double vy, double vz, double r)
   {
-    P.insert(P.end(), { x, y, z });
-    V.insert(V.end(), { vx, vy, vz });
+    // push_back, not insert of a list: GCC 12 warns falsely about the latter.
+    for (double c : { x, y, z })
+    {
+      P.push_back(c);
+    }
+    for (double c : { vx, vy, vz })
+    {
+      V.push_back(c);
+    }
     R.push_back(r);
   }
   size_t Size() const { return R.size(); }
@@ -125,6 +132,9 @@ double Energy(const Balls& b, size_t i, const double g[3], double floorY = 0.0);
 
 /** Smallest (sdf(centre) - r) / r over the balls (the node at its current time). */
 double MinimumClearance(const Balls& b, vtkSDFNode* sdf, size_t* worst = nullptr);
+
+/** Writes an RGB image (rows from the bottom) under the test output folder. */
+void WritePNG(const std::vector<unsigned char>& rgb, int w, int h, const std::string& name);
 
 /** A filter on the given path with the defaults the tests share. */
 vtkSmartPointer<vtkSDFParticleFilter> MakeFilter(vtkSDFNode* sdf, bool gpu);

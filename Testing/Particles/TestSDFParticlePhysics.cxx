@@ -55,9 +55,9 @@ TEST_P(BothPaths, NoPenetrationInConcaveCorners)
     size_t which = 0;
     const double c = MinimumClearance(b, scene, &which);
     worst = std::min(worst, c);
-    ASSERT_GE(c, -1e-4) << "step " << k << ": ball " << which << " at (" << b.P[3 * which]
-                        << ", " << b.P[3 * which + 1] << ", " << b.P[3 * which + 2]
-                        << ") penetrates by " << -c << " radii";
+    ASSERT_GE(c, -1e-4) << "step " << k << ": ball " << which << " at (" << b.P[3 * which] << ", "
+                        << b.P[3 * which + 1] << ", " << b.P[3 * which + 2] << ") penetrates by "
+                        << -c << " radii";
   }
   std::cout << "smallest clearance over 120 steps: " << worst << " radii\n";
 }
@@ -78,8 +78,8 @@ TEST_P(BothPaths, NoTunnellingThroughThinPlate)
     const double a = 0.785 * Random01(seed);
     const double phi = 6.2831853 * Random01(seed);
     s.Add(-0.5 + Random01(seed), 0.2 + Random01(seed), -0.5 + Random01(seed),
-      speed * std::sin(a) * std::cos(phi), -speed * std::cos(a), speed * std::sin(a) * std::sin(phi),
-      r);
+      speed * std::sin(a) * std::cos(phi), -speed * std::cos(a),
+      speed * std::sin(a) * std::sin(phi), r);
   }
   auto f = MakeFilter(plate, this->GPU());
   f->SetInputData(s.ToPolyData());
@@ -225,7 +225,8 @@ TEST_P(BothPaths, RestingBallsDoNotJitter)
     f->SetFriction(c.Friction);
     const Balls b0 = StepTo(f, 0);
     const Balls b1 = StepTo(f, 60);
-    auto distance = [&](const Balls& x, const Balls& y) {
+    auto distance = [&](const Balls& x, const Balls& y)
+    {
       double d2 = 0.0;
       for (int i = 0; i < 3; ++i)
       {
@@ -241,7 +242,8 @@ TEST_P(BothPaths, RestingBallsDoNotJitter)
       Balls b = StepTo(f, k);
       ASSERT_EQ(b.Size(), 1u);
       drift = std::max(drift, distance(b, b1));
-      speed = std::max<double>(speed, std::sqrt(b.V[0] * b.V[0] + b.V[1] * b.V[1] + b.V[2] * b.V[2]));
+      speed =
+        std::max<double>(speed, std::sqrt(b.V[0] * b.V[0] + b.V[1] * b.V[1] + b.V[2] * b.V[2]));
     }
     std::cout << c.Name << ": settled by " << settle << " radii in 1 s, then moved " << drift
               << " radii in 9 s (speed at most " << speed << ")\n";
