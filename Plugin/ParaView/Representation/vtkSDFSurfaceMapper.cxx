@@ -14,29 +14,42 @@ vtkStandardNewMacro(vtkSDFSurfaceMapper);
 //------------------------------------------------------------------------------
 vtkSDFSurfaceMapper::vtkSDFSurfaceMapper()
 {
-  this->Placeholder = vtkPolyData::New();
   this->Carrier = vtkPolyData::New();
+  this->Superclass::SetInputDataObject(0, this->Carrier);
 }
 
 //------------------------------------------------------------------------------
 vtkSDFSurfaceMapper::~vtkSDFSurfaceMapper()
 {
-  this->Placeholder->Delete();
   this->Carrier->Delete();
 }
 
 //------------------------------------------------------------------------------
 void vtkSDFSurfaceMapper::SetInputDataObject(int port, vtkDataObject* data)
 {
+  (void)port;
+  // The input connection never changes: a new connection modifies the mapper, and a
+  // modified mapper rebuilds its shader (vtkOpenGLPolyDataMapper), which would happen on
+  // every animation frame since ParaView delivers new data objects. The SDF block is
+  // copied into Carrier instead; only a new tree structure rebuilds the shader.
   vtkDataObject* block = vtkSDFFieldData::FindSDFData(data);
-  auto* pd = vtkPolyData::SafeDownCast(block);
-  if (block && !pd)
+  if (!block)
   {
-    // A block that is not polydata (an image, a composite holding the field itself): a
-    // box of its bounds carries its field data, rebuilt only when the block changes so
-    // the shader is kept.
-    if (this->Carrier->GetMTime() < block->GetMTime())
+    this->HasSDFInput = false;
+    this->Block = nullptr;
+    return;
+  }
+  if (block != this->Block || block->GetMTime() > this->CopyTime)
+  {
+    this->Block = block;
+    if (auto* pd = vtkPolyData::SafeDownCast(block))
     {
+      this->Carrier->ShallowCopy(pd);
+    }
+    else
+    {
+      // Not polydata (an image, a composite holding the field itself): a box of its
+      // bounds carries its field data.
       double b[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
       if (auto* ds = vtkDataSet::SafeDownCast(block))
       {
@@ -53,22 +66,30 @@ void vtkSDFSurfaceMapper::SetInputDataObject(int port, vtkDataObject* data)
       }
       this->Carrier->GetFieldData()->ShallowCopy(block->GetFieldData());
     }
-    pd = this->Carrier;
+    this->CopyTime.Modified();
   }
-  this->HasSDFInput = pd && pd->GetNumberOfPoints() > 0;
+  this->HasSDFInput = this->Carrier->GetNumberOfPoints() > 0;
+
+  // Our boxes carry the whole region; when the block is only part of it (this rank's
+  // slab under MPI) trace that part only. ProxyBounds is written without Modified():
+  // vtkSDFMapper reads it at every render, and it must not rebuild the shader.
   double region[6];
-  if (this->HasSDFInput && vtkSDFFieldData::GetRegion(pd, region))
+  double b[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
+  if (this->HasSDFInput && vtkSDFFieldData::GetRegion(this->Carrier, region))
   {
-    // Our boxes: trace this piece's slab only (see the class description).
-    double b[6];
-    pd->GetBounds(b);
-    this->SetProxyBounds(b);
+    this->Carrier->GetBounds(b);
+    bool whole = true;
+    for (int i = 0; i < 6; ++i)
+    {
+      whole = whole && b[i] == region[i];
+    }
+    if (whole)
+    {
+      b[0] = 0.0;
+      b[1] = -1.0;
+    }
   }
-  else
-  {
-    this->SetProxyBounds(0.0, -1.0, 0.0, -1.0, 0.0, -1.0);
-  }
-  this->Superclass::SetInputDataObject(port, this->HasSDFInput ? pd : this->Placeholder);
+  std::copy(b, b + 6, this->ProxyBounds);
 }
 
 //------------------------------------------------------------------------------

@@ -4,9 +4,10 @@
  *          composite input and traces it within that block's box.
  *
  * ParaView's geometry representations hand their mappers a vtkMultiBlockDataSet (the
- * output of vtkPVGeometryFilter, which keeps field data). SetInputDataObject() keeps
- * only the first block whose field data holds an "SDF" (vtkSDFFieldData), so the
- * mapper's input, and with it its shader, changes only when that block does.
+ * output of vtkPVGeometryFilter, which keeps field data). SetInputDataObject() copies
+ * the first block whose field data holds an "SDF" (vtkSDFFieldData) into the mapper's
+ * one, fixed input, so that new data (an animation frame) updates the SDF's values
+ * without rebuilding the shader; only a change of the tree's structure rebuilds it.
  *
  * When the block is a box made by this project's sources and filters (it carries
  * "SDFBounds"), the block's own bounds become ProxyBounds: under MPI each rank's piece
@@ -22,6 +23,7 @@
 
 #include "SDFTraceParaViewModule.h" // export macro
 #include "vtkSDFMapper.h"
+#include "vtkTimeStamp.h" // vtkTimeStamp
 
 class vtkPolyData;
 
@@ -48,8 +50,9 @@ protected:
   ~vtkSDFSurfaceMapper() override;
 
   bool HasSDFInput = false;
-  vtkPolyData* Placeholder = nullptr;
   vtkPolyData* Carrier = nullptr;
+  vtkDataObject* Block = nullptr; // compared only, never dereferenced
+  vtkTimeStamp CopyTime;
 
 private:
   vtkSDFSurfaceMapper(const vtkSDFSurfaceMapper&) = delete;
