@@ -1,6 +1,6 @@
 """pvpython: the plugin loads, its sources and filters are proxies with the expected
 properties, the SDF Surface representation type is offered for polydata and for
-unstructured grids, and a bad scene file is an error, not a crash."""
+unstructured grids and is the default for the SDF sources, and a bad scene file is an error, not a crash."""
 import os
 import sys
 
@@ -33,6 +33,9 @@ view = CreateView("RenderView")
 display = Show(scene, view)
 T.check("SDF Surface" in display.Representation.Available,
         "representation types: %s" % display.Representation.Available)
+# The sources' hint makes the traced surface the default, not the proxy box.
+T.check(display.Representation == "SDF Surface", "default representation: %s"
+        % display.Representation)
 
 # An unstructured grid carrying the SDF field is offered the type too.
 grid = simple.AppendDatasets(Input=scene)

@@ -64,7 +64,11 @@
         default_values="0 -1 0 -1 0 -1" panel_visibility="advanced">
         <Documentation>Box output for an unbounded result, and a limit of a bounded one.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFTransform" class="vtkSDFTransformFilter" label="SDF Transform">
@@ -169,7 +173,11 @@
         default_values="0 -1 0 -1 0 -1" panel_visibility="advanced">
         <Documentation>Box output for an unbounded result, and a limit of a bounded one.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFSample" class="vtkSDFSampleFilter" label="SDF Sample">

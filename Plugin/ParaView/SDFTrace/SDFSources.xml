@@ -55,7 +55,11 @@
         <TimeRangeInformationHelper/>
         <Documentation>The advertised time range.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFSphere" class="vtkSDFPrimitiveSource" label="SDF Sphere">
@@ -94,7 +98,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFBox" class="vtkSDFPrimitiveSource" label="SDF Box">
@@ -132,7 +140,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFRoundedBox" class="vtkSDFPrimitiveSource" label="SDF Rounded Box">
@@ -175,7 +187,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFTorus" class="vtkSDFPrimitiveSource" label="SDF Torus">
@@ -219,7 +235,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFCapsule" class="vtkSDFPrimitiveSource" label="SDF Capsule">
@@ -262,7 +282,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFCappedCylinder" class="vtkSDFPrimitiveSource" label="SDF Capped Cylinder">
@@ -306,7 +330,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFInfiniteCylinder" class="vtkSDFPrimitiveSource" label="SDF Infinite Cylinder">
@@ -345,7 +373,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFCone" class="vtkSDFPrimitiveSource" label="SDF Cone">
@@ -394,7 +426,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFEllipsoid" class="vtkSDFPrimitiveSource" label="SDF Ellipsoid">
@@ -432,7 +468,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SDFPlane" class="vtkSDFPrimitiveSource" label="SDF Plane">
@@ -470,7 +510,11 @@
           property="UseColor" value="1"/></Hints>
         <Documentation>The node's colour.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="SDF"/></Hints>
+      <Hints>
+        <ShowInMenu category="SDF"/>
+        <!-- the output is the SDF's box: show the traced surface, not the box -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
