@@ -103,7 +103,11 @@ vtkSDFParticleFilter::vtkSDFParticleFilter()
 //------------------------------------------------------------------------------
 vtkSDFParticleFilter::~vtkSDFParticleFilter()
 {
-  this->ReleaseGraphicsResources();
+  // No read-back of the state on the way out: only the GL objects go.
+  if (this->Internal->GPU)
+  {
+    this->Internal->GPU->ReleaseGraphicsResources();
+  }
   this->SetSDF(nullptr);
 }
 
@@ -496,7 +500,8 @@ int vtkSDFParticleFilter::RequestData(
   std::vector<float> packed;
   while (this->CurrentStep < target)
   {
-    setTime(this->CurrentStep);
+    // The SDF at the step's end: the output of step k rests on the SDF drawn at its time.
+    setTime(this->CurrentStep + 1);
     // A moved or edited SDF voids the clearance bounds the balls carry between steps.
     packed.clear();
     sdf->AppendPackedValues(packed);

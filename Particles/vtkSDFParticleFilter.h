@@ -30,7 +30,8 @@
  * from the nearest checkpoint (every CheckpointInterval steps, within
  * CheckpointMemoryLimit) or from the start. Any change of parameters, seeds or SDF
  * restarts the simulation. With AnimateSDF on, time-dependent SDF parameters follow the
- * simulation time (plus SDFTimeOffset), evaluated at the start of each step.
+ * simulation time (plus SDFTimeOffset), evaluated at the end of each step, so the balls
+ * of step k rest on the SDF as it is drawn at time k * TimeStep.
  *
  * UseGPU on (the default): two sets of two RGBA32F textures, ping-pong fragment passes
  * in the render window given by SetRenderWindow(), or in an offscreen one it makes
@@ -40,7 +41,7 @@
  * Bad input (no balls, non-finite positions or velocities, non-positive radii, time step
  * or sub-steps, too many balls) makes RequestData fail with an error naming it.
  *
- * Example: Examples/Cxx/ParticlesInDefaultScene.cxx; `sdftrace simulate`.
+ * Example: Examples/Python/particles_default_scene.py; `sdftrace simulate`.
  * Tests: Testing/Particles/TestSDFParticleFilter.cxx
  */
 #ifndef vtkSDFParticleFilter_h
@@ -136,7 +137,7 @@ public:
   ///@{
   /**
    * Time-dependent SDF parameters follow the simulation time (on) or keep the node's.
-   * With it on, step k sees the SDF at SDFTimeOffset + k * TimeStep (a scene file's own
+   * With it on, the step to k sees the SDF at SDFTimeOffset + k * TimeStep (a scene file's own
    * "time" is a natural offset); the output's times start at 0 either way.
    */
   vtkSetMacro(AnimateSDF, bool);

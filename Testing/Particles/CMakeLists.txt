@@ -41,3 +41,15 @@ if (EXISTS "${PROJECT_SOURCE_DIR}/Tools/sdftraceSimulateCommand.cxx")
     target_compile_definitions(TestSDFSimulateCommand PRIVATE SDFTRACE_TEST_HAVE_X11)
   endif ()
 endif ()
+
+# The Python example (Examples/Python/particles_default_scene.py), with the `sdftrace`
+# package from the build tree.
+if (TARGET SDFTrace::Python OR TARGET SDFTraceParticlesPython)
+  add_test(NAME sdftrace.particles.python.example
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/particles_default_scene.py"
+      "${SDFTRACE_TEST_OUTPUT_DIR}/particles-example")
+  set_tests_properties(sdftrace.particles.python.example PROPERTIES
+    LABELS "particles;python" TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}"
+    PASS_REGULAR_EXPRESSION "wrote .*balls_180.png")
+endif ()

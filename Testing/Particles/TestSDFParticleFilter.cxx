@@ -278,6 +278,27 @@ TEST_F(GPUOnly, RendersIntoAGivenWindow)
 }
 
 //------------------------------------------------------------------------------
+TEST_F(GPUOnly, ReleaseGraphicsResourcesKeepsTheState)
+{
+  auto sdf = SphereOnFloorScene();
+  Seeds s = DropSeeds(256, 0.03, 2u);
+  s.RemoveOverlaps(sdf);
+  auto f = MakeFilter(sdf, true);
+  f->SetInputData(s.ToPolyData());
+  f->SetCheckpointInterval(0);
+  Balls straight = StepTo(f, 40);
+  auto g = MakeFilter(sdf, true);
+  g->SetInputData(s.ToPolyData());
+  g->SetCheckpointInterval(0);
+  StepTo(g, 25);
+  g->ReleaseGraphicsResources(); // e.g. the window goes away
+  const int before = g->GetStepsComputed();
+  Balls resumed = StepTo(g, 40);
+  EXPECT_EQ(g->GetStepsComputed() - before, 15); // continued from step 25
+  EXPECT_EQ(0, std::memcmp(straight.P.data(), resumed.P.data(), straight.P.size() * sizeof(float)));
+}
+
+//------------------------------------------------------------------------------
 // Bad input: a clear error from the filter, no output, no crash.
 namespace
 {

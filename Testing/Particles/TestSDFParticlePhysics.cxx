@@ -252,4 +252,37 @@ TEST_P(BothPaths, RestingBallsDoNotJitter)
   }
 }
 
+//------------------------------------------------------------------------------
+// A floor rising at 0.5 m/s (a time expression, AnimateSDF on) lifts the balls resting on
+// it: they ride on it, never inside it.
+TEST_P(BothPaths, MovingSDFCarriesBalls)
+{
+  auto floor = vtkSmartPointer<vtkSDFPlane>::New();
+  floor->SetNormal(0, 1, 0);
+  ASSERT_TRUE(floor->SetParameterExpression("offset", 0, "0.5*t"));
+  const double r = 0.05;
+  Seeds s;
+  for (int i = 0; i < 64; ++i)
+  {
+    s.Add(-0.8 + 0.2 * (i % 8), r, -0.8 + 0.2 * (i / 8), 0, 0, 0, r);
+  }
+  auto f = MakeFilter(floor, this->GPU());
+  f->SetInputData(s.ToPolyData());
+  f->SetRestitution(0.0);
+  for (int k = 1; k <= 60; ++k)
+  {
+    Balls b = StepTo(f, k);
+    floor->SetTime(k * f->GetTimeStep()); // the floor where step k leaves it
+    ASSERT_GE(MinimumClearance(b, floor), -1e-4) << "step " << k;
+    if (k == 60)
+    {
+      for (size_t i = 0; i < b.Size(); ++i)
+      {
+        // Pushed by the floor at 0.5 + r, within a step's rise.
+        EXPECT_NEAR(b.P[3 * i + 1], 0.5 + r, 0.5 / 60.0 + 1e-3) << "ball " << i;
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Particles, BothPaths, ::testing::Values(false, true), PathName);
