@@ -12,7 +12,8 @@ endif ()
 if (TARGET SDFTrace::Filters AND SDFTRACE_HAVE_OPENVDB AND
     EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdftraceVdbCommands.cxx")
   list(APPEND sdftrace_sources sdftraceVdbCommands.cxx)
-  list(APPEND sdftrace_definitions SDFTRACE_HAVE_VDB_COMMANDS)
+  # Without SDFTRACE_HAVE_OPENVDB the commands compile as stubs that say so.
+  list(APPEND sdftrace_definitions SDFTRACE_HAVE_VDB_COMMANDS SDFTRACE_HAVE_OPENVDB=1)
 endif ()
 if (TARGET SDFTrace::Particles AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sdftraceSimulateCommand.cxx")
   list(APPEND sdftrace_sources sdftraceSimulateCommand.cxx)
