@@ -780,9 +780,9 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
     return false;
   }
   // Floats must hold the values too (a finite double may overflow a float).
-  for (vtkIdType i = 0; i < 4 * n; ++i)
+  for (size_t i = 0; i < state.PositionRadius.size(); ++i)
   {
-    if (!std::isfinite(pr[i]) || !std::isfinite(vs[i]))
+    if (!std::isfinite(state.PositionRadius[i]) || !std::isfinite(state.VelocitySpare[i]))
     {
       vtkErrorWithObjectMacro(self, << "Ball " << i / 4 << " has a value beyond the float range");
       return false;

@@ -23,15 +23,14 @@
  *   the scene JSON as the string array "SDF" (as the SDF sources emit it).
  *
  * Output: a vtkPolyData with one point and one vertex cell per ball, point arrays
- * "Velocity" (3), "Radius" and "Id" (the seed index). The output advertises
- * NumberOfTimeSteps + 1 time steps 0, TimeStep, 2 TimeStep, ... (TIME_STEPS), so VTK
- * and ParaView animate it; a request for time t gives step round(t / TimeStep). The
- * filter keeps its last state and steps forward; a request for an earlier time restarts
- * from the nearest checkpoint (every CheckpointInterval steps, within
- * CheckpointMemoryLimit) or from the start. Any change of parameters, seeds or SDF
- * restarts the simulation. With AnimateSDF on, time-dependent SDF parameters follow the
- * simulation time (plus SDFTimeOffset), evaluated at the end of each step, so the balls
- * of step k rest on the SDF as it is drawn at time k * TimeStep.
+ * "Velocity" (3), "Radius" and "Id" (the seed's index, or the emitted ball's). The output
+ * advertises NumberOfTimeSteps + 1 time steps 0, TimeStep, 2 TimeStep, ... (TIME_STEPS), so VTK and
+ * ParaView animate it; a request for time t gives step round(t / TimeStep). The filter keeps its
+ * last state and steps forward; a request for an earlier time restarts from the nearest checkpoint
+ * (every CheckpointInterval steps, within CheckpointMemoryLimit) or from the start. Any change of
+ * parameters, seeds or SDF restarts the simulation. With AnimateSDF on, time-dependent SDF
+ * parameters follow the simulation time (plus SDFTimeOffset), evaluated at the end of each step, so
+ * the balls of step k rest on the SDF as it is drawn at time k * TimeStep.
  *
  * UseGPU on (the default): two sets of two RGBA32F textures, ping-pong fragment passes
  * in the render window given by SetRenderWindow(), or in an offscreen one it makes

@@ -3,6 +3,7 @@
 //
 //   sdftrace_particles_benchmark [--counts 1024,16384,262144,1048576] [--seconds S]
 //                                [--substeps N] [--max-steps M] [--paths gpu,cpu]
+//                                [--animate on|off]
 //
 // Balls (radius 0.1 .. 0.2) are emitted in and around the default scene's SDF (outside
 // it), so they fall onto, bounce off and roll on the sphere, the twisted column and the
@@ -10,7 +11,10 @@
 // over as many steps as fit in S seconds (at least 2, at most M), requested in one
 // update: the steps run back to back and the state is read back once at the end, as in
 // an animation that renders every few steps. A ball-step is one ball advanced by one
-// time step of N sub-steps (default 1). Prints a Markdown table. Not a test: numbers
+// time step of N sub-steps (default 1). With --animate off the scene's time-dependent
+// parameters stay put, so the balls' cached clearance bounds survive from step to step
+// (conservative advancement); on (the default) the scene moves and voids them each step.
+// Prints a Markdown table. Not a test: numbers
 // depend on the machine; name the machine (and that the "GPU" may be llvmpipe).
 #include "vtkFloatingPointExceptions.h"
 #include "vtkNew.h"
@@ -60,7 +64,7 @@ struct Result
 };
 
 Result Run(vtkSDFNode* sdf, vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps,
-  vtkRenderWindow* win)
+  bool animate, vtkRenderWindow* win)
 {
   Result res;
   vtkNew<vtkSDFParticleFilter> f;
@@ -80,6 +84,7 @@ Result Run(vtkSDFNode* sdf, vtkIdType n, bool gpu, int substeps, double seconds,
   f->SetFriction(0.3);
   f->SetCheckpointInterval(0);
   f->SetNumberOfTimeSteps(100000);
+  f->SetAnimateSDF(animate);
   // Warm-up: emission, shader build, upload and one step.
   if (!f->UpdateTimeStep(f->GetTimeStep()))
   {
@@ -133,6 +138,7 @@ int main(int argc, char** argv)
   int maxSteps = 200;
   bool runGPU = true;
   bool runCPU = true;
+  bool animate = true;
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i];
@@ -158,6 +164,10 @@ int main(int argc, char** argv)
     else if (a == "--max-steps")
     {
       maxSteps = std::atoi(v.c_str());
+    }
+    else if (a == "--animate")
+    {
+      animate = v == "on";
     }
     else if (a == "--paths")
     {
@@ -211,9 +221,9 @@ int main(int argc, char** argv)
     }
   }
 
-  std::printf("Default scene, balls of radius 0.1-0.2 emitted in and around it, dt = 1/60 s, "
-              "%d sub-step(s) per step.\n",
-    substeps);
+  std::printf("Default scene (%s), balls of radius 0.1-0.2 emitted in and around it, "
+              "dt = 1/60 s, %d sub-step(s) per step.\n",
+    animate ? "animated" : "at rest", substeps);
   std::printf("GPU: %s; CPU reference: vtkSMPTools STDThread, %u hardware threads.\n",
     renderer.c_str(), std::thread::hardware_concurrency());
   double load[3] = { 0.0, 0.0, 0.0 };
@@ -234,8 +244,10 @@ int main(int argc, char** argv)
   std::fflush(stdout);
   for (long long c : counts)
   {
-    const Result g = runGPU ? Run(sdf, c, true, substeps, seconds, maxSteps, win) : Result();
-    const Result p = runCPU ? Run(sdf, c, false, substeps, seconds, maxSteps, win) : Result();
+    const Result g =
+      runGPU ? Run(sdf, c, true, substeps, seconds, maxSteps, animate, win) : Result();
+    const Result p =
+      runCPU ? Run(sdf, c, false, substeps, seconds, maxSteps, animate, win) : Result();
     char ratio[32] = "-";
     if (g.OK && p.OK)
     {
