@@ -31,119 +31,201 @@ namespace
 {
 using namespace sdftrace::sampling;
 
-// A run of consecutive kept blocks along x: blocks I0..I1 of row (J, K).
-struct Run
-{
-  int I0, I1, J, K;
-};
-
-// Cell blocks: block b along an axis holds cells [b B, min((b + 1) B, cells)) and so the
-// points b B .. min((b + 1) B, cells), one point shared with each neighbour.
-struct CellBlocks
+// The grid's cells cut two ways: blocks of B^3 cells, the unit of the distance test, and
+// bricks of S^3 cells (S a multiple of B), the unit of contouring. Along an axis, brick b
+// holds cells [b S, min((b + 1) S, cells)), that is points b S .. min((b + 1) S, cells):
+// neighbouring bricks share a layer of points.
+struct Layout
 {
   int B;
+  int S;
   int Cells[3];
-  int Count[3];
+  int Bricks[3];
+  int Z0 = 0; // the cells of the piece along z: [Z0, Z1)
+  int Z1 = 0;
 
-  CellBlocks(const Grid& g, int b)
-    : B(b)
+  Layout(const Grid& g, int block, int brick, int piece, int pieces)
+    : B(block)
+    , S(std::max(block, (brick + block - 1) / block * block))
   {
     for (int a = 0; a < 3; ++a)
     {
       this->Cells[a] = std::max(0, g.Dimension(a) - 1);
-      this->Count[a] = (this->Cells[a] + b - 1) / b;
     }
+    // Pieces split the block layers along z; each piece cuts its own bricks.
+    const long long layers = (this->Cells[2] + block - 1) / block;
+    this->Z0 =
+      static_cast<int>(std::min<long long>(layers * piece / pieces * block, this->Cells[2]));
+    this->Z1 =
+      static_cast<int>(std::min<long long>(layers * (piece + 1) / pieces * block, this->Cells[2]));
+    this->Bricks[0] = (this->Cells[0] + this->S - 1) / this->S;
+    this->Bricks[1] = (this->Cells[1] + this->S - 1) / this->S;
+    this->Bricks[2] = (this->Z1 - this->Z0 + this->S - 1) / this->S;
   }
-  int First(const Grid& g, int a, int block) const
+  // First and last point of brick b along axis a, counted from the whole extent's start.
+  int First(int a, int b) const { return (a == 2 ? this->Z0 : 0) + b * this->S; }
+  int Last(int a, int b) const
   {
-    return g.WholeExtent[2 * a] + block * this->B;
-  }
-  int Last(const Grid& g, int a, int block) const
-  {
-    return g.WholeExtent[2 * a] + std::min((block + 1) * this->B, this->Cells[a]);
+    return std::min(
+      (a == 2 ? this->Z0 : 0) + (b + 1) * this->S, a == 2 ? this->Z1 : this->Cells[a]);
   }
 };
 
-// Marks the blocks of layers K0..K1 that may hold the iso-surface.
-struct ClassifyBlocks
+// Per brick: tests the brick, then its blocks; samples the points of the kept blocks
+// (each once), fills the other points with a value of the sign their blocks were proven
+// to have, and contours the brick with vtkFlyingEdges3D. A cell of a skipped block has
+// corners of one sign only (exact values or fills), so it makes no triangle, as in the
+// dense grid; a cell of a kept block has exact corners, so it makes the dense grid's
+// triangles, at the same positions.
+struct ContourBricks
 {
   const vtkSDFNode* SDF;
   const Grid& G;
-  const CellBlocks& Blocks;
-  int K0;
+  const Layout& L;
   double Lipschitz;
   double Iso;
-  std::vector<unsigned char>& Keep;
+  std::vector<vtkSmartPointer<vtkPolyData>>& Parts;
+  std::atomic<vtkIdType> Kept{ 0 };
+  std::atomic<vtkIdType> Evaluations{ 0 };
+  std::atomic<vtkIdType> LargestBrick{ 0 };
+
+  ContourBricks(const vtkSDFNode* sdf, const Grid& g, const Layout& l, double lipschitz, double iso,
+    std::vector<vtkSmartPointer<vtkPolyData>>& parts)
+    : SDF(sdf)
+    , G(g)
+    , L(l)
+    , Lipschitz(lipschitz)
+    , Iso(iso)
+    , Parts(parts)
+  {
+  }
 
   void operator()(vtkIdType first, vtkIdType last)
   {
-    const vtkIdType nx = this->Blocks.Count[0];
-    const vtkIdType ny = this->Blocks.Count[1];
+    const vtkIdType nx = this->L.Bricks[0];
+    const vtkIdType ny = this->L.Bricks[1];
+    const int B = this->L.B;
+    // A fill differs from the iso-value in float, whatever its magnitude.
+    const float fillStep = static_cast<float>(std::max(1e-3, 1e-3 * std::abs(this->Iso)));
+    std::vector<signed char> state;
+    std::vector<unsigned char> exact;
     for (vtkIdType b = first; b < last; ++b)
     {
       const int bijk[3] = { static_cast<int>(b % nx), static_cast<int>((b / nx) % ny),
-        static_cast<int>(b / (nx * ny)) + this->K0 };
-      int lo[3], hi[3];
+        static_cast<int>(b / (nx * ny)) };
+      int lo[3], hi[3], dims[3], nb[3];
       for (int a = 0; a < 3; ++a)
       {
-        lo[a] = this->Blocks.First(this->G, a, bijk[a]);
-        hi[a] = this->Blocks.Last(this->G, a, bijk[a]);
+        lo[a] = this->G.WholeExtent[2 * a] + this->L.First(a, bijk[a]);
+        hi[a] = this->G.WholeExtent[2 * a] + this->L.Last(a, bijk[a]);
+        dims[a] = hi[a] - lo[a] + 1;
+        nb[a] = (hi[a] - lo[a] + B - 1) / B;
       }
       float centre;
-      this->Keep[b] =
-        BoxIsOutside(this->SDF, this->G, lo, hi, this->Lipschitz, this->Iso, 0.0, centre) ? 0 : 1;
-    }
-  }
-};
+      ++this->Evaluations;
+      if (BoxIsOutside(this->SDF, this->G, lo, hi, this->Lipschitz, this->Iso, 0.0, centre))
+      {
+        continue;
+      }
 
-// Samples and contours runs of kept blocks, each into its own polydata.
-struct ContourRuns
-{
-  const vtkSDFNode* SDF;
-  const Grid& G;
-  const CellBlocks& Blocks;
-  const std::vector<Run>& Runs;
-  double Iso;
-  std::vector<vtkSmartPointer<vtkPolyData>>& Pieces;
-  std::atomic<vtkIdType> Evaluations{ 0 };
-  std::atomic<vtkIdType> LargestRun{ 0 };
+      // The blocks: 0 where the surface may pass, else the sign of value - iso.
+      state.assign(static_cast<size_t>(nb[0]) * nb[1] * nb[2], 0);
+      vtkIdType kept = 0;
+      for (int k = 0; k < nb[2]; ++k)
+      {
+        for (int j = 0; j < nb[1]; ++j)
+        {
+          for (int i = 0; i < nb[0]; ++i)
+          {
+            const int blo[3] = { lo[0] + i * B, lo[1] + j * B, lo[2] + k * B };
+            const int bhi[3] = { std::min(blo[0] + B, hi[0]), std::min(blo[1] + B, hi[1]),
+              std::min(blo[2] + B, hi[2]) };
+            signed char& st = state[(static_cast<size_t>(k) * nb[1] + j) * nb[0] + i];
+            if (BoxIsOutside(this->SDF, this->G, blo, bhi, this->Lipschitz, this->Iso, 0.0, centre))
+            {
+              st = centre > this->Iso ? 1 : -1;
+            }
+            else
+            {
+              ++kept;
+            }
+          }
+        }
+      }
+      this->Evaluations += static_cast<vtkIdType>(state.size());
+      if (kept == 0)
+      {
+        continue;
+      }
+      this->Kept += kept;
 
-  ContourRuns(const vtkSDFNode* sdf, const Grid& g, const CellBlocks& blocks,
-    const std::vector<Run>& runs, double iso, std::vector<vtkSmartPointer<vtkPolyData>>& pieces)
-    : SDF(sdf)
-    , G(g)
-    , Blocks(blocks)
-    , Runs(runs)
-    , Iso(iso)
-    , Pieces(pieces)
-  {
-  }
-
-  void operator()(vtkIdType first, vtkIdType last)
-  {
-    for (vtkIdType r = first; r < last; ++r)
-    {
-      const Run& run = this->Runs[r];
-      const int ext[6] = { this->Blocks.First(this->G, 0, run.I0),
-        this->Blocks.Last(this->G, 0, run.I1), this->Blocks.First(this->G, 1, run.J),
-        this->Blocks.Last(this->G, 1, run.J), this->Blocks.First(this->G, 2, run.K),
-        this->Blocks.Last(this->G, 2, run.K) };
-      const vtkIdType n =
-        static_cast<vtkIdType>(ext[1] - ext[0] + 1) * (ext[3] - ext[2] + 1) * (ext[5] - ext[4] + 1);
+      // Points of kept blocks (closed boxes) are evaluated, the others filled.
+      const vtkIdType n = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+      exact.assign(static_cast<size_t>(n), 0);
+      for (int k = 0; k < nb[2]; ++k)
+      {
+        for (int j = 0; j < nb[1]; ++j)
+        {
+          for (int i = 0; i < nb[0]; ++i)
+          {
+            if (state[(static_cast<size_t>(k) * nb[1] + j) * nb[0] + i] != 0)
+            {
+              continue;
+            }
+            const int i1 = std::min((i + 1) * B, dims[0] - 1);
+            const int j1 = std::min((j + 1) * B, dims[1] - 1);
+            const int k1 = std::min((k + 1) * B, dims[2] - 1);
+            for (int pk = k * B; pk <= k1; ++pk)
+            {
+              for (int pj = j * B; pj <= j1; ++pj)
+              {
+                unsigned char* row =
+                  exact.data() + (static_cast<size_t>(pk) * dims[1] + pj) * dims[0];
+                std::fill(row + i * B, row + i1 + 1, static_cast<unsigned char>(1));
+              }
+            }
+          }
+        }
+      }
       vtkNew<vtkFloatArray> values;
       values->SetName("Distance");
       values->SetNumberOfTuples(n);
-      SampleExtent(this->SDF, this->G, ext, values->GetPointer(0));
-      this->Evaluations += n;
-      vtkIdType largest = this->LargestRun;
-      while (n > largest && !this->LargestRun.compare_exchange_weak(largest, n))
+      float* v = values->GetPointer(0);
+      vtkIdType evaluated = 0;
+      vtkIdType id = 0;
+      for (int k = 0; k < dims[2]; ++k)
+      {
+        const int kb = std::min(k / B, nb[2] - 1);
+        for (int j = 0; j < dims[1]; ++j)
+        {
+          const int jb = std::min(j / B, nb[1] - 1);
+          for (int i = 0; i < dims[0]; ++i, ++id)
+          {
+            if (exact[static_cast<size_t>(id)])
+            {
+              v[id] = this->SDF->Evaluate(GridPoint(this->G, lo[0] + i, lo[1] + j, lo[2] + k));
+              ++evaluated;
+            }
+            else
+            {
+              const int ib = std::min(i / B, nb[0] - 1);
+              const signed char st = state[(static_cast<size_t>(kb) * nb[1] + jb) * nb[0] + ib];
+              v[id] = static_cast<float>(this->Iso) + static_cast<float>(st) * fillStep;
+            }
+          }
+        }
+      }
+      this->Evaluations += evaluated;
+      vtkIdType largest = this->LargestBrick;
+      while (n > largest && !this->LargestBrick.compare_exchange_weak(largest, n))
       {
       }
 
-      // The run's image has the whole grid's origin and spacing and its own extent, so
+      // The brick's image has the whole grid's origin and spacing and its own extent, so
       // vtkFlyingEdges3D places its points exactly as it would in the whole image.
+      int ext[6] = { lo[0], hi[0], lo[1], hi[1], lo[2], hi[2] };
       vtkNew<vtkImageData> image;
-      image->SetExtent(const_cast<int*>(ext));
+      image->SetExtent(ext);
       image->SetOrigin(this->G.Origin);
       image->SetSpacing(this->G.Spacing);
       image->GetPointData()->SetScalars(values);
@@ -156,7 +238,7 @@ struct ContourRuns
       contour->Update();
       if (contour->GetOutput()->GetNumberOfCells() > 0)
       {
-        this->Pieces[r] = contour->GetOutput();
+        this->Parts[static_cast<size_t>(b)] = contour->GetOutput();
       }
     }
   }
@@ -424,15 +506,16 @@ int vtkSDFMesher::RequestData(
     piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
     pieces = std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   }
-  const CellBlocks blocks(g, this->BlockSize);
-  const int k0 = static_cast<int>(static_cast<long long>(blocks.Count[2]) * piece / pieces);
-  const int k1 = static_cast<int>(static_cast<long long>(blocks.Count[2]) * (piece + 1) / pieces);
-  const vtkIdType layer = static_cast<vtkIdType>(blocks.Count[0]) * blocks.Count[1];
-  this->NumberOfBlocks = layer * (k1 - k0);
-  if (this->NumberOfBlocks == 0)
+  const Layout layout(g, this->BlockSize, this->BrickSize, piece, pieces);
+  const vtkIdType bricks =
+    static_cast<vtkIdType>(layout.Bricks[0]) * layout.Bricks[1] * layout.Bricks[2];
+  if (bricks == 0)
   {
     return 1; // no cells (a flat grid) or nothing for this piece
   }
+  this->NumberOfBlocks = static_cast<vtkIdType>((layout.Cells[0] + layout.B - 1) / layout.B) *
+    ((layout.Cells[1] + layout.B - 1) / layout.B) *
+    ((layout.Z1 - layout.Z0 + layout.B - 1) / layout.B);
 
   vtkSmartPointer<vtkPolyData> surface;
   bool failed = false;
@@ -441,42 +524,14 @@ int vtkSDFMesher::RequestData(
     {
       if (this->Sparse)
       {
-        std::vector<unsigned char> keep(static_cast<size_t>(this->NumberOfBlocks), 0);
-        ClassifyBlocks classify{ this->SDF, g, blocks, k0, this->SDF->GetLipschitz(),
-          this->IsoValue, keep };
-        vtkSMPTools::For(0, this->NumberOfBlocks, classify);
-
-        std::vector<Run> runs;
-        for (int k = k0; k < k1; ++k)
-        {
-          for (int j = 0; j < blocks.Count[1]; ++j)
-          {
-            const size_t row =
-              static_cast<size_t>(((k - k0) * blocks.Count[1] + j) * blocks.Count[0]);
-            for (int i = 0; i < blocks.Count[0]; ++i)
-            {
-              if (!keep[row + i])
-              {
-                continue;
-              }
-              int last = i;
-              while (last + 1 < blocks.Count[0] && keep[row + last + 1])
-              {
-                ++last;
-              }
-              runs.push_back(Run{ i, last, j, k });
-              this->NumberOfBandBlocks += last - i + 1;
-              i = last;
-            }
-          }
-        }
-
-        std::vector<vtkSmartPointer<vtkPolyData>> parts(runs.size());
-        ContourRuns contour(this->SDF, g, blocks, runs, this->IsoValue, parts);
-        vtkSMPTools::For(0, static_cast<vtkIdType>(runs.size()), 1, contour);
-        this->NumberOfEvaluations = contour.Evaluations + this->NumberOfBlocks;
-        this->GridBytes = static_cast<vtkIdType>(contour.LargestRun) *
-          static_cast<vtkIdType>(sizeof(float)) * vtkSMPTools::GetEstimatedNumberOfThreads();
+        std::vector<vtkSmartPointer<vtkPolyData>> parts(static_cast<size_t>(bricks));
+        ContourBricks contour(
+          this->SDF, g, layout, this->SDF->GetLipschitz(), this->IsoValue, parts);
+        vtkSMPTools::For(0, bricks, 1, contour);
+        this->NumberOfBandBlocks = contour.Kept;
+        this->NumberOfEvaluations = contour.Evaluations;
+        this->GridBytes = static_cast<vtkIdType>(contour.LargestBrick) *
+          static_cast<vtkIdType>(sizeof(float) + 1) * vtkSMPTools::GetEstimatedNumberOfThreads();
 
         std::vector<vtkPolyData*> nonEmpty;
         for (const auto& p : parts)
@@ -490,9 +545,9 @@ int vtkSDFMesher::RequestData(
       }
       else
       {
-        // The sampler evaluates the same float points as the sparse path's runs.
+        // The sampler evaluates the same float points as the sparse path.
         const int ext[6] = { g.WholeExtent[0], g.WholeExtent[1], g.WholeExtent[2], g.WholeExtent[3],
-          blocks.First(g, 2, k0), blocks.Last(g, 2, k1 - 1) };
+          g.WholeExtent[4] + layout.Z0, g.WholeExtent[4] + layout.Z1 };
         const double bytes = static_cast<double>(ext[1] - ext[0] + 1) * (ext[3] - ext[2] + 1) *
           (ext[5] - ext[4] + 1) * sizeof(float);
         if (!CheckMemory(bytes, this->MemoryLimit, error))
@@ -586,6 +641,7 @@ void vtkSDFMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoValue: " << this->IsoValue << "\n";
   os << indent << "Sparse: " << this->Sparse << "\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";
+  os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "ComputeNormals: " << this->ComputeNormals << "\n";
   os << indent << "MergePoints: " << this->MergePoints << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";

@@ -10,15 +10,18 @@
  *
  * Two paths give the same surface:
  * - dense (Sparse off): vtkSDFSampler over the whole grid, then vtkFlyingEdges3D;
- * - sparse (Sparse on, the default): the cells are cut into blocks of BlockSize^3;
- *   a block whose centre value c satisfies |c - IsoValue| > L * r (L: the SDF's
- *   Lipschitz constant, r: the block's half-diagonal) cannot hold the surface and is
- *   skipped. Consecutive kept blocks along x are sampled as one small image (one point
- *   of overlap with their neighbours) and contoured by vtkFlyingEdges3D, the runs in
- *   parallel; their triangles are appended and the points they share on block faces
- *   merged. Each grid point is evaluated at the same float position in both paths,
- *   so every cell gets the same corner values and the same triangles: the meshes have
- *   the same triangle count and point positions. The cost follows the surface's area.
+ * - sparse (Sparse on, the default): the cells are cut into bricks of BrickSize^3, cut
+ *   into blocks of BlockSize^3. A box whose centre value c satisfies
+ *   |c - IsoValue| > L * r (L: the SDF's Lipschitz constant, r: the box's half-diagonal)
+ *   cannot hold the surface: such bricks are skipped whole, such blocks are not
+ *   evaluated but filled with a value of the sign they were proven to have. Each brick
+ *   with a kept block is contoured by vtkFlyingEdges3D as a small image (one layer of
+ *   points shared with its neighbours), the bricks in parallel; their triangles are
+ *   concatenated and the points they share merged. Every point of a kept block is
+ *   evaluated at the same float position as in the dense grid, and a cell of a skipped
+ *   block has corners of one sign only, so every cell makes the same triangles: the
+ *   meshes have the same triangle count and point positions. The cost follows the
+ *   surface's area.
  *
  * With MergePoints (default on) both paths merge coincident points with
  * vtkStaticCleanPolyData (tolerance 0), which the sparse path needs at block seams.
@@ -89,9 +92,16 @@ public:
   ///@}
 
   ///@{
-  /** Edge length of the sparse path's blocks, in cells (default 8). */
+  /**
+   * The sparse path tests blocks of BlockSize^3 cells (default 4) for the surface and
+   * contours bricks of BrickSize^3 cells (default 32, rounded up to a multiple of
+   * BlockSize): small blocks evaluate few points, large bricks make few calls of
+   * vtkFlyingEdges3D, whose per-call cost is that of thousands of evaluations.
+   */
   vtkSetClampMacro(BlockSize, int, 2, 256);
   vtkGetMacro(BlockSize, int);
+  vtkSetClampMacro(BrickSize, int, 2, 1024);
+  vtkGetMacro(BrickSize, int);
   ///@}
 
   ///@{
@@ -147,7 +157,8 @@ protected:
   double Spacing[3] = { 0.0, 0.0, 0.0 };
   double IsoValue = 0.0;
   bool Sparse = true;
-  int BlockSize = 8;
+  int BlockSize = 4;
+  int BrickSize = 32;
   bool ComputeNormals = true;
   bool MergePoints = true;
   double MemoryLimit = 0.0;

@@ -157,10 +157,13 @@ TEST(SDFMesher, SparseEqualsDense)
   {
     int Dims[3];
     int Block;
+    int Brick;
     double Iso;
   };
-  for (const Case& c : { Case{ { 64, 64, 64 }, 8, 0.0 }, Case{ { 61, 77, 45 }, 8, 0.35 },
-         Case{ { 50, 50, 50 }, 4, -0.2 } })
+  // Default layout, blocks as large as bricks, a brick size rounded up to a multiple of
+  // the block size (10 -> 12), and tiny blocks.
+  for (const Case& c : { Case{ { 64, 64, 64 }, 4, 32, 0.0 }, Case{ { 61, 77, 45 }, 8, 8, 0.35 },
+         Case{ { 50, 50, 50 }, 4, 10, -0.2 }, Case{ { 40, 52, 36 }, 2, 16, 0.1 } })
   {
     SCOPED_TRACE(c.Dims[0]);
     vtkNew<vtkSDFMesher> dense;
@@ -174,10 +177,15 @@ TEST(SDFMesher, SparseEqualsDense)
     sparse->SetSampleDimensions(const_cast<int*>(c.Dims));
     sparse->SetIsoValue(c.Iso);
     sparse->SetBlockSize(c.Block);
+    sparse->SetBrickSize(c.Brick);
     sparse->SparseOn();
     sparse->Update();
     EXPECT_LT(sparse->GetNumberOfBandBlocks(), sparse->GetNumberOfBlocks());
-    EXPECT_LT(sparse->GetNumberOfEvaluations(), dense->GetNumberOfEvaluations());
+    if (c.Brick == 32)
+    {
+      // (Tiny bricks on coarse grids evaluate their shared faces twice: no saving there.)
+      EXPECT_LT(sparse->GetNumberOfEvaluations(), dense->GetNumberOfEvaluations() / 2);
+    }
     ASSERT_GT(dense->GetOutput()->GetNumberOfPolys(), 1000);
     ExpectSameSurface(sparse->GetOutput(), dense->GetOutput(), 1e-6);
 
@@ -187,6 +195,7 @@ TEST(SDFMesher, SparseEqualsDense)
     raw->SetSampleDimensions(const_cast<int*>(c.Dims));
     raw->SetIsoValue(c.Iso);
     raw->SetBlockSize(c.Block);
+    raw->SetBrickSize(c.Brick);
     raw->MergePointsOff();
     raw->Update();
     EXPECT_EQ(raw->GetOutput()->GetNumberOfPolys(), dense->GetOutput()->GetNumberOfPolys());
