@@ -14,8 +14,9 @@
 // Output: sdfParticleStep() returns the ball after Parameters.SubSteps sub-steps.
 //
 // Each sub-step of length h:
-//  0. a ball whose cached clearance bound exceeds its motion just moves (no evaluation);
-//  1. damping; push-out of a ball that overlaps the surface (a seed, a moving SDF);
+//  0. damping; a ball whose cached clearance bound (Spare) exceeds its motion just moves,
+//     without evaluating the SDF (conservative advancement; the result is the same);
+//  1. push-out of a ball that overlaps the surface (a seed, a moving SDF);
 //  2. a ball touching the surface at the start (d - r < skin) gets a contact response;
 //  3. the ball moves along its parabola for the rest of the sub-step; the chord from the
 //     old to the new centre is sphere traced (steps of (d - r) / L, never less than
@@ -24,6 +25,8 @@
 //     remaining time continues from there (up to SDF_PARTICLE_SEGMENTS pieces);
 //  4. push-out along the normal, PushOutIterations times (one per face of a concave
 //     corner).
+// Normals are central differences of sdfMap, taken a little ahead of the ball along its
+// motion, so that in a concave corner the face it moves into answers, not a blend.
 // Resting contact: when gravity presses the ball into the surface and the rebound would
 // not outlast one sub-step, the normal velocity and acceleration are removed and the
 // support force feeds Coulomb friction, so a ball at rest stays exactly at rest.
