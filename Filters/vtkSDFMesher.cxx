@@ -1,6 +1,7 @@
 #include "vtkSDFMesher.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataObject.h"
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkIdTypeArray.h"
@@ -11,6 +12,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFSampler.h"
 #include "vtkSDFSamplingUtilities.h"
@@ -410,7 +412,16 @@ struct PointNormals
 //------------------------------------------------------------------------------
 vtkSDFMesher::vtkSDFMesher()
 {
-  this->SetNumberOfInputPorts(0);
+  // Optional: an SDF carried as data (vtkSDFFieldData) when SetSDF() was not called.
+  this->SetNumberOfInputPorts(1);
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFMesher::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -463,7 +474,7 @@ int vtkSDFMesher::RequestInformation(
 
 //------------------------------------------------------------------------------
 int vtkSDFMesher::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
@@ -478,15 +489,42 @@ int vtkSDFMesher::RequestData(
   }
   output->Initialize();
 
+  // SetSDF()'s tree, else the one the input carries (at the input's time).
+  vtkSmartPointer<vtkSDFNode> sdf = this->SDF;
+  double inputRegion[6];
+  bool haveInputRegion = false;
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  if (!sdf && input)
+  {
+    double time = 0.0;
+    vtkSDFFieldData::GetTime(input, time);
+    std::string why;
+    sdf = vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, time, why));
+    if (!sdf)
+    {
+      vtkErrorMacro(<< why);
+      return 0;
+    }
+    sdf->SetTime(time);
+    haveInputRegion = vtkSDFFieldData::GetRegion(input, inputRegion);
+  }
+
   GridSettings s;
   s.UseSDFBounds = this->UseSDFBounds;
   std::copy(this->ModelBounds, this->ModelBounds + 6, s.ModelBounds);
+  double unused[6];
+  if (sdf && s.UseSDFBounds && haveInputRegion && !sdf->ComputeBounds(unused))
+  {
+    // An unbounded tree from the input: the region its source stored with it.
+    s.UseSDFBounds = false;
+    std::copy(inputRegion, inputRegion + 6, s.ModelBounds);
+  }
   s.BoundsPadding = this->BoundsPadding;
   std::copy(this->SampleDimensions, this->SampleDimensions + 3, s.SampleDimensions);
   std::copy(this->Spacing, this->Spacing + 3, s.Spacing);
   Grid g;
   std::string error;
-  if (!ComputeGrid(s, this->SDF, g, error))
+  if (!ComputeGrid(s, sdf.Get(), g, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -496,7 +534,7 @@ int vtkSDFMesher::RequestData(
     vtkErrorMacro(<< "the iso-value must be a finite number");
     return 0;
   }
-  this->SDF->Update();
+  sdf->Update();
 
   // This piece's block layers along z.
   int piece = 0;
@@ -525,8 +563,7 @@ int vtkSDFMesher::RequestData(
       if (this->Sparse)
       {
         std::vector<vtkSmartPointer<vtkPolyData>> parts(static_cast<size_t>(bricks));
-        ContourBricks contour(
-          this->SDF, g, layout, this->SDF->GetLipschitz(), this->IsoValue, parts);
+        ContourBricks contour(sdf.Get(), g, layout, sdf->GetLipschitz(), this->IsoValue, parts);
         vtkSMPTools::For(0, bricks, 1, contour);
         this->NumberOfBandBlocks = contour.Kept;
         this->NumberOfEvaluations = contour.Evaluations;
@@ -557,7 +594,7 @@ int vtkSDFMesher::RequestData(
           return;
         }
         vtkNew<vtkSDFSampler> sampler;
-        sampler->SetSDF(this->SDF);
+        sampler->SetSDF(sdf.Get());
         sampler->SetUseSDFBounds(s.UseSDFBounds);
         if (!s.UseSDFBounds)
         {
@@ -610,7 +647,7 @@ int vtkSDFMesher::RequestData(
           reach = std::max({ reach, std::abs(g.Origin[a]),
             std::abs(g.Origin[a] + g.WholeExtent[2 * a + 1] * g.Spacing[a]) });
         }
-        PointNormals work{ this->SDF, surface->GetPoints(), normals->GetPointer(0),
+        PointNormals work{ sdf.Get(), surface->GetPoints(), normals->GetPointer(0),
           static_cast<float>(std::max(0.1 * g.MinimumSpacing(), 1e-5 * reach)) };
         vtkSMPTools::For(0, surface->GetNumberOfPoints(), work);
         surface->GetPointData()->SetNormals(normals);

@@ -2,7 +2,10 @@
  * @class   vtkSDFMesher
  * @brief   Triangulates an iso-surface of an SDF node tree: SDF -> vtkPolyData.
  *
- * Input: none; the SDF is set with SetSDF(). Output: the triangles of the IsoValue
+ * Input: the SDF, set with SetSDF(), or else, on the optional input port, any data
+ * object carrying one in its field data (vtkSDFFieldData: e.g. vtkSDFSceneSource's
+ * output; its "SDFTime" is used, and its "SDFBounds" bound an unbounded SDF). SetSDF()
+ * wins when both are given. Output: the triangles of the IsoValue
  * (default 0) surface of the SDF sampled on the grid of ModelBounds and
  * SampleDimensions or Spacing (the same grid as vtkSDFSampler's, same properties),
  * contoured by vtkFlyingEdges3D; point data "Normals" (unit SDF gradients) with
@@ -144,6 +147,7 @@ protected:
   vtkSDFMesher();
   ~vtkSDFMesher() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,

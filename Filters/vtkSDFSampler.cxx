@@ -6,8 +6,10 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFSamplingUtilities.h"
+#include "vtkSDFSphere.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -147,7 +149,16 @@ struct SampleBlocks
 //------------------------------------------------------------------------------
 vtkSDFSampler::vtkSDFSampler()
 {
-  this->SetNumberOfInputPorts(0);
+  // Optional: an SDF carried as data (vtkSDFFieldData) when SetSDF() was not called.
+  this->SetNumberOfInputPorts(1);
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFSampler::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -226,15 +237,34 @@ int vtkSDFSampler::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  int ext[6];
-  double origin[3], spacing[3];
-  if (!this->ComputeGrid(ext, origin, spacing))
+  GridSettings settings = SettingsOf(this);
+  vtkSmartPointer<vtkSDFNode> sdf = this->SDF;
+  if (!sdf && this->GetNumberOfInputConnections(0) > 0)
   {
+    // The tree arrives with the input's data, after this pass, so the extent must not
+    // depend on it: SampleDimensions give it, or ModelBounds with a Spacing. With
+    // UseSDFBounds, origin and spacing are provisional here and set in RequestData (as
+    // vtkResampleToImage does).
+    const bool useSpacing =
+      settings.Spacing[0] != 0.0 || settings.Spacing[1] != 0.0 || settings.Spacing[2] != 0.0;
+    if (useSpacing && settings.UseSDFBounds)
+    {
+      vtkErrorMacro(<< "with the SDF from the input, a Spacing needs ModelBounds "
+                       "(or use SampleDimensions)");
+      return 0;
+    }
+    sdf = vtkSmartPointer<vtkSDFSphere>::New(); // stands in: the grid does not depend on it
+  }
+  Grid g;
+  std::string error;
+  if (!sdftrace::sampling::ComputeGrid(settings, sdf, g, error))
+  {
+    vtkErrorMacro(<< error);
     return 0;
   }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ext, 6);
-  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), g.WholeExtent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), g.Origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), g.Spacing, 3);
   outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
   return 1;
@@ -242,7 +272,7 @@ int vtkSDFSampler::RequestInformation(
 
 //------------------------------------------------------------------------------
 int vtkSDFSampler::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outInfo);
@@ -255,9 +285,33 @@ int vtkSDFSampler::RequestData(
   }
   output->Initialize();
 
-  Grid g;
+  // SetSDF()'s tree, else the one the input carries (at the input's time).
+  vtkSmartPointer<vtkSDFNode> sdf = this->SDF;
+  GridSettings settings = SettingsOf(this);
   std::string error;
-  if (!sdftrace::sampling::ComputeGrid(SettingsOf(this), this->SDF, g, error))
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  if (!sdf && input)
+  {
+    double time = 0.0;
+    vtkSDFFieldData::GetTime(input, time);
+    sdf = vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, time, error));
+    if (!sdf)
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    sdf->SetTime(time);
+    double region[6], unused[6];
+    if (settings.UseSDFBounds && !sdf->ComputeBounds(unused) &&
+      vtkSDFFieldData::GetRegion(input, region))
+    {
+      // An unbounded tree: the region its source stored with it.
+      settings.UseSDFBounds = false;
+      std::copy(region, region + 6, settings.ModelBounds);
+    }
+  }
+  Grid g;
+  if (!sdftrace::sampling::ComputeGrid(settings, sdf, g, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -318,14 +372,14 @@ int vtkSDFSampler::RequestData(
   }
 
   // Update() packs the parameters; Evaluate() is then thread-safe.
-  this->SDF->Update();
-  SampleBlocks work(this->SDF, g, this->BlockSize, ext);
+  sdf->Update();
+  SampleBlocks work(sdf.Get(), g, this->BlockSize, ext);
   work.Distance = distance->GetPointer(0);
   work.Gradient = this->ComputeGradients ? gradient->GetPointer(0) : nullptr;
   work.Band = this->NarrowBand;
   work.Width =
     static_cast<float>(this->BandWidth > 0.0 ? this->BandWidth : 3.0 * g.MaximumSpacing());
-  work.Lipschitz = this->SDF->GetLipschitz();
+  work.Lipschitz = sdf->GetLipschitz();
   // A tenth of a voxel, but not below what float coordinates of this size resolve.
   double reach = 0.0;
   for (int a = 0; a < 3; ++a)

@@ -2,8 +2,10 @@
  * @class   vtkSDFSampler
  * @brief   Samples an SDF node tree on a regular grid: SDF -> vtkImageData.
  *
- * Input: none; the SDF is set with SetSDF() (any vtkSDFNode tree, evaluated at its
- * current time). Output: a vtkImageData over ModelBounds (or the SDF's own bounds,
+ * Input: the SDF, set with SetSDF() (any vtkSDFNode tree, evaluated at its current
+ * time), or else, on the optional input port, any data object carrying one in its field
+ * data (vtkSDFFieldData, e.g. vtkSDFSceneSource's output, at its "SDFTime"); SetSDF()
+ * wins when both are given. Output: a vtkImageData over ModelBounds (or the SDF's own bounds,
  * padded, when UseSDFBounds is on, the default) with SampleDimensions points, or with
  * the points Spacing apart when Spacing is set; point data "Distance" (float, the
  * scalars) and, with ComputeGradients, "Gradient" (3 floats, the vectors).
@@ -156,6 +158,7 @@ protected:
   vtkSDFSampler();
   ~vtkSDFSampler() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,

@@ -177,7 +177,7 @@ inline bool ComputeGrid(const GridSettings& s, vtkSDFNode* sdf, Grid& grid, std:
   std::ostringstream msg;
   if (!sdf)
   {
-    error = "no SDF: call SetSDF() first";
+    error = "no SDF: call SetSDF() or connect an input that carries one";
     return false;
   }
   std::string why;

@@ -9,6 +9,7 @@
 #include "vtkCellData.h"
 #include "vtkClipPolyData.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkMath.h"
@@ -17,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFMeshAccuracy.h"
 #include "vtkSDFMesher.h"
 #include "vtkSDFSampler.h"
@@ -395,4 +397,33 @@ TEST(SDFMesher, PrintSelf)
   acc->Print(os);
   EXPECT_NE(os.str().find("Sparse"), std::string::npos);
   EXPECT_NE(os.str().find("BoundaryEdges"), std::string::npos);
+}
+
+TEST(SDFMesher, SDFFromTheInput)
+{
+  // The tree carried as pipeline data (vtkSDFFieldData) meshes like SetSDF()'s.
+  auto sdf = sdftest::DefaultSDF();
+  vtkNew<vtkPolyData> proxy;
+  std::string error;
+  ASSERT_TRUE(vtkSDFFieldData::MakeProxy(sdf, 0.4, nullptr, 0, 1, proxy, error)) << error;
+  vtkNew<vtkSDFMesher> fromInput;
+  fromInput->SetInputData(proxy);
+  fromInput->SetSampleDimensions(40, 50, 30);
+  fromInput->Update();
+  vtkNew<vtkSDFMesher> direct;
+  direct->SetSDF(sdf);
+  direct->SetSampleDimensions(40, 50, 30);
+  direct->Update();
+  ASSERT_GT(direct->GetOutput()->GetNumberOfPolys(), 1000);
+  ExpectSameSurface(fromInput->GetOutput(), direct->GetOutput(), 1e-6);
+
+  // An input without an SDF is an error.
+  ErrorCatcher errors;
+  errors.Watch(fromInput);
+  errors.Watch(fromInput->GetExecutive());
+  vtkNew<vtkPolyData> plain;
+  fromInput->SetInputData(plain);
+  fromInput->Update();
+  EXPECT_TRUE(errors.Has("carries no SDF")) << errors.All();
+  EXPECT_EQ(fromInput->GetOutput()->GetNumberOfCells(), 0);
 }

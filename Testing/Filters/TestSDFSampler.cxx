@@ -3,11 +3,14 @@
 // equal the whole, and every bad setting is an error, never a crash.
 #include "SDFFiltersTestUtilities.h"
 
+#include "vtkExecutive.h"
 #include "vtkExtentTranslator.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageDataStreamer.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFSampler.h"
 #include "vtkSDFUnion.h"
@@ -371,4 +374,47 @@ TEST(SDFSampler, PrintSelf)
   std::ostringstream os;
   sampler->Print(os);
   EXPECT_NE(os.str().find("NarrowBand"), std::string::npos);
+}
+
+TEST(SDFSampler, SDFFromTheInput)
+{
+  // The tree carried as pipeline data (vtkSDFFieldData) samples like SetSDF()'s, its
+  // grid taken from its bounds in RequestData.
+  auto sdf = sdftest::DefaultSDF();
+  vtkNew<vtkPolyData> proxy;
+  std::string error;
+  ASSERT_TRUE(vtkSDFFieldData::MakeProxy(sdf, 0.4, nullptr, 0, 1, proxy, error)) << error;
+  vtkNew<vtkSDFSampler> fromInput;
+  fromInput->SetInputData(proxy);
+  fromInput->SetSampleDimensions(20, 30, 16);
+  fromInput->Update();
+  vtkNew<vtkSDFSampler> direct;
+  direct->SetSDF(sdf);
+  direct->SetSampleDimensions(20, 30, 16);
+  direct->Update();
+  vtkImageData* a = fromInput->GetOutput();
+  vtkImageData* b = direct->GetOutput();
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_DOUBLE_EQ(a->GetOrigin()[i], b->GetOrigin()[i]);
+    EXPECT_DOUBLE_EQ(a->GetSpacing()[i], b->GetSpacing()[i]);
+  }
+  for (vtkIdType i = 0; i < b->GetNumberOfPoints(); ++i)
+  {
+    ASSERT_EQ(Distance(a)->GetValue(i), Distance(b)->GetValue(i));
+  }
+
+  ErrorCatcher errors;
+  errors.Watch(fromInput);
+  errors.Watch(fromInput->GetExecutive());
+  fromInput->SetSpacing(0.5);
+  fromInput->Update();
+  EXPECT_TRUE(errors.Has("a Spacing needs ModelBounds")) << errors.All();
+  errors.Clear();
+  fromInput->SetSpacing(0, 0, 0);
+  vtkNew<vtkPolyData> plain;
+  fromInput->SetInputData(plain);
+  fromInput->Update();
+  EXPECT_TRUE(errors.Has("carries no SDF")) << errors.All();
 }
