@@ -279,7 +279,7 @@ void Reverse(vtkPolyData* pd)
   polys->Modified();
 }
 
-// Concatenates the runs' triangle meshes into one, reversing the winding on the way.
+// Concatenates the bricks' triangle meshes into one, reversing the winding on the way.
 // Written by hand, in parallel, because vtkAppendPolyData + vtkReverseSense ran serially
 // over hundreds of small inputs and took a third of the sparse path's time.
 struct Concatenate
@@ -350,7 +350,7 @@ struct Concatenate
     }
   }
 
-  vtkSmartPointer<vtkPolyData> Run()
+  vtkSmartPointer<vtkPolyData> Execute()
   {
     const vtkIdType np = this->PointStart.back();
     const vtkIdType nc = this->CellStart.back();
@@ -578,7 +578,7 @@ int vtkSDFMesher::RequestData(
             nonEmpty.push_back(p);
           }
         }
-        surface = Concatenate(nonEmpty).Run();
+        surface = Concatenate(nonEmpty).Execute();
       }
       else
       {

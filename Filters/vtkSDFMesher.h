@@ -130,9 +130,10 @@ public:
   ///@{
   /**
    * Statistics of the last execution: blocks of the piece, blocks kept (that may hold
-   * the surface; all of them on the dense path), SDF evaluations on the grid and bytes
-   * of the largest grid buffers held at once (the sampled image on the dense path, the
-   * runs' images on the sparse path).
+   * the surface; all of them on the dense path), SDF evaluations (grid points, plus the
+   * brick and block tests) and bytes of the largest grid buffers held at once (the
+   * sampled image on the dense path; one brick's values and flags per thread on the
+   * sparse path).
    */
   vtkGetMacro(NumberOfBlocks, vtkIdType);
   vtkGetMacro(NumberOfBandBlocks, vtkIdType);
