@@ -26,6 +26,7 @@
 #include "vtkXMLImageDataWriter.h"
 
 #include "sdftraceCommands.h"
+#include "sdftraceScene.h"
 
 #include <cfenv>
 #include <cmath>
@@ -204,25 +205,9 @@ int Render(int argc, char** argv)
     }
   }
 
-  vtkSmartPointer<vtkSDFScene> scene;
-  if (scenePath.empty())
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(scenePath);
+  if (!scene)
   {
-    scene.TakeReference(vtkSDFDefaultScene::CreateScene());
-  }
-  else
-  {
-    scene = vtkSmartPointer<vtkSDFScene>::New();
-    vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
-    scene->AddObserver(vtkCommand::ErrorEvent, quiet);
-    if (!scene->ReadFromFile(scenePath.c_str()))
-    {
-      std::cerr << "sdftrace: " << scenePath << ": " << scene->GetLastError() << "\n";
-      return 1;
-    }
-  }
-  if (!scene || !scene->GetSDF())
-  {
-    std::cerr << "sdftrace: the scene has no SDF\n";
     return 1;
   }
   if (haveTime)

@@ -17,6 +17,7 @@
 // points. Outputs are written to a temporary name and renamed, so a failure never leaves
 // a half-written file; every error exits non-zero with a message.
 #include "sdftraceCommands.h"
+#include "sdftraceScene.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -214,31 +215,6 @@ bool WriteTextAtomically(const std::string& text, const std::string& target)
   return true;
 }
 
-vtkSmartPointer<vtkSDFScene> LoadScene(const std::string& path)
-{
-  vtkSmartPointer<vtkSDFScene> scene;
-  if (path.empty())
-  {
-    scene.TakeReference(vtkSDFDefaultScene::CreateScene());
-  }
-  else
-  {
-    scene = vtkSmartPointer<vtkSDFScene>::New();
-    vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
-    scene->AddObserver(vtkCommand::ErrorEvent, quiet);
-    if (!scene->ReadFromFile(path.c_str()))
-    {
-      std::cerr << "sdftrace: " << path << ": " << scene->GetLastError() << "\n";
-      return nullptr;
-    }
-  }
-  if (!scene || !scene->GetSDF())
-  {
-    std::cerr << "sdftrace: the scene has no SDF\n";
-    return nullptr;
-  }
-  return scene;
-}
 
 // Options shared by `sample` and `mesh`.
 struct GridOptions
@@ -514,7 +490,7 @@ int SampleCommand(int argc, char** argv)
   {
     return Usage("sample writes VTK XML images: --out must end in .vti");
   }
-  vtkSmartPointer<vtkSDFScene> scene = LoadScene(o.Scene);
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
   if (!scene)
   {
     return 1;
@@ -618,7 +594,7 @@ int MeshCommand(int argc, char** argv)
   {
     return Usage("mesh writes .vtp, .stl or .ply: unknown extension of --out");
   }
-  vtkSmartPointer<vtkSDFScene> scene = LoadScene(o.Scene);
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
   if (!scene)
   {
     return 1;
@@ -763,7 +739,7 @@ int CompareCommand(int argc, char** argv)
   {
     return Usage("compare needs --out-dir DIR");
   }
-  vtkSmartPointer<vtkSDFScene> scene = LoadScene(scenePath);
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(scenePath);
   if (!scene)
   {
     return 1;

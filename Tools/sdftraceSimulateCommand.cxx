@@ -18,6 +18,7 @@
 // depth-tested in one renderer. Files are written to a temporary name and renamed;
 // every error exits non-zero with a message.
 #include "sdftraceCommands.h"
+#include "sdftraceScene.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -329,25 +330,9 @@ int SimulateCommand(int argc, char** argv)
     }
   }
 
-  vtkSmartPointer<vtkSDFScene> scene;
-  if (scenePath.empty())
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(scenePath);
+  if (!scene)
   {
-    scene.TakeReference(vtkSDFDefaultScene::CreateScene());
-  }
-  else
-  {
-    scene = vtkSmartPointer<vtkSDFScene>::New();
-    vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
-    scene->AddObserver(vtkCommand::ErrorEvent, quiet);
-    if (!scene->ReadFromFile(scenePath.c_str()))
-    {
-      std::cerr << "sdftrace: " << scenePath << ": " << scene->GetLastError() << "\n";
-      return 1;
-    }
-  }
-  if (!scene || !scene->GetSDF())
-  {
-    std::cerr << "sdftrace: the scene has no SDF\n";
     return 1;
   }
   std::error_code ec;

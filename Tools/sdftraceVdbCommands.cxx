@@ -12,6 +12,7 @@
 // Needs SDFTrace::Filters built with OpenVDB (SDFTRACE_HAVE_OPENVDB); without it both
 // commands say so and fail.
 #include "sdftraceCommands.h"
+#include "sdftraceScene.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -157,25 +158,9 @@ int VdbCommand(int argc, char** argv)
     return VdbUsage("vdb needs --out f.vdb");
   }
 
-  vtkSmartPointer<vtkSDFScene> scene;
-  if (scenePath.empty())
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(scenePath);
+  if (!scene)
   {
-    scene.TakeReference(vtkSDFDefaultScene::CreateScene());
-  }
-  else
-  {
-    scene = vtkSmartPointer<vtkSDFScene>::New();
-    vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
-    scene->AddObserver(vtkCommand::ErrorEvent, quiet);
-    if (!scene->ReadFromFile(scenePath.c_str()))
-    {
-      std::cerr << "sdftrace: " << scenePath << ": " << scene->GetLastError() << "\n";
-      return 1;
-    }
-  }
-  if (!scene || !scene->GetSDF())
-  {
-    std::cerr << "sdftrace: the scene has no SDF\n";
     return 1;
   }
 
