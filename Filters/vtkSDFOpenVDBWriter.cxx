@@ -1,7 +1,9 @@
 #include "vtkSDFOpenVDBWriter.h"
 
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFOpenVDBPieces.h"
 #include "vtkSDFSceneIO.h"
 
 #include <openvdb/io/File.h>
@@ -30,6 +32,7 @@
 
 vtkStandardNewMacro(vtkSDFOpenVDBWriter);
 vtkCxxSetObjectMacro(vtkSDFOpenVDBWriter, SDF, vtkSDFNode);
+vtkCxxSetObjectMacro(vtkSDFOpenVDBWriter, Controller, vtkMultiProcessController);
 
 //------------------------------------------------------------------------------
 vtkSDFOpenVDBWriter::vtkSDFOpenVDBWriter()
@@ -43,6 +46,7 @@ vtkSDFOpenVDBWriter::~vtkSDFOpenVDBWriter()
 {
   this->SetSDF(nullptr);
   this->SetFileName(nullptr);
+  this->SetController(nullptr);
 }
 
 bool vtkSDFOpenVDBWriter::IsBloscAvailable()
@@ -164,6 +168,18 @@ int vtkSDFOpenVDBWriter::Write()
   const size_t nx = static_cast<size_t>(leaves[0]);
   const size_t ny = static_cast<size_t>(leaves[1]);
   const size_t count = static_cast<size_t>(candidates);
+  // With several processes each builds a slab of the candidates; process 0 gathers the
+  // leaves and finishes the grid (vtkSDFOpenVDBPieces.h).
+  vtkMultiProcessController* controller =
+    this->Controller && this->Controller->GetNumberOfProcesses() > 1 ? this->Controller : nullptr;
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  size_t first = 0;
+  size_t last = count;
+  if (controller)
+  {
+    sdftrace_vdb_pieces::Share(count, rank, controller->GetNumberOfProcesses(), first, last);
+  }
+  sdftrace_vdb_pieces::Outcome outcome(controller);
 
   // A leaf's farthest voxel centre lies 3.5 sqrt(3) voxels from the leaf's centre, an
   // octant's 1.5 sqrt(3) voxels from its own; the small margin absorbs the float
@@ -198,7 +214,7 @@ int vtkSDFOpenVDBWriter::Write()
   };
   try
   {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 16),
+    tbb::parallel_for(tbb::blocked_range<size_t>(first, last, 16),
       [&](const auto& range)
       {
         LeafList& mine = built.local();
@@ -258,7 +274,46 @@ int vtkSDFOpenVDBWriter::Write()
   {
     deleteBuilt();
     vtkErrorMacro(<< "Building the level set failed: " << e.what());
+    if (controller && rank > 0)
+    {
+      sdftrace_vdb_pieces::SendLeaves(controller, false, 0, 0, {});
+      outcome.Receive();
+    }
+    else if (controller)
+    {
+      // The others' leaves still arrive; drop them.
+      for (int from = 1; from < controller->GetNumberOfProcesses(); ++from)
+      {
+        vtkIdType unused = 0;
+        sdftrace_vdb_pieces::ReceiveLeaves(
+          controller, from, background, unused, [](LeafT* leaf) { delete leaf; });
+      }
+    }
     return 0;
+  }
+  vtkIdType mine = 0;
+  for (LeafList& list : built)
+  {
+    mine += static_cast<vtkIdType>(list.size());
+  }
+  this->LocalLeafCount = mine;
+  if (controller && rank > 0)
+  {
+    std::vector<char> bytes;
+    for (LeafList& list : built)
+    {
+      for (LeafT* leaf : list)
+      {
+        sdftrace_vdb_pieces::Pack(*leaf, bytes);
+      }
+    }
+    deleteBuilt();
+    sdftrace_vdb_pieces::SendLeaves(controller, true, mine, skipped, bytes);
+    outcome.Receive();
+    this->ActiveVoxelCount = outcome.Values[1];
+    this->LeafCount = outcome.Values[2];
+    this->SkippedLeafCount = outcome.Values[3];
+    return static_cast<int>(outcome.Values[0]);
   }
 
   openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
@@ -270,6 +325,19 @@ int vtkSDFOpenVDBWriter::Write()
       tree.addLeaf(leaf); // the tree takes ownership
       leaf = nullptr;
     }
+  }
+  bool othersOk = true;
+  for (int from = 1; controller && from < controller->GetNumberOfProcesses(); ++from)
+  {
+    vtkIdType theirs = 0;
+    othersOk &= sdftrace_vdb_pieces::ReceiveLeaves(
+      controller, from, background, theirs, [&](LeafT* leaf) { tree.addLeaf(leaf); });
+    skipped += theirs;
+  }
+  if (!othersOk)
+  {
+    vtkErrorMacro(<< "Building the level set failed on another process");
+    return 0;
   }
   // The flood fill signs the inactive tiles from the band's leaves; for a closed surface
   // inside the region it agrees with the SDF everywhere, and pruneLevelSet collapses the
@@ -369,6 +437,10 @@ int vtkSDFOpenVDBWriter::Write()
   this->LeafCount = static_cast<vtkIdType>(tree.leafCount());
   this->SkippedLeafCount = skipped;
   this->BuildTime = seconds;
+  outcome.Values[0] = 1;
+  outcome.Values[1] = this->ActiveVoxelCount;
+  outcome.Values[2] = this->LeafCount;
+  outcome.Values[3] = this->SkippedLeafCount;
   return 1;
 }
 
@@ -390,8 +462,10 @@ void vtkSDFOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Region: " << this->Region[0] << " " << this->Region[1] << " " << this->Region[2]
      << " " << this->Region[3] << " " << this->Region[4] << " " << this->Region[5] << "\n";
   os << indent << "MaximumCandidateLeaves: " << this->MaximumCandidateLeaves << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "ActiveVoxelCount: " << this->ActiveVoxelCount << "\n";
   os << indent << "LeafCount: " << this->LeafCount << "\n";
+  os << indent << "LocalLeafCount: " << this->LocalLeafCount << "\n";
   os << indent << "SkippedLeafCount: " << this->SkippedLeafCount << "\n";
   os << indent << "BuildTime: " << this->BuildTime << "\n";
 }

@@ -18,6 +18,13 @@
  * tools::pruneLevelSet collapses uniform nodes. The file is written to a temporary
  * name beside FileName and renamed, so a failed write leaves no partial file.
  *
+ * Processes: with a Controller of N > 1 processes, Write() is collective. Process r
+ * builds the leaves of the r-th of N slabs (along z) of the candidate leaves; process 0
+ * gathers them, flood-fills, prunes and writes FileName; every process returns process
+ * 0's status and statistics. A leaf depends only on its origin and the SDF, so the file
+ * equals a one-process file exactly. All processes must call Write() with the same
+ * settings. No controller (the default) writes from this process alone.
+ *
  * Example:
  * @code
  * vtkNew<vtkSDFOpenVDBWriter> w;
@@ -37,6 +44,7 @@
 
 #include <string> // std::string
 
+class vtkMultiProcessController;
 class vtkSDFNode;
 
 class SDFTRACEFILTERS_EXPORT vtkSDFOpenVDBWriter : public vtkObject
@@ -126,6 +134,15 @@ public:
   vtkGetMacro(MaximumCandidateLeaves, double);
   ///@}
 
+  ///@{
+  /**
+   * Processes that share the work (see above); null (the default) or one process
+   * means this process builds the whole grid.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /** Builds the grid and writes the file; 1 on success, 0 (with an error) on failure. */
   int Write();
 
@@ -133,6 +150,8 @@ public:
   /** Statistics of the last successful Write(). */
   vtkGetMacro(ActiveVoxelCount, vtkIdType);
   vtkGetMacro(LeafCount, vtkIdType);
+  /** Leaves this process built (LeafCount, before pruning, with one process). */
+  vtkGetMacro(LocalLeafCount, vtkIdType);
   /** Leaves whose centre value ruled them out without sampling. */
   vtkGetMacro(SkippedLeafCount, vtkIdType);
   /** Seconds spent building the grid (sampling, flood fill, pruning), not writing. */
@@ -152,9 +171,11 @@ protected:
   int Compression = ZIP; // BLOSC when available (constructor)
   double Region[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   double MaximumCandidateLeaves = 1e8;
+  vtkMultiProcessController* Controller = nullptr;
 
   vtkIdType ActiveVoxelCount = 0;
   vtkIdType LeafCount = 0;
+  vtkIdType LocalLeafCount = 0;
   vtkIdType SkippedLeafCount = 0;
   double BuildTime = 0.0;
 
