@@ -7,6 +7,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkLogger.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -76,6 +77,7 @@ struct vtkSDFParticleFilter::Internals
   int LastRequestedStep = 0;
   std::vector<float> LastPackedValues; // the SDF of the last step computed
   vtkSDFNode* LastSDF = nullptr;       // (compared, never dereferenced)
+  bool ReportedEmptyPiece = false;     // the log line of pieces > 0 is written once
 
   /** Balls from the seeds or the emitter, checked; false with an error on bad input. */
   static bool BuildInitialState(
@@ -240,12 +242,15 @@ int vtkSDFParticleFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // The seeds and the SDF source give the initial state only: ask them for their first
-  // time, not for the simulation's.
+  // time, not for the simulation's, and for all of their data: piece 0 runs the whole
+  // simulation (see RequestData).
   for (int port = 0; port < 2; ++port)
   {
     for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
     {
       vtkInformation* info = inputVector[port]->GetInformationObject(i);
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
       if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) &&
         info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) > 0)
       {
@@ -269,6 +274,22 @@ int vtkSDFParticleFilter::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
   vtkPointSet* seeds = vtkPointSet::GetData(inputVector[0], 0);
+
+  // Balls are not split across pieces (MPI ranks): piece 0 simulates all of them and
+  // the other pieces are empty, so the gathered output is the one-piece output.
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    output->Initialize();
+    if (!in.ReportedEmptyPiece)
+    {
+      vtkLog(INFO, "vtkSDFParticleFilter: piece "
+          << outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+          << " is empty; all balls are simulated on piece 0 (rank 0)");
+      in.ReportedEmptyPiece = true;
+    }
+    return 1;
+  }
 
   // The SDF: SetSDF, else the JSON carried by port 1.
   vtkSDFNode* sdf = this->SDF;

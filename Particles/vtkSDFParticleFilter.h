@@ -37,6 +37,11 @@
  * itself. At most GL_MAX_TEXTURE_SIZE^2 balls (MaximumTextureSize lowers the limit).
  * UseGPU off: the CPU reference, multithreaded with vtkSMPTools.
  *
+ * Pieces (MPI ranks under pvbatch or pvserver): the balls are not split. Piece 0
+ * simulates all of them from the whole seeds and SDF; every other piece outputs an
+ * empty vtkPolyData (and says so once in the log), so the gathered output of N ranks
+ * is the one-rank output (Testing/ParaView/test_particles.py under mpiexec).
+ *
  * Bad input (no balls, non-finite positions or velocities, non-positive radii, time step
  * or sub-steps, too many balls) makes RequestData fail with an error naming it.
  *
