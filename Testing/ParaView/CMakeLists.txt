@@ -71,3 +71,44 @@ if (SDFTRACE_MPIEXEC)
   set_tests_properties(sdftrace.paraview.mpi PROPERTIES
     LABELS "paraview;mpi" TIMEOUT 300)
 endif ()
+
+# Distributed sampling, meshing and OpenVDB export: a one-rank run checks and saves its
+# results (fixtures), the 2- and 4-rank runs check that each rank computed a piece and
+# that the gathered results equal the saved ones exactly. The particle filter the same
+# way (rank 0 simulates every ball).
+set(_pv_ref "${_pv_dir}/mpi-reference")
+find_program(SDFTRACE_VDB_PRINT vdb_print)
+set(_vdb_print_arg)
+if (SDFTRACE_VDB_PRINT)
+  set(_vdb_print_arg --vdb-print "${SDFTRACE_VDB_PRINT}")
+endif ()
+add_test(NAME sdftrace.paraview.split.np1
+  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_split.py" ${_pv_args} ${_vdb_print_arg}
+    --reference-dir "${_pv_ref}" --write-reference --ranks 1)
+set_tests_properties(sdftrace.paraview.split.np1 PROPERTIES
+  LABELS "paraview" TIMEOUT 300 FIXTURES_SETUP sdftrace_paraview_split_reference)
+add_test(NAME sdftrace.paraview.particles
+  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
+    --reference-dir "${_pv_ref}" --write-reference --ranks 1)
+set_tests_properties(sdftrace.paraview.particles PROPERTIES
+  LABELS "paraview" TIMEOUT 300 FIXTURES_SETUP sdftrace_paraview_particles_reference)
+if (SDFTRACE_MPIEXEC)
+  foreach (_np IN ITEMS 2 4)
+    add_test(NAME sdftrace.paraview.split.np${_np}
+      COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${_np}
+        "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_split.py" ${_pv_args} ${_vdb_print_arg}
+        --reference-dir "${_pv_ref}" --ranks ${_np})
+    set_tests_properties(sdftrace.paraview.split.np${_np} PROPERTIES
+      LABELS "paraview;mpi" TIMEOUT 600 FIXTURES_REQUIRED sdftrace_paraview_split_reference)
+  endforeach ()
+  add_test(NAME sdftrace.paraview.particles.np2
+    COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+      "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
+      --reference-dir "${_pv_ref}" --ranks 2)
+  set_tests_properties(sdftrace.paraview.particles.np2 PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 600 FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
+endif ()

@@ -1,9 +1,11 @@
 # Pipeline forms of the Filters classes that take their SDF through SetSDF(): each reads
 # the SDF from an input's field data (vtkSDFFieldData), so ParaView can chain them after
-# the SDF sources. Wrapped for ParaView by the plugin (SDFTrace/CMakeLists.txt).
+# the SDF sources; and the particle filter with the SDF on its first port. Wrapped for
+# ParaView by the plugin (SDFTrace/CMakeLists.txt).
 set(classes
   vtkSDFMeshAccuracyFilter
   vtkSDFMeshFilter
+  vtkSDFParticlePipelineFilter
   vtkSDFSampleFilter)
 if (SDFTRACE_HAVE_OPENVDB)
   list(APPEND classes vtkSDFOpenVDBFileWriter)

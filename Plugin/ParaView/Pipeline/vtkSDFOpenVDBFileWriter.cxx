@@ -3,6 +3,7 @@
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkSDFOpenVDBWriter.h"
@@ -65,7 +66,12 @@ vtkTypeBool vtkSDFOpenVDBFileWriter::ProcessRequest(
   writer->SetHalfWidth(this->HalfWidth);
   writer->SetGridName(this->GridName.c_str());
   writer->SetCompression(this->Compression);
+  // ParaView runs the writer on every rank: the ranks share the leaves and rank 0 writes
+  // the one file (vtkSDFOpenVDBWriter's Controller).
+  writer->SetController(vtkMultiProcessController::GetGlobalController());
   this->Written = writer->Write();
+  this->LeafCount = writer->GetLeafCount();
+  this->LocalLeafCount = writer->GetLocalLeafCount();
   return 1;
 }
 
@@ -88,4 +94,6 @@ void vtkSDFOpenVDBFileWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HalfWidth: " << this->HalfWidth << "\n";
   os << indent << "GridName: " << this->GridName << "\n";
   os << indent << "Compression: " << this->Compression << "\n";
+  os << indent << "LeafCount: " << this->LeafCount << "\n";
+  os << indent << "LocalLeafCount: " << this->LocalLeafCount << "\n";
 }

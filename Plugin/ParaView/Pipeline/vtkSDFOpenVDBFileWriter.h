@@ -9,6 +9,10 @@
  * GridName, Compression: 0 none, 1 zip, 2 blosc); errors are VTK errors and Write()
  * returns 0.
  *
+ * Ranks: every process of the global controller (the MPI ranks of pvbatch or pvserver)
+ * builds its slab of the leaves and rank 0 writes the file, equal to a one-rank file;
+ * the write is collective, as ParaView runs writers on all ranks.
+ *
  * ParaView: the "SDF OpenVDB level set" writer (*.vdb) of the SDF data
  * (Plugin/ParaView/SDFTrace/SDFFilters.xml). Built when OpenVDB is found.
  */
@@ -41,6 +45,12 @@ public:
   vtkGetMacro(Compression, int);
   ///@}
 
+  ///@{
+  /** Of the last write: the grid's leaves, and the leaves this rank built. */
+  vtkGetMacro(LeafCount, vtkIdType);
+  vtkGetMacro(LocalLeafCount, vtkIdType);
+  ///@}
+
   /** Writes the file; 1 on success, 0 (with an error) on failure. */
   int Write();
 
@@ -58,6 +68,8 @@ protected:
   std::string GridName = "sdf";
   int Compression = 1;
   int Written = 0;
+  vtkIdType LeafCount = 0;
+  vtkIdType LocalLeafCount = 0;
 
 private:
   vtkSDFOpenVDBFileWriter(const vtkSDFOpenVDBFileWriter&) = delete;

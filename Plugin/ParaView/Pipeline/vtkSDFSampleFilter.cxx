@@ -45,6 +45,8 @@ int vtkSDFSampleFilter::RequestInformation(
   const double spacing[3] = { 1.0, 1.0, 1.0 };
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  // Each piece (an MPI rank under pvbatch) samples only its UPDATE_EXTENT.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
   return 1;
 }
@@ -83,8 +85,23 @@ int vtkSDFSampleFilter::RequestData(
   sampler->SetComputeGradients(this->ComputeGradients);
   sampler->SetNarrowBand(this->NarrowBand);
   sampler->SetBandWidth(this->BandWidth);
-  // The sampler reports its own errors (unbounded SDF, memory); they name it.
-  sampler->Update();
+  // Only the requested extent: the piece's slab under ParaView. The whole extent and
+  // the grid's placement follow from the same SDF and settings on every rank, so the
+  // pieces tile the one-rank image exactly. The sampler reports its own errors
+  // (unbounded SDF, memory); they name it.
+  int extent[6] = { 0, this->SampleDimensions[0] - 1, 0, this->SampleDimensions[1] - 1, 0,
+    this->SampleDimensions[2] - 1 };
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  }
+  const bool empty = extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5];
+  if (empty)
+  {
+    sdftrace_pipeline::PassSDF(input, output);
+    return 1; // a piece with no points (more pieces than slabs)
+  }
+  sampler->UpdateExtent(extent);
   vtkImageData* image = sampler->GetOutput();
   if (image->GetNumberOfPoints() == 0)
   {

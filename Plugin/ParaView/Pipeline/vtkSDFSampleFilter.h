@@ -12,6 +12,10 @@
  * RequestData, the way vtkResampleToImage does with its input's bounds: the SDF is data
  * and is not known before the input has executed.
  *
+ * Pieces: the filter produces sub-extents and samples only the UPDATE_EXTENT, so under
+ * `mpiexec pvbatch` each rank samples its own slab of the grid (the SDF input is
+ * requested whole on every rank) and the slabs tile the one-rank image exactly.
+ *
  * Time: UPDATE_TIME_STEP of the request, else the input's "SDFTime".
  * ParaView: "SDF Sample" (Plugin/ParaView/SDFTrace/SDFFilters.xml).
  */

@@ -2,8 +2,9 @@
      that data carries, and the reader of .vdb level sets (an image of distances). -->
 <ServerManagerConfiguration>
   <ProxyGroup name="writers">
+    <!-- supports_parallel: the ranks share the leaves and rank 0 writes the file. -->
     <WriterProxy name="SDFOpenVDBWriter" class="vtkSDFOpenVDBFileWriter"
-      label="SDF OpenVDB Level Set">
+      label="SDF OpenVDB Level Set" supports_parallel="1">
       <Documentation short_help="Writes an SDF as an OpenVDB level set.">
         Writes the SDF the input carries as an OpenVDB narrow-band level set
         (vtkSDFOpenVDBWriter): one float grid, active within HalfWidth voxels of the surface.
@@ -40,6 +41,14 @@
         </EnumerationDomain>
         <Documentation>File compression.</Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="LeafCount" command="GetLeafCount" information_only="1"
+        number_of_elements="1" default_values="0">
+        <Documentation>Leaves of the last written grid.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="LocalLeafCount" command="GetLocalLeafCount"
+        information_only="1" number_of_elements="1" default_values="0">
+        <Documentation>Leaves rank 0 built for the last grid (all of them on one rank).</Documentation>
+      </IdTypeVectorProperty>
       <Hints>
         <WriterFactory extensions="vdb" file_description="SDF as an OpenVDB level set"/>
       </Hints>
