@@ -104,6 +104,15 @@ if (SDFTRACE_MPIEXEC)
     set_tests_properties(sdftrace.paraview.split.np${_np} PROPERTIES
       LABELS "paraview;mpi" TIMEOUT 600 FIXTURES_REQUIRED sdftrace_paraview_split_reference)
   endforeach ()
+  # The README's big-job script, small, on two ranks: a .pvti of two pieces and a .vdb.
+  add_test(NAME sdftrace.paraview.mpi.job
+    COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+      "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${PROJECT_SOURCE_DIR}/Examples/ParaView/sdf_mpi_job.py" --plugin "$<TARGET_FILE:SDFTrace>"
+      --scene "${_pv_scene}" --dims 24 24 24 --vti "${_pv_dir}/mpi-job.pvti"
+      --voxel-size 0.05 --vdb "${_pv_dir}/mpi-job.vdb" --check)
+  set_tests_properties(sdftrace.paraview.mpi.job PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 300 PASS_REGULAR_EXPRESSION "checked: 2 ranks")
   add_test(NAME sdftrace.paraview.particles.np2
     COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
       "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
