@@ -20,14 +20,82 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 
 // vtkRenderWindow::New() must give an OpenGL window even in a program that did not
 // initialise the OpenGL2 factory itself (a plain pipeline, a Python script).
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
 vtkStandardNewMacro(vtkSDFParticleGPUSimulator);
+
+namespace
+{
+// 10 bits of each coordinate interleaved (Morton order).
+uint32_t SpreadBits(uint32_t x)
+{
+  x &= 0x3ffu;
+  x = (x | (x << 16)) & 0x030000ffu;
+  x = (x | (x << 8)) & 0x0300f00fu;
+  x = (x | (x << 4)) & 0x030c30c3u;
+  x = (x | (x << 2)) & 0x09249249u;
+  return x;
+}
+
+// The texel of each ball: balls sorted along a Morton curve of their centres fill the
+// texture 4 x 4 texels at a time. llvmpipe shades such a block in SIMD lanes, paying for
+// the slowest ball of the block; neighbours in space mostly are in contact, or free,
+// together, so far fewer blocks need the full step than in the balls' own order.
+void ComputeTexels(
+  const sdftrace::particles::State& state, int w, int h, std::vector<vtkIdType>& texels)
+{
+  const vtkIdType n = state.GetNumberOfBalls();
+  const float* pr = state.PositionRadius.data();
+  float lo[3] = { 0.0f, 0.0f, 0.0f };
+  float hi[3] = { 0.0f, 0.0f, 0.0f };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const float x = pr[4 * i + c];
+      lo[c] = (i == 0 || x < lo[c]) ? x : lo[c];
+      hi[c] = (i == 0 || x > hi[c]) ? x : hi[c];
+    }
+  }
+  std::vector<std::pair<uint32_t, vtkIdType>> keys(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    uint32_t key = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const float extent = hi[c] - lo[c];
+      const float u = extent > 0.0f ? (pr[4 * i + c] - lo[c]) / extent : 0.0f;
+      const uint32_t q = static_cast<uint32_t>(std::min(std::max(u, 0.0f), 1.0f) * 1023.0f);
+      key |= SpreadBits(q) << c;
+    }
+    keys[static_cast<size_t>(i)] = { key, i };
+  }
+  std::sort(keys.begin(), keys.end());
+  texels.assign(static_cast<size_t>(n), 0);
+  size_t rank = 0;
+  for (int by = 0; by < h && rank < keys.size(); by += 4)
+  {
+    for (int bx = 0; bx < w && rank < keys.size(); bx += 4)
+    {
+      for (int y = by; y < std::min(by + 4, h) && rank < keys.size(); ++y)
+      {
+        for (int x = bx; x < std::min(bx + 4, w) && rank < keys.size(); ++x)
+        {
+          texels[static_cast<size_t>(keys[rank++].second)] =
+            static_cast<vtkIdType>(y) * w + x;
+        }
+      }
+    }
+  }
+}
+}
 
 /** A grid node's image as a 3D texture (as vtkSDFMapper uploads it). */
 struct vtkSDFParticleGPUSimulator::SceneTexture
@@ -205,11 +273,17 @@ bool vtkSDFParticleGPUSimulator::SetState(const sdftrace::particles::State& stat
     return this->Fail(msg);
   }
   // Padded to the whole texture; radius 0 marks the unused texels, which the step skips.
+  // Balls close in space go to the same 4 x 4 texel blocks (see ComputeTexels).
   const size_t texels = static_cast<size_t>(w) * static_cast<size_t>(h);
+  ComputeTexels(state, w, h, this->Texels);
   std::vector<float> pr(texels * 4, 0.0f);
   std::vector<float> vs(texels * 4, 0.0f);
-  std::copy(state.PositionRadius.begin(), state.PositionRadius.end(), pr.begin());
-  std::copy(state.VelocitySpare.begin(), state.VelocitySpare.end(), vs.begin());
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const size_t t = static_cast<size_t>(this->Texels[static_cast<size_t>(i)]);
+    std::copy_n(state.PositionRadius.begin() + 4 * i, 4, pr.begin() + 4 * t);
+    std::copy_n(state.VelocitySpare.begin() + 4 * i, 4, vs.begin() + 4 * t);
+  }
 
   float* data[2] = { pr.data(), vs.data() };
   for (int set = 0; set < 2; ++set)
@@ -255,6 +329,8 @@ bool vtkSDFParticleGPUSimulator::SetState(const sdftrace::particles::State& stat
     fbo->Bind();
     fbo->AddColorAttachment(0, this->Textures[set][0]);
     fbo->AddColorAttachment(1, this->Textures[set][1]);
+    // Marks the balls the free pass finished (see sdfParticlePassFS.glsl).
+    fbo->AddDepthAttachment();
     fbo->ActivateDrawBuffers(2);
     const char* desc = nullptr;
     if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(
@@ -296,8 +372,11 @@ bool vtkSDFParticleGPUSimulator::GetState(sdftrace::particles::State& state)
     this->Framebuffers[this->Current]->ActivateReadBuffer(static_cast<unsigned int>(i));
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, this->Width, this->Height, GL_RGBA, GL_FLOAT, buffer.data());
-    std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(out[i]->size()),
-      out[i]->begin());
+    for (vtkIdType b = 0; b < this->NumberOfBalls; ++b)
+    {
+      const size_t t = static_cast<size_t>(this->Texels[static_cast<size_t>(b)]);
+      std::copy_n(buffer.begin() + 4 * t, 4, out[i]->begin() + 4 * b);
+    }
   }
   ostate->PopFramebufferBindings();
   const GLenum err = glGetError();
@@ -320,9 +399,8 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
     return false;
   }
   std::string scene = this->Writer->GetSource();
-  if (this->Quad && this->Quad->Program && scene == this->BuiltStructure)
+  if (this->Quad && this->FreeQuad && scene == this->BuiltStructure)
   {
-    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
     return true;
   }
   GLint maxUniforms = 0;
@@ -332,31 +410,44 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
     return this->Fail("The SDF has ", this->Writer->GetNumberOfUniformValues(),
       " parameter values; the fragment shader holds at most ", maxUniforms - 64);
   }
-  std::string fs = sdfParticlePassFS;
-  vtkShaderProgram::Substitute(fs, "//SDF::Scene::Dec", scene);
-  vtkShaderProgram::Substitute(fs, "//SDF::ParticleStep::Dec", sdfParticleStep);
-  if (this->Quad)
+  this->ReleasePrograms();
+  std::unique_ptr<vtkOpenGLQuadHelper>* quads[2] = { &this->FreeQuad, &this->Quad };
+  for (int pass = 0; pass < 2; ++pass)
   {
-    this->Quad->ReleaseGraphicsResources(win);
-    this->Quad.reset();
-  }
-  this->BuiltStructure.clear();
-  this->Quad.reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
-  if (!this->Quad->Program || !this->Quad->Program->GetCompiled())
-  {
-    this->Quad->ReleaseGraphicsResources(win);
-    this->Quad.reset();
-    return this->Fail("The particle shader did not compile or link");
+    std::string fs = sdfParticlePassFS;
+    vtkShaderProgram::Substitute(
+      fs, "//SDF::PassMode::Dec", pass == 0 ? "#define SDF_PARTICLE_FREE_PASS" : "");
+    vtkShaderProgram::Substitute(fs, "//SDF::Scene::Dec", scene);
+    vtkShaderProgram::Substitute(fs, "//SDF::ParticleStep::Dec", sdfParticleStep);
+    quads[pass]->reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
+    if (!(*quads[pass])->Program || !(*quads[pass])->Program->GetCompiled())
+    {
+      this->ReleasePrograms();
+      return this->Fail("The particle shader did not compile or link");
+    }
   }
   this->BuiltStructure = scene;
-  win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFParticleGPUSimulator::ReleasePrograms()
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(this->RenderWindow);
+  for (auto* quad : { &this->FreeQuad, &this->Quad })
+  {
+    if (*quad && win && this->ContextOK)
+    {
+      (*quad)->ReleaseGraphicsResources(win);
+    }
+    quad->reset();
+  }
+  this->BuiltStructure.clear();
 }
 
 //------------------------------------------------------------------------------
 bool vtkSDFParticleGPUSimulator::BindSceneTextures(vtkOpenGLRenderWindow* win)
 {
-  vtkShaderProgram* program = this->Quad->Program;
   const size_t n = static_cast<size_t>(this->Writer->GetNumberOfTextures());
   while (this->SceneTextures.size() > n)
   {
@@ -399,8 +490,12 @@ bool vtkSDFParticleGPUSimulator::BindSceneTextures(vtkOpenGLRenderWindow* win)
       t.Uploaded = im->GetMTime();
     }
     t.Texture->Activate();
-    program->SetUniformi(
-      vtkSDFGLSLWriter::GetTextureName(static_cast<int>(i)).c_str(), t.Texture->GetTextureUnit());
+    for (auto* quad : { this->FreeQuad.get(), this->Quad.get() })
+    {
+      win->GetShaderCache()->ReadyShaderProgram(quad->Program);
+      quad->Program->SetUniformi(vtkSDFGLSLWriter::GetTextureName(static_cast<int>(i)).c_str(),
+        t.Texture->GetTextureUnit());
+    }
   }
   return true;
 }
@@ -441,21 +536,22 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   {
     return false;
   }
-  vtkShaderProgram* program = this->Quad->Program;
   vtkOpenGLState* ostate = win->GetState();
 
   // Leave the caller's state as it was: this may run in the middle of a render.
   vtkOpenGLState::ScopedglViewport savedViewport(ostate);
   vtkOpenGLState::ScopedglColorMask savedColorMask(ostate);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
   vtkOpenGLState::ScopedglEnableDisable savedDepth(ostate, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedCull(ostate, GL_CULL_FACE);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglDisable(GL_CULL_FACE);
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
 
   const int src = this->Current;
   const int dst = 1 - src;
@@ -466,23 +562,37 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
 
   this->Textures[src][0]->Activate();
   this->Textures[src][1]->Activate();
-  program->SetUniformi("sdfParticlePositionRadius", this->Textures[src][0]->GetTextureUnit());
-  program->SetUniformi("sdfParticleVelocity", this->Textures[src][1]->GetTextureUnit());
-  program->SetUniform3f("sdfParticleGravity", s.Gravity);
-  program->SetUniformf("sdfParticleTimeStep", s.SubStepLength);
-  program->SetUniformf("sdfParticleRestitution", s.Restitution);
-  program->SetUniformf("sdfParticleFriction", s.Friction);
-  program->SetUniformf("sdfParticleDamping", s.Damping);
-  program->SetUniformf("sdfParticleInvLipschitz", static_cast<float>(1.0 / lipschitz));
-  program->SetUniformi("sdfParticlePushOutIterations", s.PushOutIterations);
-  program->SetUniformi("sdfParticleSubSteps", s.SubSteps);
-  program->SetUniformi("sdfParticleSDFChanged", s.SDFChanged ? 1 : 0);
   this->Writer->CollectUniformValues(this->UniformValues);
-  program->SetUniform1fv(
-    "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
+  for (auto* quad : { this->FreeQuad.get(), this->Quad.get() })
+  {
+    vtkShaderProgram* program = quad->Program;
+    win->GetShaderCache()->ReadyShaderProgram(program);
+    program->SetUniformi("sdfParticlePositionRadius", this->Textures[src][0]->GetTextureUnit());
+    program->SetUniformi("sdfParticleVelocity", this->Textures[src][1]->GetTextureUnit());
+    program->SetUniform3f("sdfParticleGravity", s.Gravity);
+    program->SetUniformf("sdfParticleTimeStep", s.SubStepLength);
+    program->SetUniformf("sdfParticleRestitution", s.Restitution);
+    program->SetUniformf("sdfParticleFriction", s.Friction);
+    program->SetUniformf("sdfParticleDamping", s.Damping);
+    program->SetUniformf("sdfParticleInvLipschitz", static_cast<float>(1.0 / lipschitz));
+    program->SetUniformi("sdfParticlePushOutIterations", s.PushOutIterations);
+    program->SetUniformi("sdfParticleSubSteps", s.SubSteps);
+    program->SetUniformi("sdfParticleSDFChanged", s.SDFChanged ? 1 : 0);
+    program->SetUniform1fv(
+      "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
+  }
   const bool texturesOK = this->BindSceneTextures(win);
   if (texturesOK)
   {
+    // Free pass: every texel, writing its depth (0 done, 1 not).
+    ostate->vtkglDepthFunc(GL_ALWAYS);
+    ostate->vtkglDepthMask(GL_TRUE);
+    win->GetShaderCache()->ReadyShaderProgram(this->FreeQuad->Program);
+    this->FreeQuad->Render();
+    // Full step where the free pass left depth 1: the quad lies at depth 0.5.
+    ostate->vtkglDepthFunc(GL_LESS);
+    ostate->vtkglDepthMask(GL_FALSE);
+    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
     this->Quad->Render();
   }
   for (auto& t : this->SceneTextures)
@@ -509,15 +619,7 @@ void vtkSDFParticleGPUSimulator::ReleaseGraphicsResources()
   {
     win->MakeCurrent();
   }
-  if (this->Quad)
-  {
-    if (live)
-    {
-      this->Quad->ReleaseGraphicsResources(win);
-    }
-    this->Quad.reset();
-  }
-  this->BuiltStructure.clear();
+  this->ReleasePrograms();
   for (auto& fbo : this->Framebuffers)
   {
     if (fbo)
@@ -548,6 +650,7 @@ void vtkSDFParticleGPUSimulator::ReleaseGraphicsResources()
   this->ReleaseSceneTextures();
   this->Writer->Reset();
   this->NumberOfBalls = 0;
+  this->Texels.clear();
   this->Width = this->Height = 0;
   this->Current = 0;
 }

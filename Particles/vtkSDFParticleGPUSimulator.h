@@ -16,8 +16,11 @@
  * VTK's factory, offscreen. Every call saves and restores the framebuffer bindings,
  * viewport and the switches it touches, so it may run inside another render.
  *
- * Input: SetState() uploads balls; Step() runs one pass; GetState() reads both colour
- * attachments of the current set back with glReadPixels.
+ * Input: SetState() uploads balls, in Morton order of their centres over 4 x 4 texel blocks
+ * (neighbours share SIMD lanes on a CPU rasterizer); Step() runs two passes: the free one
+ * over every ball (one SDF evaluation), then the full step where the depth buffer says
+ * it did not finish; GetState() reads both colour attachments of the current set back with
+ * glReadPixels, in the balls' order.
  */
 #ifndef vtkSDFParticleGPUSimulator_h
 #define vtkSDFParticleGPUSimulator_h
@@ -85,6 +88,7 @@ protected:
 
   bool BuildProgram(vtkSDFNode* sdf);
   bool BindSceneTextures(vtkOpenGLRenderWindow* win);
+  void ReleasePrograms();
   void ReleaseSceneTextures();
 
   vtkRenderWindow* RenderWindow = nullptr;
@@ -98,7 +102,9 @@ protected:
   int Current = 0; // the set holding the latest state
   vtkTextureObject* Textures[2][2] = { { nullptr, nullptr }, { nullptr, nullptr } };
   vtkOpenGLFramebufferObject* Framebuffers[2] = { nullptr, nullptr };
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::unique_ptr<vtkOpenGLQuadHelper> FreeQuad; // the free pass (depth: done or not)
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;     // the full step where the free pass was not
+  std::vector<vtkIdType> Texels;                 // the texel (y * Width + x) of each ball
   std::string BuiltStructure;
   vtkSDFGLSLWriter* Writer = nullptr;
   std::vector<float> UniformValues;

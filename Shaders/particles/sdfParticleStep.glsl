@@ -11,7 +11,8 @@
 // node's Evaluate().
 // Inputs: an SDFParticle (centre, radius, velocity, clearance bound) and
 // SDFParticleParameters.
-// Output: sdfParticleStep() returns the ball after Parameters.SubSteps sub-steps.
+// Output: sdfParticleStep() returns the ball after Parameters.SubSteps sub-steps;
+// sdfParticleFreeStep() the same for a ball that touches nothing, without tracing.
 //
 // Each sub-step of length h:
 //  0. damping; a ball whose cached clearance bound (Spare) exceeds its motion just moves,
@@ -163,18 +164,33 @@ SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
   return b;
 }
 
-SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
+// The start of a sub-step: damping, then the two ways a ball can move without touching
+// anything, the cached clearance bound (no evaluation) and one evaluation at the centre
+// showing that the whole motion stays clear. Done: Ball is the ball after the sub-step.
+// Otherwise Ball is the damped ball and Distance its d - r, for sdfParticleSubStep to go on.
+// Split out so the GPU can run it alone over all balls first (a pass of one evaluation
+// per ball) and the full sub-step only where it is not done.
+struct SDFParticleFreeMove
+{
+  SDFParticle Ball;
+  float Distance;
+  bool Done;
+};
+
+SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters k)
 {
   float r = b.Radius;
-  float skin = 1e-3f * r;    // contact tolerance
-  float minStep = 0.5f * r;  // smallest tracing step: below r, so no wall is crossed
-  float e = 0.1f * r;        // gradient step
+  float skin = 1e-3f * r; // contact tolerance
   float h = k.TimeStep;
 
   b.Velocity = b.Velocity * (1.0f / (1.0f + k.Damping * h));
   vec3 p = b.Position;
   vec3 v = b.Velocity;
   vec3 a = k.Gravity;
+  SDFParticleFreeMove m;
+  m.Ball = b;
+  m.Distance = 0.0f;
+  m.Done = true;
 
   // Conservative advancement: Spare holds a lower bound of d - r at the centre from the
   // last clear sub-step (0: unknown). While it exceeds the motion, the ball moves without
@@ -183,13 +199,43 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   float freeL = length(freeDelta);
   if (b.Spare >= freeL + skin)
   {
-    b.Position = p + freeDelta;
-    b.Velocity = v + a * h;
-    b.Spare = b.Spare - freeL;
-    return b;
+    m.Ball.Position = p + freeDelta;
+    m.Ball.Velocity = v + a * h;
+    m.Ball.Spare = b.Spare - freeL;
+    return m;
   }
-
   float d = sdfParticleDistance(p, k.InvLipschitz) - r;
+  if (d >= freeL + skin)
+  {
+    // The ball cannot reach the surface in this sub-step: the first piece of
+    // sdfParticleSubStep's motion, without tracing; the distance is 1-Lipschitz.
+    m.Ball.Position = p + freeDelta;
+    m.Ball.Velocity = v + a * h;
+    m.Ball.Spare = d - freeL;
+    return m;
+  }
+  m.Distance = d;
+  m.Done = false;
+  return m;
+}
+
+SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
+{
+  SDFParticleFreeMove m = sdfParticleFreeSubStep(b, k);
+  if (m.Done)
+  {
+    return m.Ball;
+  }
+  b = m.Ball;
+  float r = b.Radius;
+  float skin = 1e-3f * r;    // contact tolerance
+  float minStep = 0.5f * r;  // smallest tracing step: below r, so no wall is crossed
+  float e = 0.1f * r;        // gradient step
+  float h = k.TimeStep;
+  vec3 p = b.Position;
+  vec3 v = b.Velocity;
+  vec3 a = k.Gravity;
+  float d = m.Distance;
   if (d < 0.0f)
   {
     b = sdfParticlePushOut(b, k);
@@ -279,6 +325,34 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
     b = sdfParticlePushOut(b, k);
   }
   return b;
+}
+
+// The free part of a whole step: the sub-steps that sdfParticleFreeSubStep finishes, in
+// order. Done: Ball is exactly what sdfParticleStep returns; otherwise the ball needs the
+// full step (from its start).
+SDFParticleFreeMove sdfParticleFreeStep(SDFParticle b, SDFParticleParameters k)
+{
+  SDFParticleFreeMove m;
+  m.Ball = b;
+  m.Distance = 0.0f;
+  m.Done = true;
+  if (!(b.Radius > 0.0f))
+  {
+    return m;
+  }
+  if (k.SDFChanged != 0)
+  {
+    m.Ball.Spare = 0.0f;
+  }
+  for (int i = 0; i < k.SubSteps; ++i)
+  {
+    m = sdfParticleFreeSubStep(m.Ball, k);
+    if (!m.Done)
+    {
+      break;
+    }
+  }
+  return m;
 }
 
 SDFParticle sdfParticleStep(SDFParticle b, SDFParticleParameters k)
