@@ -8,7 +8,8 @@
 Sampling: each rank samples its slab of the grid (SDF Sample honours the piece's
 extent) and, with --vti, writes it as one piece of a .pvti. Export: each rank builds the
 OpenVDB leaves of its slab, rank 0 gathers them and writes the one .vdb. --repeat N
-prints the best of N timings of the computation (the sampling alone, or the whole export).
+prints the best of N timings of the computation (the sampling alone, or the whole export)
+and rank 0's CPU time (all its threads) for it.
 """
 import argparse
 import os
@@ -40,15 +41,17 @@ scene.UpdatePipeline(args.time)
 if args.dims:
     sample = simple.SDFSample(Input=scene, SampleDimensions=args.dims,
                               NarrowBand=1 if args.narrow_band else 0)
-    best = float("inf")
+    best = cpu = float("inf")
     for _ in range(args.repeat):
         # A property changed and set back: the next update samples again.
         sample.SampleDimensions = [args.dims[0], args.dims[1], args.dims[2] + 1]
         sample.SampleDimensions = args.dims
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sample.UpdatePipeline(args.time)
         best = min(best, time.perf_counter() - t0)
-    print("sample %dx%dx%d on %d ranks: %.3f s" % (*args.dims, ranks, best))
+        cpu = min(cpu, time.process_time() - c0)
+    print("sample %dx%dx%d on %d ranks: %.3f s (rank 0 CPU %.3f s)"
+          % (*args.dims, ranks, best, cpu))
     if args.vti:
         simple.SaveData(args.vti, proxy=sample)
         print("wrote " + args.vti)
@@ -56,14 +59,15 @@ if args.dims:
 if args.voxel_size:
     if not args.vdb:
         raise SystemExit("--voxel-size needs --vdb")
-    best = float("inf")
+    best = cpu = float("inf")
     for _ in range(args.repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         simple.SaveData(args.vdb, proxy=scene, VoxelSize=args.voxel_size,
                         HalfWidth=args.half_width)
         best = min(best, time.perf_counter() - t0)
-    print("export voxel size %g on %d ranks: %.3f s (%s)" % (args.voxel_size, ranks, best,
-                                                             args.vdb))
+        cpu = min(cpu, time.process_time() - c0)
+    print("export voxel size %g on %d ranks: %.3f s (rank 0 CPU %.3f s, %s)"
+          % (args.voxel_size, ranks, best, cpu, args.vdb))
 
 if args.check:
     # The files are whole: the .pvti holds every rank's piece, the .vdb a level set.

@@ -74,8 +74,14 @@ def run(proxy):
 
 
 if ranks == 1:
-    # The animation sees the particle times.
     gpu = particles(1)
+    for prop in ("Input", "Seeds", "NumberOfParticles", "EmitterShape", "EmitterBounds",
+                 "EmitterCenter", "EmitterRadius", "RadiusRange", "RandomSeed",
+                 "InitialVelocity", "Gravity", "NumberOfTimeSteps", "TimeStep", "SubSteps",
+                 "Restitution", "Friction", "Damping", "PushOutIterations", "UseGPU",
+                 "AnimateSDF", "TimestepValues", "TimeRange"):
+        T.check(prop in gpu.ListProperties(), "SDF Particles has no property " + prop)
+    # The animation sees the particle times.
     keeper = simple.GetTimeKeeper()
     keeper_times = list(keeper.TimestepValues)
     T.check(all(any(abs(k - t) < 1e-12 for k in keeper_times) for t in gpu.TimestepValues),
@@ -109,6 +115,12 @@ if ranks == 1:
     T.check(d[valid].min() > 0.0, "a ball sank into the SDF (distance %g)" % d[valid].min())
     simple.Delete(probe)
     simple.Delete(sample)
+    # The properties reach the filter: without gravity resting balls stay where they are.
+    still = particles(0)
+    still.Gravity = [0.0, 0.0, 0.0]
+    a, b = (arrays(q) for q in run(still))
+    T.check(numpy.array_equal(a["Points"], b["Points"]), "balls moved without gravity")
+    simple.Delete(still)
 
 # The CPU path: the fixture of the one-rank run, compared under MPI.
 cpu = particles(0)
