@@ -388,7 +388,7 @@ bool vtkSDFParticleGPUSimulator::GetState(sdftrace::particles::State& state)
 }
 
 //------------------------------------------------------------------------------
-bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
+bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf, int subSteps)
 {
   auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
   // Emitting is cheap; the shader is rebuilt only when the source (the tree's structure)
@@ -399,7 +399,8 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
     return false;
   }
   std::string scene = this->Writer->GetSource();
-  if (this->Quad && this->FreeQuad && scene == this->BuiltStructure)
+  if (this->Quad && this->FreeQuad && scene == this->BuiltStructure &&
+    subSteps == this->BuiltSubSteps)
   {
     return true;
   }
@@ -415,8 +416,12 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
   for (int pass = 0; pass < 2; ++pass)
   {
     std::string fs = sdfParticlePassFS;
-    vtkShaderProgram::Substitute(
-      fs, "//SDF::PassMode::Dec", pass == 0 ? "#define SDF_PARTICLE_FREE_PASS" : "");
+    // The free pass's sub-step count is a constant: its loop unrolls into straight code,
+    // which llvmpipe runs about twice as fast as a loop of one iteration.
+    vtkShaderProgram::Substitute(fs, "//SDF::PassMode::Dec",
+      pass == 0
+        ? "#define SDF_PARTICLE_FREE_PASS\n#define SDF_PARTICLE_SUBSTEPS " + std::to_string(subSteps)
+        : std::string());
     vtkShaderProgram::Substitute(fs, "//SDF::Scene::Dec", scene);
     vtkShaderProgram::Substitute(fs, "//SDF::ParticleStep::Dec", sdfParticleStep);
     quads[pass]->reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
@@ -427,6 +432,7 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf)
     }
   }
   this->BuiltStructure = scene;
+  this->BuiltSubSteps = subSteps;
   return true;
 }
 
@@ -532,7 +538,7 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
     return this->Fail("Invalid Lipschitz constant ", lipschitz);
   }
   auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
-  if (!this->BuildProgram(sdf))
+  if (!this->BuildProgram(sdf, s.SubSteps))
   {
     return false;
   }

@@ -86,7 +86,7 @@ protected:
   vtkSDFParticleGPUSimulator();
   ~vtkSDFParticleGPUSimulator() override;
 
-  bool BuildProgram(vtkSDFNode* sdf);
+  bool BuildProgram(vtkSDFNode* sdf, int subSteps);
   bool BindSceneTextures(vtkOpenGLRenderWindow* win);
   void ReleasePrograms();
   void ReleaseSceneTextures();
@@ -106,6 +106,7 @@ protected:
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;     // the full step where the free pass was not
   std::vector<vtkIdType> Texels;                 // the texel (y * Width + x) of each ball
   std::string BuiltStructure;
+  int BuiltSubSteps = 0;
   vtkSDFGLSLWriter* Writer = nullptr;
   std::vector<float> UniformValues;
   struct SceneTexture;

@@ -66,6 +66,8 @@ void main()
   k.SDFChanged = sdfParticleSDFChanged;
 
 #ifdef SDF_PARTICLE_FREE_PASS
+  // The simulator's sub-step count as a constant, so the loop unrolls.
+  k.SubSteps = SDF_PARTICLE_SUBSTEPS;
   SDFParticleFreeMove m = sdfParticleFreeStep(b, k);
   b = m.Ball;
   gl_FragDepth = m.Done ? 0.0 : 1.0;
