@@ -111,3 +111,12 @@ void vtkSDFAffine::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFAffine::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->vtkSDFAffine::MapPoint(p[i]);
+  }
+}

@@ -101,3 +101,21 @@ void vtkSDFBend::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFBend::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->vtkSDFBend::MapPoint(p[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFBend::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFBend::MapDistance(d[i], p[i]);
+  }
+}

@@ -66,8 +66,8 @@ void vtkSDFBlobs::ComputeDerivedValues(std::vector<float>& packed)
   glm::vec3 hi(-std::numeric_limits<float>::max());
   for (int i = 0; i < std::max(n, 1); ++i)
   {
-    glm::vec3 c = n ? glm::vec3(packed[1 + 3 * i], packed[2 + 3 * i], packed[3 + 3 * i])
-                    : glm::vec3(0.0f);
+    glm::vec3 c =
+      n ? glm::vec3(packed[1 + 3 * i], packed[2 + 3 * i], packed[3 + 3 * i]) : glm::vec3(0.0f);
     lo = glm::min(lo, c);
     hi = glm::max(hi, c);
   }
@@ -123,8 +123,8 @@ float vtkSDFBlobs::Evaluate(const glm::vec3& p) const
   return sdfClampToRegion(d, p, lo, hi, this->PackedFloat(r + 6));
 }
 
-void vtkSDFBlobs::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFBlobs::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
   const int n = this->NumberOfCenters;
   const int r = o + 1 + 3 * n;
@@ -160,4 +160,13 @@ void vtkSDFBlobs::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfCenters: " << this->NumberOfCenters << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFBlobs::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFBlobs::Evaluate(p[i]);
+  }
 }

@@ -26,10 +26,11 @@ float vtkSDFBox::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFBox::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFBox::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfBox(p - " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) + ");\n";
+  floatBody =
+    "  return sdfBox(p - " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -62,4 +63,13 @@ void vtkSDFBox::GetSize(double v[3])
 void vtkSDFBox::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFBox::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFBox::Evaluate(p[i]);
+  }
 }

@@ -27,10 +27,11 @@ float vtkSDFCappedCylinder::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFCappedCylinder::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFCappedCylinder::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfCappedCylinder(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ", " + w->Uniform(o + 4) + ");\n";
+  floatBody = "  return sdfCappedCylinder(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) +
+    ", " + w->Uniform(o + 4) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -55,4 +56,14 @@ void vtkSDFCappedCylinder::GetCenter(double v[3])
 void vtkSDFCappedCylinder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFCappedCylinder::EvaluateBatch(
+  const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFCappedCylinder::Evaluate(p[i]);
+  }
 }

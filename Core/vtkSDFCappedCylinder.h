@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFCappedCylinder
- * @brief   Cylinder along Y about a centre, with a radius and a half height, closed by flat caps (exact distance).
+ * @brief   Cylinder along Y about a centre, with a radius and a half height, closed by flat caps
+ * (exact distance).
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `center` (vec3, any, default 0, 0, 0)
@@ -40,6 +41,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

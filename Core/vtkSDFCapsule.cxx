@@ -27,10 +27,11 @@ float vtkSDFCapsule::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFCapsule::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFCapsule::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfCapsule(p, " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) + ", " + w->Uniform(o + 6) + ");\n";
+  floatBody = "  return sdfCapsule(p, " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) +
+    ", " + w->Uniform(o + 6) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -64,4 +65,13 @@ void vtkSDFCapsule::GetPointB(double v[3])
 void vtkSDFCapsule::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFCapsule::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFCapsule::Evaluate(p[i]);
+  }
 }

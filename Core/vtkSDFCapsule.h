@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFCapsule
- * @brief   Capsule: the points within a radius of the segment from pointA to pointB (exact distance).
+ * @brief   Capsule: the points within a radius of the segment from pointA to pointB (exact
+ * distance).
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `pointA` (vec3, any, default 0, -1, 0)
@@ -40,6 +41,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

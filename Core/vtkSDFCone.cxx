@@ -24,14 +24,16 @@ vtkSDFCone::vtkSDFCone()
 float vtkSDFCone::Evaluate(const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
-  return sdfCappedCone(p - this->PackedVec3(0), this->PackedFloat(3), this->PackedFloat(4), this->PackedFloat(5));
+  return sdfCappedCone(
+    p - this->PackedVec3(0), this->PackedFloat(3), this->PackedFloat(4), this->PackedFloat(5));
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFCone::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFCone::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfCappedCone(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ", " + w->Uniform(o + 4) + ", " + w->Uniform(o + 5) + ");\n";
+  floatBody = "  return sdfCappedCone(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) +
+    ", " + w->Uniform(o + 4) + ", " + w->Uniform(o + 5) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -57,4 +59,13 @@ void vtkSDFCone::GetCenter(double v[3])
 void vtkSDFCone::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFCone::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFCone::Evaluate(p[i]);
+  }
 }

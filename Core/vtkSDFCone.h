@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFCone
- * @brief   Capped cone along Y about a centre: half height, radius1 at the bottom (y = -halfHeight) and radius2 at the top (exact distance).
+ * @brief   Capped cone along Y about a centre: half height, radius1 at the bottom (y = -halfHeight)
+ * and radius2 at the top (exact distance).
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `center` (vec3, any, default 0, 0, 0)
@@ -43,6 +44,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

@@ -26,10 +26,11 @@ float vtkSDFCylinder::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFCylinder::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFCylinder::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfInfiniteCylinder(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ");\n";
+  floatBody =
+    "  return sdfInfiniteCylinder(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -52,4 +53,13 @@ void vtkSDFCylinder::GetCenter(double v[3])
 void vtkSDFCylinder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFCylinder::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFCylinder::Evaluate(p[i]);
+  }
 }

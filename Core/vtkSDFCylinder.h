@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFCylinder
- * @brief   Infinite cylinder along Y through a centre (exact distance; unbounded, for CSG and for vtkCylinder).
+ * @brief   Infinite cylinder along Y through a centre (exact distance; unbounded, for CSG and for
+ * vtkCylinder).
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `center` (vec3, any, default 0, 0, 0)
@@ -37,6 +38,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

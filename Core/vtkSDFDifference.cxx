@@ -27,3 +27,12 @@ void vtkSDFDifference::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFDifference::CombineBatch(float* __restrict a, const float* __restrict b, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    a[i] = this->vtkSDFDifference::Combine(a[i], b[i]);
+  }
+}

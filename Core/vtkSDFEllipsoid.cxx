@@ -26,10 +26,11 @@ float vtkSDFEllipsoid::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFEllipsoid::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFEllipsoid::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfEllipsoid(p - " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) + ");\n";
+  floatBody =
+    "  return sdfEllipsoid(p - " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -62,4 +63,13 @@ void vtkSDFEllipsoid::GetRadii(double v[3])
 void vtkSDFEllipsoid::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFEllipsoid::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFEllipsoid::Evaluate(p[i]);
+  }
 }

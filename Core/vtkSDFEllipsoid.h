@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFEllipsoid
- * @brief   Ellipsoid about a centre with semi-axes `radii`: a distance bound (Lipschitz 1), not exact.
+ * @brief   Ellipsoid about a centre with semi-axes `radii`: a distance bound (Lipschitz 1), not
+ * exact.
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `center` (vec3, any, default 0, 0, 0)
@@ -37,6 +38,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

@@ -37,6 +37,36 @@ float vtkSDFFoldNode::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFFoldNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  this->Children[0]->EvaluateBatch(p, d, n);
+  float other[MaximumBatchSize];
+  for (size_t c = 1; c < this->Children.size(); ++c)
+  {
+    this->Children[c]->EvaluateBatch(p, other, n);
+    this->CombineBatch(d, other, n);
+  }
+  if (this->RegionAt >= 0)
+  {
+    const glm::vec3 lo = this->PackedVec3(this->RegionAt);
+    const glm::vec3 hi = this->PackedVec3(this->RegionAt + 3);
+    for (int i = 0; i < n; ++i)
+    {
+      d[i] = sdftrace::glsl::sdfClampToRegion(d[i], p[i], lo, hi, 1.0f);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFoldNode::CombineBatch(float* __restrict a, const float* __restrict b, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    a[i] = this->Combine(a[i], b[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
 glm::vec4 vtkSDFFoldNode::EvaluateChildrenColor(const glm::vec3& p) const
 {
   glm::vec4 d = this->Children[0]->EvaluateColor(p);

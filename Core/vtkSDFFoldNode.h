@@ -30,6 +30,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:
@@ -64,6 +65,11 @@ protected:
   /** The operator in C++: the same shared function as GetOperatorName() names. */
   virtual float Combine(float a, float b) const = 0;
   virtual glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const = 0;
+  /**
+   * a[i] = Combine(a[i], b[i]) over a batch. The default loops the virtual Combine();
+   * subclasses override it with a loop of their own non-virtual call.
+   */
+  virtual void CombineBatch(float* a, const float* b, int n) const;
   glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
   /** The operator's parameter (first packed value). */
   float OperatorParameter() const

@@ -27,3 +27,12 @@ void vtkSDFIntersection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFIntersection::CombineBatch(float* __restrict a, const float* __restrict b, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    a[i] = this->vtkSDFIntersection::Combine(a[i], b[i]);
+  }
+}

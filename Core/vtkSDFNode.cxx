@@ -6,6 +6,7 @@
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -88,8 +89,7 @@ void vtkSDFNode::EvaluateGradient(double x[3], double g[3])
   }
   const glm::vec3 p(x[0], x[1], x[2]);
   const double reach = std::max(scale, std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
-  const double h =
-    std::max(1e-4 * reach, 1e-3 * std::abs(static_cast<double>(this->Evaluate(p))));
+  const double h = std::max(1e-4 * reach, 1e-3 * std::abs(static_cast<double>(this->Evaluate(p))));
   for (int i = 0; i < 3; ++i)
   {
     glm::vec3 a = p;
@@ -644,10 +644,22 @@ void vtkSDFNode::AppendPackedValues(std::vector<float>& out)
   }
 }
 
-glm::vec3 vtkSDFNode::PackedVec3(int i) const
+void vtkSDFNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
 {
-  return glm::vec3(this->Packed[static_cast<size_t>(i)], this->Packed[static_cast<size_t>(i + 1)],
-    this->Packed[static_cast<size_t>(i + 2)]);
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->Evaluate(p[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::EvaluateMany(const glm::vec3* p, float* d, size_t n) const
+{
+  for (size_t i = 0; i < n; i += MaximumBatchSize)
+  {
+    const int m = static_cast<int>(std::min<size_t>(MaximumBatchSize, n - i));
+    this->EvaluateBatch(p + i, d + i, m);
+  }
 }
 
 //------------------------------------------------------------------------------

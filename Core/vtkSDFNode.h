@@ -143,6 +143,20 @@ public:
 #ifndef __VTK_WRAP__
   /** Distance (bound) at p; thread-safe after Update(). */
   virtual float Evaluate(const glm::vec3& p) const = 0;
+
+  /** The most points one EvaluateBatch() call takes (its scratch buffers live on the stack). */
+  static constexpr int MaximumBatchSize = 256;
+
+  /**
+   * d[i] = Evaluate(p[i]) for 0 <= i < n <= MaximumBatchSize, bit for bit; thread-safe
+   * after Update(). A tree pays one virtual call per node per batch instead of per point,
+   * and each node's loop runs its formula back to back (the filters' and the CPU
+   * particles' inner loops). The default loops Evaluate().
+   */
+  virtual void EvaluateBatch(const glm::vec3* p, float* d, int n) const;
+
+  /** EvaluateBatch() over any number of points, in batches. */
+  void EvaluateMany(const glm::vec3* p, float* d, size_t n) const;
   /**
    * (distance, r, g, b) for per-node colouring: a node with its own colour paints its
    * whole subtree, otherwise the children's colours follow the CSG.
@@ -159,7 +173,10 @@ public:
   void AppendPackedValues(std::vector<float>& out);
 
   /** Packed values of this node (without children). */
-  const std::vector<float>& GetPackedValues() const { return this->Packed; }
+  const std::vector<float>& GetPackedValues() const
+  {
+    return this->Packed;
+  }
 
   /** Colour (r, g, b) as floats, for EvaluateColor. */
   glm::vec3 GetColorVector() const;
@@ -182,7 +199,10 @@ protected:
    * Lipschitz constants, regions) after the parameters' own components; the colour
    * is packed last, at GetPackedValues().size() - 3.
    */
-  virtual void ComputeDerivedValues(std::vector<float>& packed) { (void)packed; }
+  virtual void ComputeDerivedValues(std::vector<float>& packed)
+  {
+    (void)packed;
+  }
 
 #ifndef __VTK_WRAP__
   /** Colour evaluation of nodes without their own colour; default: the node's colour. */
@@ -196,13 +216,19 @@ protected:
    * colorBody a vec4.
    */
   virtual void WriteGLSL(vtkSDFGLSLWriter* writer, int offset,
-    const std::vector<std::string>& childNames, std::string& floatBody,
-    std::string& colorBody) = 0;
+    const std::vector<std::string>& childNames, std::string& floatBody, std::string& colorBody) = 0;
 
 #ifndef __VTK_WRAP__
   /** Convenience: packed values i..i+2 as a vector. */
-  glm::vec3 PackedVec3(int i) const;
-  float PackedFloat(int i) const { return this->Packed[static_cast<size_t>(i)]; }
+  glm::vec3 PackedVec3(int i) const
+  {
+    const float* v = this->Packed.data() + i;
+    return glm::vec3(v[0], v[1], v[2]);
+  }
+  float PackedFloat(int i) const
+  {
+    return this->Packed[static_cast<size_t>(i)];
+  }
 #endif
 
   std::vector<vtkSDFNode*> Children;

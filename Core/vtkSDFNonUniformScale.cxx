@@ -50,7 +50,8 @@ std::string vtkSDFNonUniformScale::PointGLSL(vtkSDFGLSLWriter* w, int o)
 float vtkSDFNonUniformScale::MapDistance(float d, const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
-  return sdfClampToRegion(d * this->PackedFloat(3), p, this->PackedVec3(4), this->PackedVec3(7), 1.0f);
+  return sdfClampToRegion(
+    d * this->PackedFloat(3), p, this->PackedVec3(4), this->PackedVec3(7), 1.0f);
 }
 
 std::string vtkSDFNonUniformScale::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
@@ -76,4 +77,24 @@ bool vtkSDFNonUniformScale::ComputeBounds(double b[6])
 void vtkSDFNonUniformScale::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNonUniformScale::MapPoints(
+  const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->vtkSDFNonUniformScale::MapPoint(p[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNonUniformScale::MapDistances(
+  float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFNonUniformScale::MapDistance(d[i], p[i]);
+  }
 }

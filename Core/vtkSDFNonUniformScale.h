@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFNonUniformScale
- * @brief   Scales its child by `factors` per axis. F(p / s) has gradient up to L / min(s); multiplied by min(s) it is a bound with the child Lipschitz constant (seed item 8).
+ * @brief   Scales its child by `factors` per axis. F(p / s) has gradient up to L / min(s);
+ * multiplied by min(s) it is a bound with the child Lipschitz constant (seed item 8).
  *
  * One child. Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `factors` (vec3, positive, default 1, 1, 1)
@@ -34,7 +35,9 @@ protected:
 
 #ifndef __VTK_WRAP__
   glm::vec3 MapPoint(const glm::vec3& p) const override;
+  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
   float MapDistance(float d, const glm::vec3& p) const override;
+  void MapDistances(float* d, const glm::vec3* p, int n) const override;
 #endif
   std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;

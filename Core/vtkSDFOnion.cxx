@@ -44,3 +44,12 @@ void vtkSDFOnion::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFOnion::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFOnion::MapDistance(d[i], p[i]);
+  }
+}

@@ -35,6 +35,7 @@ protected:
 
 #ifndef __VTK_WRAP__
   float MapDistance(float d, const glm::vec3& p) const override;
+  void MapDistances(float* d, const glm::vec3* p, int n) const override;
 #endif
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
 

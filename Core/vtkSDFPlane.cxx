@@ -43,8 +43,8 @@ float vtkSDFPlane::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFPlane::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFPlane::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
   floatBody = "  return sdfPlane(p, " + w->UniformVec3(o + 4) + ", " + w->Uniform(o + 3) + ");\n";
 }
@@ -69,4 +69,13 @@ void vtkSDFPlane::GetNormal(double v[3])
 void vtkSDFPlane::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFPlane::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFPlane::Evaluate(p[i]);
+  }
 }

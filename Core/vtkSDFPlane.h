@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFPlane
- * @brief   Half space below the plane dot(p, n) = offset, n the normalized `normal` (exact distance; unbounded).
+ * @brief   Half space below the plane dot(p, n) = offset, n the normalized `normal` (exact
+ * distance; unbounded).
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `normal` (vec3, any, default 0, 1, 0)
@@ -37,6 +38,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

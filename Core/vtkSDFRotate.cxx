@@ -61,3 +61,12 @@ void vtkSDFRotate::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFRotate::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->vtkSDFRotate::MapPoint(p[i]);
+  }
+}

@@ -37,6 +37,7 @@ protected:
 
 #ifndef __VTK_WRAP__
   glm::vec3 MapPoint(const glm::vec3& p) const override;
+  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
 #endif
   std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
   void ComputeDerivedValues(std::vector<float>& packed) override;

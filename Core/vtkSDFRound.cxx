@@ -44,3 +44,12 @@ void vtkSDFRound::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFRound::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFRound::MapDistance(d[i], p[i]);
+  }
+}

@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFRound
- * @brief   Rounds its child: the surface grown outward by `radius` (d - r; exact where the child is).
+ * @brief   Rounds its child: the surface grown outward by `radius` (d - r; exact where the child
+ * is).
  *
  * One child. Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `radius` (float, non negative, default 0.1)
@@ -35,6 +36,7 @@ protected:
 
 #ifndef __VTK_WRAP__
   float MapDistance(float d, const glm::vec3& p) const override;
+  void MapDistances(float* d, const glm::vec3* p, int n) const override;
 #endif
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
 

@@ -27,10 +27,11 @@ float vtkSDFRoundedBox::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFRoundedBox::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFRoundedBox::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfRoundedBox(p - " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) + ", " + w->Uniform(o + 6) + ");\n";
+  floatBody = "  return sdfRoundedBox(p - " + w->UniformVec3(o + 0) + ", " + w->UniformVec3(o + 3) +
+    ", " + w->Uniform(o + 6) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -63,4 +64,14 @@ void vtkSDFRoundedBox::GetSize(double v[3])
 void vtkSDFRoundedBox::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFRoundedBox::EvaluateBatch(
+  const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFRoundedBox::Evaluate(p[i]);
+  }
 }

@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFRoundedBox
- * @brief   Box of half sizes `size` grown by a rounding radius (outer half sizes size + radius), as the seed's distanceRoundedBox (exact distance).
+ * @brief   Box of half sizes `size` grown by a rounding radius (outer half sizes size + radius), as
+ * the seed's distanceRoundedBox (exact distance).
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `center` (vec3, any, default 0, 0, 0)
@@ -40,6 +41,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

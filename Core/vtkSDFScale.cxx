@@ -56,3 +56,21 @@ void vtkSDFScale::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFScale::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->vtkSDFScale::MapPoint(p[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFScale::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFScale::MapDistance(d[i], p[i]);
+  }
+}

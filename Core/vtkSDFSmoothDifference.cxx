@@ -30,3 +30,13 @@ void vtkSDFSmoothDifference::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFSmoothDifference::CombineBatch(
+  float* __restrict a, const float* __restrict b, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    a[i] = this->vtkSDFSmoothDifference::Combine(a[i], b[i]);
+  }
+}

@@ -30,3 +30,13 @@ void vtkSDFSmoothIntersection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFSmoothIntersection::CombineBatch(
+  float* __restrict a, const float* __restrict b, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    a[i] = this->vtkSDFSmoothIntersection::Combine(a[i], b[i]);
+  }
+}

@@ -39,3 +39,12 @@ void vtkSDFSmoothUnion::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFSmoothUnion::CombineBatch(float* __restrict a, const float* __restrict b, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    a[i] = this->vtkSDFSmoothUnion::Combine(a[i], b[i]);
+  }
+}

@@ -26,8 +26,8 @@ float vtkSDFSphere::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFSphere::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFSphere::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
   floatBody = "  return sdfSphere(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ");\n";
 }
@@ -54,4 +54,13 @@ void vtkSDFSphere::GetCenter(double v[3])
 void vtkSDFSphere::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFSphere::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFSphere::Evaluate(p[i]);
+  }
 }

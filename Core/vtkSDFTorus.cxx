@@ -27,10 +27,11 @@ float vtkSDFTorus::Evaluate(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFTorus::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&,
-  std::string& floatBody, std::string&)
+void vtkSDFTorus::WriteGLSL(
+  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  floatBody = "  return sdfTorus(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ", " + w->Uniform(o + 4) + ");\n";
+  floatBody = "  return sdfTorus(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ", " +
+    w->Uniform(o + 4) + ");\n";
 }
 
 //------------------------------------------------------------------------------
@@ -56,4 +57,13 @@ void vtkSDFTorus::GetCenter(double v[3])
 void vtkSDFTorus::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFTorus::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFTorus::Evaluate(p[i]);
+  }
 }

@@ -1,6 +1,7 @@
 /**
  * @class   vtkSDFTorus
- * @brief   Torus in the XZ plane about a centre: major radius (centre to tube centre) and minor (tube) radius (exact distance).
+ * @brief   Torus in the XZ plane about a centre: major radius (centre to tube centre) and minor
+ * (tube) radius (exact distance).
  *
  * Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `center` (vec3, any, default 0, 0, 0)
@@ -40,6 +41,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:

@@ -44,3 +44,12 @@ void vtkSDFTranslate::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFTranslate::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->vtkSDFTranslate::MapPoint(p[i]);
+  }
+}

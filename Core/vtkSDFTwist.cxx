@@ -132,3 +132,21 @@ void vtkSDFTwist::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
 }
+
+//------------------------------------------------------------------------------
+void vtkSDFTwist::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->vtkSDFTwist::MapPoint(p[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFTwist::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFTwist::MapDistance(d[i], p[i]);
+  }
+}

@@ -44,7 +44,9 @@ protected:
 
 #ifndef __VTK_WRAP__
   glm::vec3 MapPoint(const glm::vec3& p) const override;
+  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
   float MapDistance(float d, const glm::vec3& p) const override;
+  void MapDistances(float* d, const glm::vec3* p, int n) const override;
 #endif
   std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;

@@ -15,6 +15,30 @@ float vtkSDFUnaryNode::Evaluate(const glm::vec3& p) const
   return this->MapDistance(this->Children[0]->Evaluate(this->MapPoint(p)), p);
 }
 
+void vtkSDFUnaryNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+{
+  glm::vec3 q[MaximumBatchSize];
+  this->MapPoints(p, q, n);
+  this->Children[0]->EvaluateBatch(q, d, n);
+  this->MapDistances(d, p, n);
+}
+
+void vtkSDFUnaryNode::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    q[i] = this->MapPoint(p[i]);
+  }
+}
+
+void vtkSDFUnaryNode::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->MapDistance(d[i], p[i]);
+  }
+}
+
 glm::vec4 vtkSDFUnaryNode::EvaluateChildrenColor(const glm::vec3& p) const
 {
   glm::vec4 c = this->Children[0]->EvaluateColor(this->MapPoint(p));
@@ -38,8 +62,8 @@ void vtkSDFUnaryNode::WriteGLSL(vtkSDFGLSLWriter* w, int o,
   const std::string point = this->PointGLSL(w, o);
   const std::string distance = this->DistanceGLSL(w, o);
   floatBody = point + "  float d = " + children[0] + "(q);\n  return " + distance + ";\n";
-  colorBody = point + "  vec4 c = " + children[0] + "c(q);\n  float d = c.x;\n  c.x = " +
-    distance + ";\n  return c;\n";
+  colorBody = point + "  vec4 c = " + children[0] + "c(q);\n  float d = c.x;\n  c.x = " + distance +
+    ";\n  return c;\n";
 }
 
 void vtkSDFUnaryNode::PrintSelf(ostream& os, vtkIndent indent)

@@ -30,6 +30,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 #endif
 
 protected:
@@ -37,13 +38,22 @@ protected:
   ~vtkSDFUnaryNode() override;
 
 #ifndef __VTK_WRAP__
-  virtual glm::vec3 MapPoint(const glm::vec3& p) const { return p; }
+  virtual glm::vec3 MapPoint(const glm::vec3& p) const
+  {
+    return p;
+  }
   virtual float MapDistance(float d, const glm::vec3& p) const
   {
     (void)p;
     return d;
   }
   glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+  /**
+   * MapPoint() and MapDistance() over a batch. The defaults loop the virtual scalar
+   * versions; subclasses override them with loops of their own non-virtual calls.
+   */
+  virtual void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const;
+  virtual void MapDistances(float* d, const glm::vec3* p, int n) const;
 #endif
 
   /** GLSL statements defining `vec3 q` from `p`; default q = p. */

@@ -29,6 +29,7 @@ protected:
   const char* GetOperatorName() const override { return "sdfUnion"; }
 #ifndef __VTK_WRAP__
   float Combine(float a, float b) const override;
+  void CombineBatch(float* a, const float* b, int n) const override;
   glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
 #endif
 

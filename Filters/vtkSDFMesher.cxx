@@ -111,6 +111,8 @@ struct ContourBricks
     const float fillStep = static_cast<float>(std::max(1e-3, 1e-3 * std::abs(this->Iso)));
     std::vector<signed char> state;
     std::vector<unsigned char> exact;
+    std::vector<glm::vec3> points;
+    std::vector<float> exactValues;
     for (vtkIdType b = first; b < last; ++b)
     {
       const int bijk[3] = { static_cast<int>(b % nx), static_cast<int>((b / nx) % ny),
@@ -193,8 +195,28 @@ struct ContourBricks
       values->SetName("Distance");
       values->SetNumberOfTuples(n);
       float* v = values->GetPointer(0);
-      vtkIdType evaluated = 0;
+      // The exact points go through the tree in batches (one virtual call per node per
+      // batch); the others get their block's fill value.
+      points.clear();
       vtkIdType id = 0;
+      for (int k = 0; k < dims[2]; ++k)
+      {
+        for (int j = 0; j < dims[1]; ++j)
+        {
+          for (int i = 0; i < dims[0]; ++i, ++id)
+          {
+            if (exact[static_cast<size_t>(id)])
+            {
+              points.push_back(GridPoint(this->G, lo[0] + i, lo[1] + j, lo[2] + k));
+            }
+          }
+        }
+      }
+      exactValues.resize(points.size());
+      this->SDF->EvaluateMany(points.data(), exactValues.data(), points.size());
+      const vtkIdType evaluated = static_cast<vtkIdType>(points.size());
+      size_t at = 0;
+      id = 0;
       for (int k = 0; k < dims[2]; ++k)
       {
         const int kb = std::min(k / B, nb[2] - 1);
@@ -205,8 +227,7 @@ struct ContourBricks
           {
             if (exact[static_cast<size_t>(id)])
             {
-              v[id] = this->SDF->Evaluate(GridPoint(this->G, lo[0] + i, lo[1] + j, lo[2] + k));
-              ++evaluated;
+              v[id] = exactValues[at++];
             }
             else
             {

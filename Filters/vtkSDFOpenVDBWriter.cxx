@@ -245,12 +245,20 @@ int vtkSDFOpenVDBWriter::Write()
               }
               continue;
             }
+            // The octant's 64 voxels go through the tree as one batch.
+            glm::vec3 points[64];
+            float values[64];
             for (openvdb::Index n = 0; n < 64; ++n)
             {
               const openvdb::Coord ijk = corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3);
-              const glm::vec3 p(static_cast<float>(ijk[0] * h), static_cast<float>(ijk[1] * h),
+              points[n] = glm::vec3(static_cast<float>(ijk[0] * h), static_cast<float>(ijk[1] * h),
                 static_cast<float>(ijk[2] * h));
-              const float d = sdf->Evaluate(p);
+            }
+            sdf->EvaluateBatch(points, values, 64);
+            for (openvdb::Index n = 0; n < 64; ++n)
+            {
+              const openvdb::Coord ijk = corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3);
+              const float d = values[n];
               const openvdb::Index offset = LeafT::coordToOffset(ijk);
               if (std::abs(d) < background)
               {

@@ -80,6 +80,8 @@ struct SampleBlocks
     const vtkIdType nbx = this->Count(0);
     const vtkIdType nby = this->Count(1);
     const int B = this->Layout.Size;
+    std::vector<glm::vec3> points;
+    std::vector<float> values;
     for (vtkIdType b = first; b < last; ++b)
     {
       const int bijk[3] = { static_cast<int>(b % nbx) + this->BlockRange[0],
@@ -115,15 +117,31 @@ struct SampleBlocks
         ++this->Skipped;
         continue;
       }
+      // The block's points go through the tree in batches: one virtual call per node
+      // per batch instead of per point.
+      points.clear();
+      for (int k = clo[2]; k <= chi[2]; ++k)
+      {
+        for (int j = clo[1]; j <= chi[1]; ++j)
+        {
+          for (int i = clo[0]; i <= chi[0]; ++i)
+          {
+            points.push_back(GridPoint(this->G, i, j, k));
+          }
+        }
+      }
+      values.resize(points.size());
+      this->SDF->EvaluateMany(points.data(), values.data(), points.size());
+      size_t at = 0;
       for (int k = clo[2]; k <= chi[2]; ++k)
       {
         for (int j = clo[1]; j <= chi[1]; ++j)
         {
           vtkIdType id = this->Index(clo[0], j, k);
-          for (int i = clo[0]; i <= chi[0]; ++i, ++id)
+          for (int i = clo[0]; i <= chi[0]; ++i, ++id, ++at)
           {
-            const glm::vec3 p = GridPoint(this->G, i, j, k);
-            float v = this->SDF->Evaluate(p);
+            const glm::vec3& p = points[at];
+            float v = values[at];
             const bool clamped = this->Band && std::abs(v) >= this->Width;
             if (this->Band)
             {
@@ -353,10 +371,10 @@ int vtkSDFSampler::RequestData(
   gradient->SetNumberOfComponents(3);
   try
   {
-    distance->SetNumberOfTuples(static_cast<vtkIdType>(points));
+    sdftrace::sampling::AllocateGridArray(distance, static_cast<vtkIdType>(points));
     if (this->ComputeGradients)
     {
-      gradient->SetNumberOfTuples(static_cast<vtkIdType>(points));
+      sdftrace::sampling::AllocateGridArray(gradient, static_cast<vtkIdType>(points));
     }
   }
   catch (const std::bad_alloc&)

@@ -6,6 +6,7 @@
 #ifndef vtkSDFSamplingUtilities_h
 #define vtkSDFSamplingUtilities_h
 
+#include "vtkFloatArray.h"
 #include "vtkSDFNode.h"
 #include "vtkSMPTools.h"
 #include "vtkType.h"
@@ -19,6 +20,10 @@
 #include <cstdlib>
 #include <sstream>
 #include <string>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace sdftrace
 {
@@ -114,25 +119,6 @@ struct BlockLayout
     return static_cast<vtkIdType>(this->Count[0]) * this->Count[1] * this->Count[2];
   }
 };
-
-/**
- * Samples the points of `extent` (global indices, inclusive) into `values`, x fastest.
- * Serial: callers run it from their own parallel loops.
- */
-inline void SampleExtent(const vtkSDFNode* sdf, const Grid& g, const int extent[6], float* values)
-{
-  vtkIdType n = 0;
-  for (int k = extent[4]; k <= extent[5]; ++k)
-  {
-    for (int j = extent[2]; j <= extent[3]; ++j)
-    {
-      for (int i = extent[0]; i <= extent[1]; ++i)
-      {
-        values[n++] = sdf->Evaluate(GridPoint(g, i, j, k));
-      }
-    }
-  }
-}
 
 /**
  * Whether the box of grid points lo..hi (inclusive) provably holds no point where the
@@ -311,6 +297,36 @@ inline bool ComputeGrid(const GridSettings& s, vtkSDFNode* sdf, Grid& grid, std:
     grid.Origin[a] = b[2 * a];
     grid.Spacing[a] = h;
   }
+  return true;
+}
+
+/**
+ * Gives `array` (its components set) `tuples` tuples of uninitialized memory that the
+ * kernel may back with 2 MiB pages. A big grid written for the first time otherwise takes
+ * one page fault per 4 KiB, which on a virtual machine costs about as much as sampling the
+ * points. False (array empty) when the memory cannot be had.
+ */
+inline bool AllocateGridArray(vtkFloatArray* array, vtkIdType tuples)
+{
+  const vtkIdType values = tuples * array->GetNumberOfComponents();
+  const size_t bytes = static_cast<size_t>(values) * sizeof(float);
+  const size_t page = size_t(2) << 20;
+  if (bytes < 4 * page)
+  {
+    array->SetNumberOfTuples(tuples);
+    return array->GetNumberOfTuples() == tuples;
+  }
+  const size_t rounded = (bytes + page - 1) / page * page;
+  void* memory = nullptr;
+  if (posix_memalign(&memory, page, rounded) != 0)
+  {
+    array->Initialize();
+    return false;
+  }
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(memory, rounded, MADV_HUGEPAGE); // a hint: without it, plain pages
+#endif
+  array->SetArray(static_cast<float*>(memory), values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return true;
 }
 

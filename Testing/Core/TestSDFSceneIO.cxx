@@ -237,6 +237,56 @@ TEST(SDFSceneIO, RoundTripEveryNodeType)
 }
 
 //------------------------------------------------------------------------------
+// The batched evaluation the filters and the CPU particles use gives, bit for bit, what
+// the point-wise one gives: for every node type, the default scene, every batch length.
+TEST(SDFNodes, BatchEvaluationEqualsPointwise)
+{
+  std::vector<std::pair<std::string, std::string>> trees(Examples().begin(), Examples().end());
+  trees.emplace_back("default scene", vtkSDFDefaultScene::GetJSON());
+  std::mt19937 random(777);
+  std::uniform_real_distribution<float> coordinate(-12.0f, 12.0f);
+  std::vector<glm::vec3> points(1000);
+  for (glm::vec3& p : points)
+  {
+    p = glm::vec3(coordinate(random), coordinate(random), coordinate(random));
+  }
+  for (const auto& tree : trees)
+  {
+    std::string error;
+    NodePtr node;
+    if (tree.first == "default scene")
+    {
+      vtkSmartPointer<vtkSDFScene> scene;
+      scene.TakeReference(vtkSDFDefaultScene::CreateScene());
+      ASSERT_TRUE(scene);
+      node = scene->GetSDF();
+    }
+    else
+    {
+      node = Read(tree.second, error);
+    }
+    ASSERT_TRUE(node) << tree.first << ": " << error;
+    node->SetTime(0.7);
+    node->Update();
+    std::vector<float> many(points.size());
+    node->EvaluateMany(points.data(), many.data(), points.size());
+    for (int n : { 1, 7, 64, vtkSDFNode::MaximumBatchSize })
+    {
+      std::vector<float> batch(static_cast<size_t>(n));
+      node->EvaluateBatch(points.data() + 3, batch.data(), n);
+      for (int i = 0; i < n; ++i)
+      {
+        ASSERT_EQ(batch[i], node->Evaluate(points[i + 3])) << tree.first << ", n = " << n;
+      }
+    }
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      ASSERT_EQ(many[i], node->Evaluate(points[i])) << tree.first << " at point " << i;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 // Every parameter of every type, set to a non-default value through the C++ API,
 // survives writing and reading.
 TEST(SDFSceneIO, RoundTripEveryParameter)
