@@ -5,6 +5,7 @@
 #include "vtkSDFParticleShared.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -27,6 +28,53 @@ void RunOnThreads(F&& f)
   else
   {
     f();
+  }
+}
+
+// The first thing a sub-step does for a ball whose clearance bound (Spare) does not cover
+// its free motion is one evaluation at its centre; when that distance does cover the
+// motion, the ball moves freely and the step ends. Evaluating those centres here as one
+// batch and storing the distance as the bound gives the step exactly that outcome: its
+// free-motion branch computes the same position, velocity and new bound from it. Balls
+// whose distance does not cover the motion are left alone and take the full step.
+void SeedClearanceBounds(const vtkSDFNode* node,
+  const sdftrace::particles::SDFParticleParameters& k, const float* pr, float* vs, int n)
+{
+  glm::vec3 centres[vtkSDFNode::MaximumBatchSize];
+  float distances[vtkSDFNode::MaximumBatchSize];
+  float reach[vtkSDFNode::MaximumBatchSize];
+  int which[vtkSDFNode::MaximumBatchSize];
+  const float h = k.TimeStep;
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const float* x = pr + 4 * i;
+    const float* u = vs + 4 * i;
+    if (!(x[3] > 0.0f))
+    {
+      continue;
+    }
+    const glm::vec3 v = glm::vec3(u[0], u[1], u[2]) * (1.0f / (1.0f + k.Damping * h));
+    const float motion = glm::length(v * h + k.Gravity * (0.5f * h * h));
+    const float skin = 1e-3f * x[3];
+    if (u[3] >= motion + skin)
+    {
+      continue;
+    }
+    centres[m] = glm::vec3(x[0], x[1], x[2]);
+    reach[m] = motion + skin;
+    which[m] = i;
+    ++m;
+  }
+  node->EvaluateBatch(centres, distances, m);
+  for (int j = 0; j < m; ++j)
+  {
+    const int i = which[j];
+    const float d = distances[j] * k.InvLipschitz - pr[4 * i + 3];
+    if (d >= reach[j])
+    {
+      vs[4 * i + 3] = d;
+    }
   }
 }
 }
@@ -80,7 +128,10 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   k.InvLipschitz = static_cast<float>(1.0 / lipschitz);
   k.PushOutIterations = s.PushOutIterations;
   k.SubSteps = s.SubSteps;
-  k.SDFChanged = s.SDFChanged ? 1 : 0;
+  // A changed SDF voids the clearance bounds here, before the batched evaluation below
+  // refills them, so the step itself is told nothing changed.
+  k.SDFChanged = 0;
+  const bool voidBounds = s.SDFChanged;
 
   float* pr = this->Balls.PositionRadius.data();
   float* vs = this->Balls.VelocitySpare.data();
@@ -92,24 +143,38 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
         [&](vtkIdType begin, vtkIdType end)
         {
           SetCurrentNode(node);
-          for (vtkIdType i = begin; i < end; ++i)
+          for (vtkIdType chunk = begin; chunk < end; chunk += vtkSDFNode::MaximumBatchSize)
           {
-            float* x = pr + 4 * i;
-            float* u = vs + 4 * i;
-            SDFParticle b;
-            b.Position = glm::vec3(x[0], x[1], x[2]);
-            b.Radius = x[3];
-            b.Velocity = glm::vec3(u[0], u[1], u[2]);
-            b.Spare = u[3];
-            b = sdfParticleStep(b, k);
-            x[0] = b.Position.x;
-            x[1] = b.Position.y;
-            x[2] = b.Position.z;
-            x[3] = b.Radius;
-            u[0] = b.Velocity.x;
-            u[1] = b.Velocity.y;
-            u[2] = b.Velocity.z;
-            u[3] = b.Spare;
+            const vtkIdType chunkEnd =
+              std::min<vtkIdType>(end, chunk + vtkSDFNode::MaximumBatchSize);
+            if (voidBounds)
+            {
+              for (vtkIdType i = chunk; i < chunkEnd; ++i)
+              {
+                vs[4 * i + 3] = 0.0f;
+              }
+            }
+            SeedClearanceBounds(
+              node, k, pr + 4 * chunk, vs + 4 * chunk, static_cast<int>(chunkEnd - chunk));
+            for (vtkIdType i = chunk; i < chunkEnd; ++i)
+            {
+              float* x = pr + 4 * i;
+              float* u = vs + 4 * i;
+              SDFParticle b;
+              b.Position = glm::vec3(x[0], x[1], x[2]);
+              b.Radius = x[3];
+              b.Velocity = glm::vec3(u[0], u[1], u[2]);
+              b.Spare = u[3];
+              b = sdfParticleStep(b, k);
+              x[0] = b.Position.x;
+              x[1] = b.Position.y;
+              x[2] = b.Position.z;
+              x[3] = b.Radius;
+              u[0] = b.Velocity.x;
+              u[1] = b.Velocity.y;
+              u[2] = b.Velocity.z;
+              u[3] = b.Spare;
+            }
           }
         });
     });
