@@ -148,13 +148,24 @@ SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
     {
       break;
     }
-    vec3 n = sdfParticleNormal(b.Position, e);
-    if (dot(n, n) < 0.5f)
+    vec3 p = b.Position;
+    vec3 g = vec3(sdfMap(p + vec3(e, 0.0f, 0.0f)) - sdfMap(p - vec3(e, 0.0f, 0.0f)),
+      sdfMap(p + vec3(0.0f, e, 0.0f)) - sdfMap(p - vec3(0.0f, e, 0.0f)),
+      sdfMap(p + vec3(0.0f, 0.0f, e)) - sdfMap(p - vec3(0.0f, 0.0f, e)));
+    float l = length(g);
+    if (!(l > 1e-30f))
     {
       break;
     }
+    vec3 n = g * (1.0f / l);
+    // A Newton step on d: its slope along n is the gradient of sdfMap / L, about 1 / L
+    // for an exact SDF under a Lipschitz correction. Moving by the gap alone would close
+    // only that fraction of it per iteration (8 iterations and still inside, for a ball
+    // that a twisted column pushes); divided by the slope it lands on d = 0. The slope
+    // is kept within [1 / (2 L), 1] where the gradient is not to be trusted.
+    float slope = clamp(l * k.InvLipschitz / (2.0f * e), 0.5f * k.InvLipschitz, 1.0f);
     // A hair beyond contact, so that rounding leaves the ball outside.
-    b.Position = b.Position + n * (1e-6f * b.Radius - d);
+    b.Position = p + n * ((1e-6f * b.Radius - d) / slope);
     float vn = dot(b.Velocity, n);
     if (vn < 0.0f)
     {
