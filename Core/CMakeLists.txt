@@ -60,3 +60,7 @@ vtk_module_add_module(SDFTrace::Core
 vtk_module_include(SDFTrace::Core
   PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>"
   PRIVATE "${PROJECT_SOURCE_DIR}/Shaders/sdf" "${NLOHMANN_JSON_INCLUDE_DIR}")
+# Nothing in Core reads errno; without it sqrt is one instruction instead of a call for
+# negative arguments, in every distance formula.
+vtk_module_compile_options(SDFTrace::Core
+  PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>")

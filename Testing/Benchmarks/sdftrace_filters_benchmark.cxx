@@ -28,6 +28,13 @@
 #include "vtkSampleFunction.h"
 #include "vtkSmartPointer.h"
 
+#ifdef SDFTRACE_HAVE_OPENVDB
+#include "vtkSDFOpenVDBWriter.h"
+#include "vtkSDFSphere.h"
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/LevelSetSphere.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -374,6 +381,56 @@ int main(int argc, char** argv)
     std::fflush(stdout);
   };
 
+  // Evaluation alone, one thread, random points in the scene's box: what every filter's
+  // inner loop costs per point.
+  {
+    double b[6];
+    bounds(64, b);
+    std::vector<glm::vec3> points(1 << 20);
+    unsigned seed = 12345;
+    auto uniform = [&seed](double lo, double hi)
+    {
+      seed = seed * 1664525u + 1013904223u;
+      return lo + (hi - lo) * (seed >> 8) / 16777216.0;
+    };
+    for (glm::vec3& p : points)
+    {
+      p = glm::vec3(uniform(b[0], b[1]), uniform(b[2], b[3]), uniform(b[4], b[5]));
+    }
+    std::vector<float> values(points.size());
+    double sum = 0.0;
+    auto perPoint = [&](auto&& evaluate)
+    {
+      const double t0 = Now();
+      evaluate();
+      sum += values[points.size() / 2];
+      return 1e6 * (Now() - t0) / static_cast<double>(points.size());
+    };
+    const double virtualNs = perPoint(
+      [&]()
+      {
+        for (size_t i = 0; i < points.size(); ++i)
+        {
+          double x[3] = { points[i].x, points[i].y, points[i].z };
+          values[i] = static_cast<float>(sdf->FunctionValue(x));
+        }
+      });
+    const double scalarNs = perPoint(
+      [&]()
+      {
+        for (size_t i = 0; i < points.size(); ++i)
+        {
+          values[i] = sdf->Evaluate(points[i]);
+        }
+      });
+    const double batchNs =
+      perPoint([&]() { sdf->EvaluateMany(points.data(), values.data(), points.size()); });
+    std::printf("Evaluation of the SDF, one thread, ns per point: vtkImplicitFunction::"
+                "FunctionValue %.1f, Evaluate %.1f, EvaluateMany (batches of %d) %.1f "
+                "(checksum %g)\n\n",
+      virtualNs, scalarNs, batchNs, vtkSDFNode::MaximumBatchSize, sum);
+  }
+
   // Sampling.
   Result base;
   if (withVTK)
@@ -406,9 +463,69 @@ int main(int argc, char** argv)
         vtkMesh.Ms / sparseMesh.Ms);
     }
   }
-  std::printf("\nspeed-up: wall-clock ratio to the row marked base. CPU ms: user + system time "
-              "of all threads. peak MiB: growth of the resident set of the process that ran the "
-              "row (ru_maxrss); buffer MiB: largest grid buffer held.\n");
+#ifdef SDFTRACE_HAVE_OPENVDB
+  // The level set of a sphere of radius 1 at voxel size 2/256, half width 3: OpenVDB's own
+  // createLevelSetSphere against vtkSDFOpenVDBWriter's build (the grid without the file).
+  // Each child runs its method once untimed first, so that neither pays for starting
+  // TBB's threads and OpenVDB's allocators.
+  {
+    openvdb::initialize();
+    const float h = 2.0f / 256.0f;
+    const float halfWidth = 3.0f;
+    auto reference = [&]()
+    {
+      Result r;
+      openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+        1.0f, openvdb::Vec3f(0.0f), h, halfWidth);
+      const double t0 = Now();
+      openvdb::FloatGrid::Ptr grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+        1.0f, openvdb::Vec3f(0.0f), h, halfWidth);
+      r.Ms = Now() - t0;
+      r.Evaluations = static_cast<long long>(grid->activeVoxelCount());
+      r.BufferMiB = grid->memUsage() / MiB;
+      r.Ok = true;
+      return r;
+    };
+    auto ours = [&]()
+    {
+      Result r;
+      vtkNew<vtkSDFSphere> sphere;
+      sphere->SetRadius(1.0);
+      vtkNew<vtkSDFOpenVDBWriter> writer;
+      writer->SetSDF(sphere);
+      writer->SetVoxelSize(h);
+      writer->SetHalfWidth(halfWidth);
+      const std::string path = "/tmp/sdftrace_benchmark_" + std::to_string(getpid()) + ".vdb";
+      writer->SetFileName(path.c_str());
+      r.Ok = writer->Write() == 1 && writer->Write() == 1;
+      std::remove(path.c_str());
+      r.Ms = 1e3 * writer->GetBuildTime();
+      r.Evaluations = static_cast<long long>(writer->GetActiveVoxelCount());
+      return r;
+    };
+    const Result ref = Best(repeat, reference);
+    row("level set", 256, "openvdb::tools::createLevelSetSphere", ref, 0.0);
+    const Result built = Best(repeat, ours);
+    if (built.Ok && ref.Ok)
+    {
+      std::printf(
+        "| level set | 256^3 | vtkSDFOpenVDBWriter (build) | %.0f | %.2fx the time | %.0f "
+        "| %.0f | | %lld | |\n",
+        built.Ms, built.Ms / ref.Ms, built.CpuMs, built.PeakMiB, built.Evaluations);
+      std::printf("|  |  | (active voxels: %s) | | | | | | | |\n",
+        built.Evaluations == ref.Evaluations ? "identical counts" : "COUNTS DIFFER");
+    }
+    else
+    {
+      row("level set", 256, "vtkSDFOpenVDBWriter (build)", built, ref.Ok ? ref.Ms : 0.0);
+    }
+  }
+#endif
+  std::printf(
+    "\nspeed-up: wall-clock ratio to the row marked base. CPU ms: user + system time "
+    "of all threads. peak MiB: growth of the resident set of the process that ran the "
+    "row (ru_maxrss); buffer MiB: largest grid buffer held. Level-set rows: evaluations = "
+    "active voxels.\n");
   double load[3];
   if (getloadavg(load, 3) == 3)
   {
