@@ -71,6 +71,7 @@ struct vtkSDFParticleFilter::Internals
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSDFParticleSimulator* Loaded = nullptr; // the simulator holding step CurrentStep
   std::map<int, State> Checkpoints;          // step -> state; step 0 is always kept
+  State Current; // the state read back for the output, reused: fresh pages fault, slowly
   std::string Signature;
   vtkSmartPointer<vtkSDFNode> InputSDF; // the SDF read from port 1
   std::string InputSDFText;
@@ -516,7 +517,7 @@ int vtkSDFParticleFilter::RequestData(
   settings.PushOutIterations = this->PushOutIterations;
 
   const double limit = this->CheckpointMemoryLimit * 1024.0 * 1024.0;
-  State current;
+  State& current = in.Current;
   bool haveCurrent = false;
   std::vector<float> packed;
   while (this->CurrentStep < target)

@@ -360,9 +360,16 @@ bool vtkSDFParticleGPUSimulator::GetState(sdftrace::particles::State& state)
     return this->Fail("No particle state on the GPU");
   }
   auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
+  // Kept between calls, as the caller's state may be: fresh pages cost a page fault each
+  // (a third of a second for 1M balls on a virtual machine), the copies do not.
   const size_t texels = static_cast<size_t>(this->Width) * static_cast<size_t>(this->Height);
-  std::vector<float> buffer(texels * 4);
-  state.Resize(this->NumberOfBalls);
+  std::vector<float>& buffer = this->ReadBuffer;
+  buffer.resize(texels * 4);
+  if (state.GetNumberOfBalls() != this->NumberOfBalls ||
+    state.VelocitySpare.size() != state.PositionRadius.size())
+  {
+    state.Resize(this->NumberOfBalls);
+  }
   std::vector<float>* out[2] = { &state.PositionRadius, &state.VelocitySpare };
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushFramebufferBindings();
@@ -657,6 +664,7 @@ void vtkSDFParticleGPUSimulator::ReleaseGraphicsResources()
   this->Writer->Reset();
   this->NumberOfBalls = 0;
   this->Texels.clear();
+  this->ReadBuffer = std::vector<float>();
   this->Width = this->Height = 0;
   this->Current = 0;
 }

@@ -105,6 +105,7 @@ protected:
   std::unique_ptr<vtkOpenGLQuadHelper> FreeQuad; // the free pass (depth: done or not)
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;     // the full step where the free pass was not
   std::vector<vtkIdType> Texels;                 // the texel (y * Width + x) of each ball
+  std::vector<float> ReadBuffer;                 // GetState's copy of one texture
   std::string BuiltStructure;
   int BuiltSubSteps = 0;
   vtkSDFGLSLWriter* Writer = nullptr;

@@ -284,7 +284,6 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
     float s = 0.0f;
     float dPrev = d;
     float sHit = -1.0f;
-    vec3 nHit = vec3(0.0f);
     for (int i = 0; i < SDF_PARTICLE_MARCH_STEPS; ++i)
     {
       float sNext = min(s + max(dPrev, minStep) / L, 1.0f);
@@ -296,8 +295,6 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
       {
         float w = (dPrev > dNext) ? clamp(max(dPrev, 0.0f) / (dPrev - dNext), 0.0f, 1.0f) : 0.0f;
         sHit = s + (sNext - s) * w;
-        // The surface that was hit: the one ahead of the contact point.
-        nHit = sdfParticleContactNormal(p + delta * sHit, delta * (1.0f / L), e);
         break;
       }
       s = sNext;
@@ -316,6 +313,10 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
       remaining = 0.0f;
       break;
     }
+    // The surface that was hit: the one ahead of the contact point. Taken after the loop,
+    // not at the break: a SIMD rasterizer runs a loop's body for every lane until the
+    // last lane leaves, so 6 evaluations inside would cost every tracing step.
+    vec3 nHit = sdfParticleContactNormal(p + delta * sHit, delta * (1.0f / L), e);
     // Time is taken proportional to the chord: exact for straight motion and close for
     // the short parabola of one sub-step.
     float t = remaining * sHit;
