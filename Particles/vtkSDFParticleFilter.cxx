@@ -61,6 +61,46 @@ bool Finite3(const double v[3])
 
 // Tries per emitted ball to find a place outside the SDF.
 constexpr int EmitTries = 32;
+
+// Spreads the low 10 bits of v to every third bit.
+uint32_t Spread3(uint32_t v)
+{
+  v &= 0x3FFu;
+  v = (v | (v << 16)) & 0x030000FFu;
+  v = (v | (v << 8)) & 0x0300F00Fu;
+  v = (v | (v << 4)) & 0x030C30C3u;
+  v = (v | (v << 2)) & 0x09249249u;
+  return v;
+}
+
+// Puts the balls in Z (Morton) order of their centres within box b. Balls close in memory
+// are then close in space, so the SDF evaluation of neighbouring balls takes the same
+// branches: the CPU predicts them and the GPU's lanes (llvmpipe's SIMD lanes) agree.
+void SortAlongZCurve(sdftrace::particles::State& state, const double b[6])
+{
+  const size_t n = state.PositionRadius.size() / 4;
+  std::vector<std::pair<uint32_t, uint32_t>> keys(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    uint32_t code = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double len = b[2 * c + 1] - b[2 * c];
+      const double u = len > 0.0 ? (state.PositionRadius[4 * i + c] - b[2 * c]) / len : 0.0;
+      code |= Spread3(static_cast<uint32_t>(std::min(std::max(u, 0.0), 1.0) * 1023.0)) << c;
+    }
+    keys[i] = { code, static_cast<uint32_t>(i) };
+  }
+  std::sort(keys.begin(), keys.end());
+  sdftrace::particles::State sorted = state;
+  for (size_t i = 0; i < n; ++i)
+  {
+    const size_t from = keys[i].second;
+    std::copy_n(state.PositionRadius.data() + 4 * from, 4, sorted.PositionRadius.data() + 4 * i);
+    std::copy_n(state.VelocitySpare.data() + 4 * from, 4, sorted.VelocitySpare.data() + 4 * i);
+  }
+  state = std::move(sorted);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -809,6 +849,19 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
       vtkErrorWithObjectMacro(self, << "Ball " << i / 4 << " has a value beyond the float range");
       return false;
     }
+  }
+  if (emit)
+  {
+    // Emitted balls are numbered along a Z curve through the emitter (seeds keep theirs).
+    double b[6];
+    for (int c = 0; c < 3; ++c)
+    {
+      const bool box = self->EmitterShape == EMITTER_BOX;
+      b[2 * c] = box ? self->EmitterBounds[2 * c] : self->EmitterCenter[c] - self->EmitterRadius;
+      b[2 * c + 1] =
+        box ? self->EmitterBounds[2 * c + 1] : self->EmitterCenter[c] + self->EmitterRadius;
+    }
+    SortAlongZCurve(state, b);
   }
   return true;
 }

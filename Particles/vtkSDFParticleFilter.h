@@ -23,7 +23,9 @@
  *   the scene JSON as the string array "SDF" (as the SDF sources emit it).
  *
  * Output: a vtkPolyData with one point and one vertex cell per ball, point arrays
- * "Velocity" (3), "Radius" and "Id" (the seed's index, or the emitted ball's). The output
+ * "Velocity" (3), "Radius" and "Id" (the seed's index, or the emitted ball's; emitted balls
+ * are numbered along a Z-order curve through the emitter, so that balls near in memory are
+ * near in space and their SDF evaluations take the same branches). The output
  * advertises NumberOfTimeSteps + 1 time steps 0, TimeStep, 2 TimeStep, ... (TIME_STEPS), so VTK and
  * ParaView animate it; a request for time t gives step round(t / TimeStep). The filter keeps its
  * last state and steps forward; a request for an earlier time restarts from the nearest checkpoint
