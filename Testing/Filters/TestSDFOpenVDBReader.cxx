@@ -33,6 +33,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <unistd.h>
 
 namespace
 {
@@ -275,6 +276,24 @@ struct BadFile
   std::string Message;
 };
 
+// Names the case in test names (instead of a dump of the struct's bytes).
+void PrintTo(const BadFile& c, std::ostream* os)
+{
+  *os << (c.Name.empty() ? "(no file)" : c.Name) << " " << c.GridName;
+}
+
+// Each test runs in its own process and makes the files again: each file is written under
+// a name of this process's and renamed, so that a test running beside it never reads a
+// half-written file.
+template <class Write>
+void Publish(const std::string& name, Write write)
+{
+  const std::string final = OutputPath(name);
+  const std::string temporary = final + "." + std::to_string(getpid()) + ".tmp";
+  write(temporary);
+  ASSERT_EQ(std::rename(temporary.c_str(), final.c_str()), 0) << final;
+}
+
 class OpenVDBReaderErrors
   : public OpenVDBReader
   , public ::testing::WithParamInterface<BadFile>
@@ -284,13 +303,20 @@ public:
   {
     openvdb::initialize();
     // Not a .vdb at all, and a real one cut in half.
-    std::ofstream(OutputPath("garbage.vdb")) << "this is not an OpenVDB file, not even close";
-    const std::string good = WriteSphere("tocut.vdb", 0.05);
+    Publish("garbage.vdb",
+      [](const std::string& path)
+      { std::ofstream(path) << "this is not an OpenVDB file, not even close"; });
+    const std::string good = WriteSphere("tocut." + std::to_string(getpid()) + ".vdb", 0.05);
     std::ifstream in(good, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::ofstream(OutputPath("truncated.vdb"), std::ios::binary)
-      .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
-    std::ofstream(OutputPath("empty.vdb"), std::ios::binary);
+    std::remove(good.c_str());
+    Publish("truncated.vdb",
+      [&](const std::string& path)
+      {
+        std::ofstream(path, std::ios::binary)
+          .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+      });
+    Publish("empty.vdb", [](const std::string& path) { std::ofstream(path, std::ios::binary); });
 
     openvdb::FloatGrid::Ptr fog = openvdb::FloatGrid::create(0.0f);
     fog->setName("density");
@@ -306,8 +332,12 @@ public:
       openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(1.0f, openvdb::Vec3f(0.0f), 0.1f);
     turned->setName("rotated");
     turned->transform().postRotate(0.3, openvdb::math::Y_AXIS);
-    openvdb::io::File(OutputPath("odd.vdb")).write({ fog, vec, none, turned });
-    openvdb::io::File(OutputPath("nolevelset.vdb")).write({ fog });
+    Publish("odd.vdb",
+      [&](const std::string& path) {
+        openvdb::io::File(path).write({ fog, vec, none, turned });
+      });
+    Publish(
+      "nolevelset.vdb", [&](const std::string& path) { openvdb::io::File(path).write({ fog }); });
   }
 };
 
