@@ -26,6 +26,7 @@
 #include "vtkXMLImageDataWriter.h"
 
 #include "sdftraceCommands.h"
+#include "sdftraceIO.h"
 #include "sdftraceScene.h"
 
 #include <cfenv>
@@ -41,6 +42,8 @@
 
 namespace
 {
+using namespace sdftrace_cli;
+
 int Usage(const char* message = nullptr)
 {
   if (message)
@@ -53,51 +56,6 @@ int Usage(const char* message = nullptr)
                "                        [--shadows on|off] [--ao on|off] [--steps N]\n"
                "                        [--out image.png] [--depth depth.vti]\n";
   return 2;
-}
-
-// Counts VTK errors of the objects it observes, so a failed render exits non-zero.
-struct ErrorCounter
-{
-  int Count = 0;
-  static void Callback(vtkObject*, unsigned long, void* self, void* data)
-  {
-    auto* counter = static_cast<ErrorCounter*>(self);
-    ++counter->Count;
-    std::cerr << "sdftrace: " << (data ? static_cast<const char*>(data) : "VTK error") << "\n";
-  }
-  void Watch(vtkObject* o)
-  {
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetClientData(this);
-    cb->SetCallback(&ErrorCounter::Callback);
-    o->AddObserver(vtkCommand::ErrorEvent, cb);
-  }
-};
-
-bool ParseNumber(const char* s, double& v)
-{
-  char* end = nullptr;
-  v = std::strtod(s, &end);
-  return end && *end == '\0' && end != s;
-}
-
-// Writes through a temporary file beside the target, then renames: a failed or
-// interrupted write never leaves a half-written output.
-template <class Writer>
-bool WriteAtomically(Writer* writer, const std::string& target, ErrorCounter& errors)
-{
-  const std::string temp = target + ".tmp" + std::to_string(getpid());
-  writer->SetFileName(temp.c_str());
-  const int before = errors.Count;
-  errors.Watch(writer);
-  writer->Write();
-  if (errors.Count != before || std::rename(temp.c_str(), target.c_str()) != 0)
-  {
-    std::remove(temp.c_str());
-    std::cerr << "sdftrace: cannot write '" << target << "'\n";
-    return false;
-  }
-  return true;
 }
 
 int Render(int argc, char** argv)
@@ -127,8 +85,8 @@ int Render(int argc, char** argv)
     if (a == "--size" && need(2))
     {
       double w, h;
-      if (!ParseNumber(argv[i + 1], w) || !ParseNumber(argv[i + 2], h) || !(w >= 1) ||
-        !(h >= 1) || !(w <= 16384) || !(h <= 16384))
+      if (!ParseNumber(argv[i + 1], w) || !ParseNumber(argv[i + 2], h) || !(w >= 1) || !(h >= 1) ||
+        !(w <= 16384) || !(h <= 16384))
       {
         return Usage("--size needs two integers in [1, 16384]");
       }
@@ -344,8 +302,7 @@ void ListCommands()
   std::cerr << "commands:\n";
   for (const Command& c : Commands)
   {
-    std::cerr << "  " << c.Name << std::string(12 - std::strlen(c.Name), ' ') << c.Summary
-              << "\n";
+    std::cerr << "  " << c.Name << std::string(12 - std::strlen(c.Name), ' ') << c.Summary << "\n";
   }
   std::cerr << "run 'sdftrace COMMAND --help' for a command's options\n";
 }

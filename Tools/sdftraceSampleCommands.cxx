@@ -17,6 +17,7 @@
 // points. Outputs are written to a temporary name and renamed, so a failure never leaves
 // a half-written file; every error exits non-zero with a message.
 #include "sdftraceCommands.h"
+#include "sdftraceIO.h"
 #include "sdftraceScene.h"
 
 #include "vtkActor.h"
@@ -72,6 +73,8 @@ extern char** environ;
 
 namespace
 {
+using namespace sdftrace_cli;
+
 int Usage(const char* message)
 {
   if (message)
@@ -97,124 +100,12 @@ double Now()
     .count();
 }
 
-bool ParseDouble(const char* s, double& v)
-{
-  char* end = nullptr;
-  v = std::strtod(s, &end);
-  return end && end != s && *end == '\0' && std::isfinite(v);
-}
-
-bool ParseInt(const char* s, int lo, int hi, int& v)
-{
-  double d;
-  if (!ParseDouble(s, d) || d != std::floor(d) || d < lo || d > hi)
-  {
-    return false;
-  }
-  v = static_cast<int>(d);
-  return true;
-}
-
 std::string Extension(const std::string& path)
 {
   std::string e = vtksys::SystemTools::GetFilenameLastExtension(path);
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
   return e;
 }
-
-// Prints the VTK errors of the objects it watches (prefixed) and counts them.
-struct Errors
-{
-  int Count = 0;
-  static void Callback(vtkObject*, unsigned long, void* self, void* data)
-  {
-    ++static_cast<Errors*>(self)->Count;
-    std::cerr << "sdftrace: " << (data ? static_cast<const char*>(data) : "VTK error") << "\n";
-  }
-  void Watch(vtkObject* o)
-  {
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetClientData(this);
-    cb->SetCallback(&Errors::Callback);
-    o->AddObserver(vtkCommand::ErrorEvent, cb);
-  }
-  // An algorithm's own errors, and its executive's (which only repeat them): one count.
-  void WatchAlgorithm(vtkAlgorithm* a)
-  {
-    this->Watch(a);
-    vtkNew<vtkCallbackCommand> quiet;
-    a->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
-  }
-};
-
-// A temporary name beside the target that keeps its extension (vtkPLYWriter appends
-// ".ply" to names without it).
-std::string TempName(const std::string& target)
-{
-  const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(target);
-  const std::string name = vtksys::SystemTools::GetFilenameName(target);
-  const std::string stem = target.substr(0, target.size() - ext.size());
-  return (ext.empty() || ext.size() == name.size() ? target : stem) + ".tmp" +
-    std::to_string(getpid()) + ext;
-}
-
-// Fails early, before minutes of sampling, when the output cannot be created.
-bool CheckWritable(const std::string& target)
-{
-  const std::string temp = TempName(target);
-  std::FILE* f = std::fopen(temp.c_str(), "wb");
-  if (!f)
-  {
-    std::cerr << "sdftrace: cannot write '" << target << "': " << std::strerror(errno) << "\n";
-    return false;
-  }
-  std::fclose(f);
-  std::remove(temp.c_str());
-  return true;
-}
-
-// Writes through a temporary file beside the target, then renames it into place.
-template <class Writer>
-bool WriteAtomically(Writer* writer, const std::string& target, Errors& errors)
-{
-  const std::string temp = TempName(target);
-  writer->SetFileName(temp.c_str());
-  const int before = errors.Count;
-  errors.Watch(writer);
-  writer->Write(); // vtkWriter returns a status, vtkImageWriter does not: check the file
-  if (errors.Count != before || writer->GetErrorCode() != 0 ||
-    vtksys::SystemTools::FileLength(temp) == 0 || std::rename(temp.c_str(), target.c_str()) != 0)
-  {
-    std::remove(temp.c_str());
-    std::cerr << "sdftrace: cannot write '" << target << "'\n";
-    return false;
-  }
-  return true;
-}
-
-bool WriteTextAtomically(const std::string& text, const std::string& target)
-{
-  const std::string temp = TempName(target);
-  {
-    std::ofstream f(temp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f)
-    {
-      std::remove(temp.c_str());
-      std::cerr << "sdftrace: cannot write '" << target << "'\n";
-      return false;
-    }
-  }
-  if (std::rename(temp.c_str(), target.c_str()) != 0)
-  {
-    std::remove(temp.c_str());
-    std::cerr << "sdftrace: cannot write '" << target << "'\n";
-    return false;
-  }
-  return true;
-}
-
 
 // Options shared by `sample` and `mesh`.
 struct GridOptions
@@ -241,7 +132,7 @@ int ParseGridOption(int argc, char** argv, int& i, GridOptions& o, int& status)
   {
     for (int k = 0; k < 6; ++k)
     {
-      if (!ParseDouble(argv[i + 1 + k], o.Bounds[k]))
+      if (!ParseNumber(argv[i + 1 + k], o.Bounds[k]))
       {
         status = Usage("--bounds needs six numbers X0 X1 Y0 Y1 Z0 Z1");
         return -1;
@@ -275,7 +166,7 @@ int ParseGridOption(int argc, char** argv, int& i, GridOptions& o, int& status)
   }
   if (a == "--spacing" && need(1))
   {
-    if (!ParseDouble(argv[++i], o.Spacing) || !(o.Spacing > 0.0))
+    if (!ParseNumber(argv[++i], o.Spacing) || !(o.Spacing > 0.0))
     {
       status = Usage("--spacing needs a positive number");
       return -1;
@@ -284,7 +175,7 @@ int ParseGridOption(int argc, char** argv, int& i, GridOptions& o, int& status)
   }
   if (a == "--time" && need(1))
   {
-    if (!ParseDouble(argv[++i], o.Time))
+    if (!ParseNumber(argv[++i], o.Time))
     {
       status = Usage("--time needs a number");
       return -1;
@@ -294,7 +185,7 @@ int ParseGridOption(int argc, char** argv, int& i, GridOptions& o, int& status)
   }
   if (a == "--memory-limit" && need(1))
   {
-    if (!ParseDouble(argv[++i], o.MemoryLimit) || !(o.MemoryLimit > 0.0))
+    if (!ParseNumber(argv[++i], o.MemoryLimit) || !(o.MemoryLimit > 0.0))
     {
       status = Usage("--memory-limit needs a positive number of MiB");
       return -1;
@@ -463,7 +354,7 @@ int SampleCommand(int argc, char** argv)
     const std::string a = argv[i];
     if (a == "--narrow-band" && i + 1 < argc)
     {
-      if (!ParseDouble(argv[++i], band) || !(band > 0.0))
+      if (!ParseNumber(argv[++i], band) || !(band > 0.0))
       {
         return Usage("--narrow-band needs a positive width (scene units)");
       }
@@ -504,7 +395,7 @@ int SampleCommand(int argc, char** argv)
     return 1;
   }
 
-  Errors errors;
+  ErrorCounter errors;
   vtkNew<vtkSDFSampler> sampler;
   errors.WatchAlgorithm(sampler);
   sampler->SetSDF(scene->GetSDF());
@@ -563,7 +454,7 @@ int MeshCommand(int argc, char** argv)
     const std::string a = argv[i];
     if (a == "--iso" && i + 1 < argc)
     {
-      if (!ParseDouble(argv[++i], iso))
+      if (!ParseNumber(argv[++i], iso))
       {
         return Usage("--iso needs a number");
       }
@@ -608,7 +499,7 @@ int MeshCommand(int argc, char** argv)
     return 1;
   }
 
-  Errors errors;
+  ErrorCounter errors;
   vtkNew<vtkSDFMesher> mesher;
   errors.WatchAlgorithm(mesher);
   mesher->SetSDF(scene->GetSDF());
@@ -716,7 +607,7 @@ int CompareCommand(int argc, char** argv)
     }
     else if (a == "--time" && need(1))
     {
-      if (!ParseDouble(argv[++i], time))
+      if (!ParseNumber(argv[++i], time))
       {
         return Usage("--time needs a number");
       }
@@ -767,7 +658,7 @@ int CompareCommand(int argc, char** argv)
   }
   const bool nodeColors = scene->GetColoringMode() == vtkSDFScene::NODE_COLORING;
 
-  Errors errors;
+  ErrorCounter errors;
   vtkNew<vtkRenderer> ren;
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);

@@ -18,6 +18,7 @@
 // depth-tested in one renderer. Files are written to a temporary name and renamed;
 // every error exits non-zero with a message.
 #include "sdftraceCommands.h"
+#include "sdftraceIO.h"
 #include "sdftraceScene.h"
 
 #include "vtkActor.h"
@@ -59,6 +60,8 @@
 
 namespace
 {
+using namespace sdftrace_cli;
+
 int Usage(const char* message = nullptr)
 {
   if (message)
@@ -73,106 +76,6 @@ int Usage(const char* message = nullptr)
        "                         [--ground on|off] [--frames on|off] [--frame-every F]\n"
        "                         [--size W H]\n";
   return 2;
-}
-
-// Counts VTK errors of the objects it watches, so any failure exits non-zero.
-struct ErrorCounter
-{
-  int Count = 0;
-  static void Callback(vtkObject*, unsigned long, void* self, void* data)
-  {
-    auto* counter = static_cast<ErrorCounter*>(self);
-    ++counter->Count;
-    std::cerr << "sdftrace: " << (data ? static_cast<const char*>(data) : "VTK error") << "\n";
-  }
-  void Watch(vtkObject* o)
-  {
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetClientData(this);
-    cb->SetCallback(&ErrorCounter::Callback);
-    o->AddObserver(vtkCommand::ErrorEvent, cb);
-  }
-};
-
-bool ParseNumber(const char* s, double& v)
-{
-  char* end = nullptr;
-  v = std::strtod(s, &end);
-  return end && *end == '\0' && end != s && std::isfinite(v);
-}
-
-bool ParseInteger(const char* s, long long lo, long long hi, long long& v)
-{
-  double d;
-  if (!ParseNumber(s, d) || d != std::floor(d) || d < double(lo) || d > double(hi))
-  {
-    return false;
-  }
-  v = static_cast<long long>(d);
-  return true;
-}
-
-bool ParseSwitch(const char* s, bool& v)
-{
-  const std::string m = s;
-  if (m != "on" && m != "off")
-  {
-    return false;
-  }
-  v = m == "on";
-  return true;
-}
-
-// "<temp>.tmp<pid><ext>": the writers keep the extension they expect.
-std::string TempName(const std::string& target)
-{
-  const std::filesystem::path p(target);
-  return (p.parent_path() /
-    (p.stem().string() + ".tmp" + std::to_string(getpid()) + p.extension().string()))
-    .string();
-}
-
-template <class Writer>
-bool WriteAtomically(Writer* writer, const std::string& target, ErrorCounter& errors)
-{
-  const std::string temp = TempName(target);
-  writer->SetFileName(temp.c_str());
-  const int before = errors.Count;
-  errors.Watch(writer);
-  writer->Write();
-  std::error_code ec;
-  if (errors.Count != before || writer->GetErrorCode() != 0 ||
-    std::filesystem::file_size(temp, ec) == 0 || ec ||
-    std::rename(temp.c_str(), target.c_str()) != 0)
-  {
-    std::remove(temp.c_str());
-    std::cerr << "sdftrace: cannot write '" << target << "'\n";
-    return false;
-  }
-  return true;
-}
-
-bool WriteTextAtomically(const std::string& text, const std::string& target)
-{
-  const std::string temp = TempName(target);
-  {
-    std::ofstream f(temp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f)
-    {
-      std::remove(temp.c_str());
-      std::cerr << "sdftrace: cannot write '" << target << "'\n";
-      return false;
-    }
-  }
-  if (std::rename(temp.c_str(), target.c_str()) != 0)
-  {
-    std::remove(temp.c_str());
-    std::cerr << "sdftrace: cannot write '" << target << "'\n";
-    return false;
-  }
-  return true;
 }
 
 std::string Numbered(const std::string& dir, const char* stem, int k, const char* ext)

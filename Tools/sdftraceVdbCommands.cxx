@@ -12,6 +12,7 @@
 // Needs SDFTrace::Filters built with OpenVDB (SDFTRACE_HAVE_OPENVDB); without it both
 // commands say so and fail.
 #include "sdftraceCommands.h"
+#include "sdftraceIO.h"
 #include "sdftraceScene.h"
 
 #include "vtkCallbackCommand.h"
@@ -41,6 +42,8 @@
 #ifdef SDFTRACE_HAVE_OPENVDB
 namespace
 {
+using namespace sdftrace_cli;
+
 int VdbUsage(const char* message)
 {
   if (message)
@@ -53,30 +56,6 @@ int VdbUsage(const char* message)
   return 2;
 }
 
-bool ParseDouble(const char* s, double& v)
-{
-  char* end = nullptr;
-  v = std::strtod(s, &end);
-  return end && end != s && *end == '\0' && std::isfinite(v);
-}
-
-// Prints the VTK errors of the objects it watches (once, prefixed) and counts them.
-struct VdbErrors
-{
-  int Count = 0;
-  static void Callback(vtkObject*, unsigned long, void* self, void* data)
-  {
-    ++static_cast<VdbErrors*>(self)->Count;
-    std::cerr << "sdftrace: " << (data ? static_cast<const char*>(data) : "VTK error") << "\n";
-  }
-  void Watch(vtkObject* o)
-  {
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetClientData(this);
-    cb->SetCallback(&VdbErrors::Callback);
-    o->AddObserver(vtkCommand::ErrorEvent, cb);
-  }
-};
 }
 
 //------------------------------------------------------------------------------
@@ -96,14 +75,14 @@ int VdbCommand(int argc, char** argv)
     const bool hasValue = i + 1 < argc;
     if (a == "--voxel-size" && hasValue)
     {
-      if (!ParseDouble(argv[++i], voxelSize) || !(voxelSize > 0.0))
+      if (!ParseNumber(argv[++i], voxelSize) || !(voxelSize > 0.0))
       {
         return VdbUsage("--voxel-size needs a positive number");
       }
     }
     else if (a == "--half-width" && hasValue)
     {
-      if (!ParseDouble(argv[++i], halfWidth) || !(halfWidth > 1.0))
+      if (!ParseNumber(argv[++i], halfWidth) || !(halfWidth > 1.0))
       {
         return VdbUsage("--half-width needs a number of voxels above 1");
       }
@@ -130,7 +109,7 @@ int VdbCommand(int argc, char** argv)
     }
     else if (a == "--time" && hasValue)
     {
-      if (!ParseDouble(argv[++i], time))
+      if (!ParseNumber(argv[++i], time))
       {
         return VdbUsage("--time needs a number");
       }
@@ -164,7 +143,7 @@ int VdbCommand(int argc, char** argv)
     return 1;
   }
 
-  VdbErrors errors;
+  ErrorCounter errors;
   vtkNew<vtkSDFOpenVDBWriter> writer;
   errors.Watch(writer);
   errors.Watch(scene->GetSDF());
@@ -225,7 +204,7 @@ int VdbImportCommand(int argc, char** argv)
     return VdbUsage("vdb-import needs --out f.vti");
   }
 
-  VdbErrors errors;
+  ErrorCounter errors;
   vtkNew<vtkSDFOpenVDBReader> reader;
   errors.Watch(reader);
   // The pipeline's own "returned failure" message would only repeat the reader's.
