@@ -102,7 +102,8 @@ if (SDFTRACE_MPIEXEC)
         "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_split.py" ${_pv_args} ${_vdb_print_arg}
         --reference-dir "${_pv_ref}" --ranks ${_np})
     set_tests_properties(sdftrace.paraview.split.np${_np} PROPERTIES
-      LABELS "paraview;mpi" TIMEOUT 600 FIXTURES_REQUIRED sdftrace_paraview_split_reference)
+      LABELS "paraview;mpi" TIMEOUT 600 PROCESSORS 2
+      FIXTURES_REQUIRED sdftrace_paraview_split_reference)
   endforeach ()
   # The README's big-job script, small, on two ranks: a .pvti of two pieces and a .vdb.
   add_test(NAME sdftrace.paraview.mpi.job
@@ -112,12 +113,13 @@ if (SDFTRACE_MPIEXEC)
       --scene "${_pv_scene}" --dims 24 24 24 --vti "${_pv_dir}/mpi-job.pvti"
       --voxel-size 0.05 --vdb "${_pv_dir}/mpi-job.vdb" --check)
   set_tests_properties(sdftrace.paraview.mpi.job PROPERTIES
-    LABELS "paraview;mpi" TIMEOUT 300 PASS_REGULAR_EXPRESSION "checked: 2 ranks")
+    LABELS "paraview;mpi" TIMEOUT 300 PROCESSORS 2 PASS_REGULAR_EXPRESSION "checked: 2 ranks")
   add_test(NAME sdftrace.paraview.particles.np2
     COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
       "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
       --reference-dir "${_pv_ref}" --ranks 2)
   set_tests_properties(sdftrace.paraview.particles.np2 PROPERTIES
-    LABELS "paraview;mpi" TIMEOUT 600 FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
+    LABELS "paraview;mpi" TIMEOUT 600 PROCESSORS 2
+    FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
 endif ()
