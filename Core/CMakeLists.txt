@@ -61,6 +61,8 @@ vtk_module_include(SDFTrace::Core
   PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>"
   PRIVATE "${PROJECT_SOURCE_DIR}/Shaders/sdf" "${NLOHMANN_JSON_INCLUDE_DIR}")
 # Nothing in Core reads errno; without it sqrt is one instruction instead of a call for
-# negative arguments, in every distance formula.
+# negative arguments, in every distance formula. No distance depends on the sign of a zero
+# (GLSL does not keep it either); without it abs() is a mask instead of a branch that
+# random points mispredict.
 vtk_module_compile_options(SDFTrace::Core
-  PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>")
+  PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-fno-signed-zeros>")
