@@ -9,7 +9,9 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <cmath>
 #include <cstring>
+#include <iostream>
 #include <limits>
 
 using namespace sdfptest;
@@ -176,6 +178,21 @@ TEST_P(BothPaths, EmitterPlacesBallsInRegionOutsideSDF)
     const double dx = d.P[3 * i], dy = d.P[3 * i + 1] - 2.0, dz = d.P[3 * i + 2];
     EXPECT_LE(std::sqrt(dx * dx + dy * dy + dz * dz), 0.5 + 1e-5);
   }
+  // Emitted balls are numbered along a Z-order curve: consecutive balls are close, far
+  // closer than two random balls of the region (about 0.66 apart on average here).
+  double consecutive = 0.0;
+  for (size_t i = 1; i < b.Size(); ++i)
+  {
+    double d2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      d2 += std::pow(b.P[3 * i + c] - b.P[3 * (i - 1) + c], 2.0);
+    }
+    consecutive += std::sqrt(d2);
+  }
+  consecutive /= static_cast<double>(b.Size() - 1);
+  std::cout << "mean distance between consecutive emitted balls: " << consecutive << "\n";
+  EXPECT_LT(consecutive, 0.25);
 }
 
 //------------------------------------------------------------------------------
