@@ -33,17 +33,6 @@ vtkStandardNewMacro(vtkSDFParticleGPUSimulator);
 
 namespace
 {
-// 10 bits of each coordinate interleaved (Morton order).
-uint32_t SpreadBits(uint32_t x)
-{
-  x &= 0x3ffu;
-  x = (x | (x << 16)) & 0x030000ffu;
-  x = (x | (x << 8)) & 0x0300f00fu;
-  x = (x | (x << 4)) & 0x030c30c3u;
-  x = (x | (x << 2)) & 0x09249249u;
-  return x;
-}
-
 // The texel of each ball: balls sorted along a Morton curve of their centres fill the
 // texture 4 x 4 texels at a time. llvmpipe shades such a block in SIMD lanes, paying for
 // the slowest ball of the block; neighbours in space mostly are in contact, or free,
@@ -73,7 +62,7 @@ void ComputeTexels(
       const float extent = hi[c] - lo[c];
       const float u = extent > 0.0f ? (pr[4 * i + c] - lo[c]) / extent : 0.0f;
       const uint32_t q = static_cast<uint32_t>(std::min(std::max(u, 0.0f), 1.0f) * 1023.0f);
-      key |= SpreadBits(q) << c;
+      key |= sdftrace::particles::Spread3(q) << c;
     }
     keys[static_cast<size_t>(i)] = { key, i };
   }

@@ -12,6 +12,7 @@
 #include "vtkType.h" // vtkIdType
 
 #include <cstddef> // size_t
+#include <cstdint> // uint32_t
 #include <vector>  // std::vector
 
 namespace sdftrace
@@ -39,6 +40,20 @@ struct State
     this->VelocitySpare.assign(static_cast<size_t>(n) * 4, 0.0f);
   }
 };
+
+/**
+ * Spreads the low 10 bits of v to every third bit: one axis of a 30-bit Morton code, for
+ * ordering balls so that neighbours in memory are neighbours in space.
+ */
+inline uint32_t Spread3(uint32_t v)
+{
+  v &= 0x3FFu;
+  v = (v | (v << 16)) & 0x030000FFu;
+  v = (v | (v << 8)) & 0x0300F00Fu;
+  v = (v | (v << 4)) & 0x030C30C3u;
+  v = (v | (v << 2)) & 0x09249249u;
+  return v;
+}
 
 /** Parameters of one time step (the SDF comes separately). */
 struct Settings
