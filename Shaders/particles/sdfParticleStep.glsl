@@ -198,35 +198,25 @@ SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters 
   vec3 p = b.Position;
   vec3 v = b.Velocity;
   vec3 a = k.Gravity;
-  SDFParticleFreeMove m;
-  m.Ball = b;
-  m.Distance = 0.0f;
-  m.Done = true;
 
   // Conservative advancement: Spare holds a lower bound of d - r at the centre from the
   // last clear sub-step (0: unknown). While it exceeds the motion, the ball moves without
-  // evaluating the SDF at all; the result is the same as with the evaluation.
+  // evaluating the SDF at all; the result is the same as with the evaluation. Otherwise
+  // one evaluation at the centre decides: the first piece of sdfParticleSubStep's motion,
+  // without tracing (the distance is 1-Lipschitz). Selects rather than early returns: a
+  // SIMD rasterizer runs both sides anyway, and one exit keeps its lane masks simple.
   vec3 freeDelta = v * h + a * (0.5f * h * h);
   float freeL = length(freeDelta);
-  if (b.Spare >= freeL + skin)
-  {
-    m.Ball.Position = p + freeDelta;
-    m.Ball.Velocity = v + a * h;
-    m.Ball.Spare = b.Spare - freeL;
-    return m;
-  }
-  float d = sdfParticleDistance(p, k.InvLipschitz) - r;
-  if (d >= freeL + skin)
-  {
-    // The ball cannot reach the surface in this sub-step: the first piece of
-    // sdfParticleSubStep's motion, without tracing; the distance is 1-Lipschitz.
-    m.Ball.Position = p + freeDelta;
-    m.Ball.Velocity = v + a * h;
-    m.Ball.Spare = d - freeL;
-    return m;
-  }
+  bool bounded = b.Spare >= freeL + skin;
+  float d = bounded ? 0.0f : sdfParticleDistance(p, k.InvLipschitz) - r;
+  bool clear = !bounded && d >= freeL + skin;
+  SDFParticleFreeMove m;
+  m.Done = bounded || clear;
+  m.Ball = b;
+  m.Ball.Position = m.Done ? p + freeDelta : p;
+  m.Ball.Velocity = m.Done ? v + a * h : v;
+  m.Ball.Spare = bounded ? b.Spare - freeL : (clear ? d - freeL : b.Spare);
   m.Distance = d;
-  m.Done = false;
   return m;
 }
 
