@@ -62,16 +62,6 @@ bool Finite3(const double v[3])
 // Tries per emitted ball to find a place outside the SDF.
 constexpr int EmitTries = 32;
 
-// Spreads the low 10 bits of v to every third bit.
-uint32_t Spread3(uint32_t v)
-{
-  v &= 0x3FFu;
-  v = (v | (v << 16)) & 0x030000FFu;
-  v = (v | (v << 8)) & 0x0300F00Fu;
-  v = (v | (v << 4)) & 0x030C30C3u;
-  v = (v | (v << 2)) & 0x09249249u;
-  return v;
-}
 
 // Puts the balls in Z (Morton) order of their centres within box b. Balls close in memory
 // are then close in space, so the SDF evaluation of neighbouring balls takes the same
@@ -87,7 +77,7 @@ void SortAlongZCurve(sdftrace::particles::State& state, const double b[6])
     {
       const double len = b[2 * c + 1] - b[2 * c];
       const double u = len > 0.0 ? (state.PositionRadius[4 * i + c] - b[2 * c]) / len : 0.0;
-      code |= Spread3(static_cast<uint32_t>(std::min(std::max(u, 0.0), 1.0) * 1023.0)) << c;
+      code |= sdftrace::particles::Spread3(static_cast<uint32_t>(std::min(std::max(u, 0.0), 1.0) * 1023.0)) << c;
     }
     keys[i] = { code, static_cast<uint32_t>(i) };
   }
