@@ -356,9 +356,6 @@ int main(int argc, char** argv)
     vtkSMPTools::GetBackend(), env ? env : "(unset)", vtkSDFSampler::GetSMPBackend(),
     vtkSDFSampler::GetSMPNumberOfThreads());
   std::printf("SDF: the default scene at t = %g (Lipschitz %.3f)\n\n", time, sdf->GetLipschitz());
-  std::printf("| task | grid | method | wall ms | speed-up | CPU ms | peak MiB | buffer MiB | "
-              "evaluations | triangles |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   auto row = [](const char* task, int n, const char* method, const Result& r, double baseMs)
   {
     if (!r.Ok)
@@ -430,6 +427,10 @@ int main(int argc, char** argv)
                 "(checksum %g)\n\n",
       virtualNs, scalarNs, batchNs, vtkSDFNode::MaximumBatchSize, sum);
   }
+
+  std::printf("| task | grid | method | wall ms | speed-up | CPU ms | peak MiB | buffer MiB | "
+              "evaluations | triangles |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
 
   // Sampling.
   Result base;
