@@ -13,4 +13,11 @@ if (TARGET SDFTrace::Python OR TARGET SDFTraceCorePython)
     LABELS "python;rendering" TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}"
     PASS_REGULAR_EXPRESSION "wrote .*python-example.png")
+  # The marching-cubes comparison example, its table checked.
+  add_test(NAME sdftrace.python.compare_example
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_compare_example.py"
+      "${PROJECT_SOURCE_DIR}/Examples/Python/compare_with_marching_cubes.py")
+  set_tests_properties(sdftrace.python.compare_example PROPERTIES
+    LABELS "python;rendering" TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}")
 endif ()
