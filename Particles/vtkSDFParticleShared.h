@@ -41,6 +41,19 @@ inline float sdfMap(vec3 p)
   return CurrentNode->Evaluate(p);
 }
 
+// The six points of a central difference as one batch: one virtual call per node instead
+// of six. The same points and subtractions as the shared default, so the same values.
+#define SDF_PARTICLE_DIFFERENCES
+inline vec3 sdfParticleDifferences(vec3 p, float e)
+{
+  const vec3 points[6] = { p + vec3(e, 0.0f, 0.0f), p - vec3(e, 0.0f, 0.0f),
+    p + vec3(0.0f, e, 0.0f), p - vec3(0.0f, e, 0.0f), p + vec3(0.0f, 0.0f, e),
+    p - vec3(0.0f, 0.0f, e) };
+  float d[6];
+  CurrentNode->EvaluateBatch(points, d, 6);
+  return vec3(d[0] - d[1], d[2] - d[3], d[4] - d[5]);
+}
+
 #include "sdfParticleStep.glsl"
 
 #if defined(__GNUC__)

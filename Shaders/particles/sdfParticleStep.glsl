@@ -71,16 +71,26 @@ float sdfParticleDistance(vec3 p, float invLipschitz)
   return sdfMap(p) * invLipschitz;
 }
 
-// Unit normal from the SDF gradient by central differences (6 evaluations, seed item 5),
-// or the zero vector where the gradient vanishes. Central differences are second-order
-// accurate, so the step e can be a good fraction of the radius; a large step keeps the
-// rounding of sdfMap (which differs by an ulp between GPU and CPU) from turning the
-// normal: its error is about ulp(d) / e.
-vec3 sdfParticleNormal(vec3 p, float e)
+// Central differences of sdfMap at p with step e (6 evaluations, seed item 5), unscaled:
+// (f(p + e x) - f(p - e x), ...). An includer that evaluates the six points faster
+// together (the CPU reference, as one batch) defines SDF_PARTICLE_DIFFERENCES and its
+// own sdfParticleDifferences, with the same points and the same subtractions.
+#ifndef SDF_PARTICLE_DIFFERENCES
+vec3 sdfParticleDifferences(vec3 p, float e)
 {
-  vec3 g = vec3(sdfMap(p + vec3(e, 0.0f, 0.0f)) - sdfMap(p - vec3(e, 0.0f, 0.0f)),
+  return vec3(sdfMap(p + vec3(e, 0.0f, 0.0f)) - sdfMap(p - vec3(e, 0.0f, 0.0f)),
     sdfMap(p + vec3(0.0f, e, 0.0f)) - sdfMap(p - vec3(0.0f, e, 0.0f)),
     sdfMap(p + vec3(0.0f, 0.0f, e)) - sdfMap(p - vec3(0.0f, 0.0f, e)));
+}
+#endif
+
+// Unit normal from the SDF gradient by central differences, or the zero vector where the
+// gradient vanishes. Central differences are second-order accurate, so the step e can be
+// a good fraction of the radius; a large step keeps the rounding of sdfMap (which differs
+// by an ulp between GPU and CPU) from turning the normal: its error is about ulp(d) / e.
+vec3 sdfParticleNormal(vec3 p, float e)
+{
+  vec3 g = sdfParticleDifferences(p, e);
   float l = length(g);
   return (l > 1e-30f) ? g * (1.0f / l) : vec3(0.0f);
 }
@@ -149,9 +159,7 @@ SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
       break;
     }
     vec3 p = b.Position;
-    vec3 g = vec3(sdfMap(p + vec3(e, 0.0f, 0.0f)) - sdfMap(p - vec3(e, 0.0f, 0.0f)),
-      sdfMap(p + vec3(0.0f, e, 0.0f)) - sdfMap(p - vec3(0.0f, e, 0.0f)),
-      sdfMap(p + vec3(0.0f, 0.0f, e)) - sdfMap(p - vec3(0.0f, 0.0f, e)));
+    vec3 g = sdfParticleDifferences(p, e);
     float l = length(g);
     if (!(l > 1e-30f))
     {
