@@ -1,10 +1,12 @@
 #include "vtkSDFGrid.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSDFGLSLWriter.h"
@@ -352,7 +354,100 @@ void vtkSDFGrid::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Image: " << this->Image << "\n";
   os << indent << "ArrayName: " << (this->ArrayName.empty() ? "(scalars)" : this->ArrayName)
      << "\n";
+  os << indent << "FieldName: " << (this->FieldName.empty() ? "(none)" : this->FieldName) << "\n";
   os << indent << "Background: " << this->Background << " (effective " << this->EffectiveBackground
      << ")\n";
   os << indent << "MeasuredLipschitz: " << this->MeasuredLipschitz << "\n";
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFGrid::WriteFieldArrays(vtkFieldData* fd)
+{
+  if (!fd || this->FieldName.empty())
+  {
+    vtkErrorMacro(<< "grid: WriteFieldArrays needs field data and a FieldName");
+    return false;
+  }
+  this->Update();
+  vtkDataArray* values = this->Valid ? this->TextureImage->GetPointData()->GetScalars() : nullptr;
+  if (!values)
+  {
+    vtkErrorMacro(<< "grid: no valid image to write as field arrays");
+    return false;
+  }
+  // A copy, so that the field data does not change when the node's image does.
+  vtkNew<vtkFloatArray> v;
+  v->DeepCopy(values);
+  v->SetName(this->FieldName.c_str());
+  vtkNew<vtkDoubleArray> g;
+  g->SetName((this->FieldName + GetGeometrySuffix()).c_str());
+  const double* origin = this->TextureImage->GetOrigin();
+  const double* spacing = this->TextureImage->GetSpacing();
+  for (int i = 0; i < 3; ++i)
+  {
+    g->InsertNextValue(this->Dimensions[i]);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    g->InsertNextValue(origin[i]);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    g->InsertNextValue(spacing[i]);
+  }
+  g->InsertNextValue(this->EffectiveBackground);
+  fd->AddArray(v);
+  fd->AddArray(g);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
+{
+  const std::string name = this->FieldName;
+  const std::string geometryName = name + GetGeometrySuffix();
+  vtkDataArray* values = fd ? fd->GetArray(name.c_str()) : nullptr;
+  vtkDataArray* g = fd ? fd->GetArray(geometryName.c_str()) : nullptr;
+  if (name.empty() || !values || !g)
+  {
+    error = "grid field '" + name + "': the data carries no arrays '" + name + "' and '" +
+      geometryName + "'";
+    return false;
+  }
+  if (g->GetNumberOfComponents() != 1 || g->GetNumberOfTuples() != 10)
+  {
+    error = "grid field '" + name + "': '" + geometryName +
+      "' must hold 10 values (dimensions, origin, spacing, background)";
+    return false;
+  }
+  int dims[3];
+  double origin[3], spacing[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const double d = g->GetTuple1(i);
+    if (!(d >= 2.0 && d <= VTK_INT_MAX) || d != std::floor(d))
+    {
+      error = "grid field '" + name + "': the dimensions must be integers of at least 2";
+      return false;
+    }
+    dims[i] = static_cast<int>(d);
+    origin[i] = g->GetTuple1(3 + i);
+    spacing[i] = g->GetTuple1(6 + i);
+  }
+  const double n = static_cast<double>(dims[0]) * dims[1] * dims[2];
+  if (values->GetNumberOfComponents() != 1 || static_cast<double>(values->GetNumberOfTuples()) != n)
+  {
+    error = "grid field '" + name + "': expected " + std::to_string(static_cast<long long>(n)) +
+      " single-component values";
+    return false;
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(dims);
+  image->SetOrigin(origin);
+  image->SetSpacing(spacing);
+  image->GetPointData()->SetScalars(values);
+  this->SetImage(image);
+  this->SetArrayName(nullptr);
+  this->SetBackground(std::max(0.0, g->GetTuple1(9)));
+  return true;
 }

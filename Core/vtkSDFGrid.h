@@ -21,8 +21,12 @@
  * On the GPU the values are one R32F texture (vtkSDFGLSLWriter::AddTexture) sampled
  * with linear filtering, which vtkSDFMapper uploads and binds.
  *
- * JSON: the node type is "grid"; it has no parameters and cannot yet be read back from
- * a scene file (the image lives outside the JSON).
+ * JSON: the node type is "grid". The image lives outside the JSON: with a FieldName the
+ * node is written as `{"type": "grid", "field": "SDFGrid0"}`, naming two arrays of the
+ * field data that carries the JSON (WriteFieldArrays(): "SDFGrid0", the float values,
+ * and "SDFGrid0Geometry", dimensions, origin, spacing and background), which
+ * vtkSDFSceneIO::ReadNode() resolves with ReadFieldArrays(). vtkSDFLevelSetFilter
+ * (Filters) makes such data from an image of distances.
  *
  * Example:
  * @code
@@ -39,6 +43,7 @@
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
 
+class vtkFieldData;
 class vtkImageData;
 
 class SDFTRACECORE_EXPORT vtkSDFGrid : public vtkSDFNode
@@ -74,6 +79,31 @@ public:
   vtkGetMacro(Background, double);
   ///@}
 
+  ///@{
+  /**
+   * Name of the field arrays the node's JSON refers to ("field"); empty (the default)
+   * means the node has no JSON form that can be read back.
+   */
+  vtkSetStdStringFromCharMacro(FieldName);
+  vtkGetCharFromStdStringMacro(FieldName);
+  ///@}
+
+  /**
+   * Adds the arrays FieldName and FieldName + "Geometry" to fd: the clamped float
+   * values the node samples and its dimensions, origin, spacing and background (10
+   * doubles). Returns false (and reports a VTK error) without a name or a valid image.
+   */
+  bool WriteFieldArrays(vtkFieldData* fd);
+
+  /**
+   * Sets the image from the arrays WriteFieldArrays() wrote to fd under FieldName.
+   * Returns false and fills `error` when they are missing or inconsistent.
+   */
+  bool ReadFieldArrays(vtkFieldData* fd, std::string& error);
+
+  /** The suffix of the geometry array's name. */
+  static const char* GetGeometrySuffix() { return "Geometry"; }
+
   /** The clamp value in use (after Update()). */
   double GetEffectiveBackground();
 
@@ -108,6 +138,7 @@ private:
   vtkImageData* Image = nullptr;
   vtkImageData* TextureImage = nullptr;
   std::string ArrayName;
+  std::string FieldName;
   double Background = 0.0;
   double EffectiveBackground = 0.0;
   double MeasuredLipschitz = 1.0;

@@ -2,10 +2,12 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkFieldData.h"
 #include "vtkFunctionParser.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkSDFBlobs.h"
+#include "vtkSDFGrid.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFNodeFactory.h"
 #include "vtkSmartPointer.h"
@@ -268,6 +270,11 @@ Json NodeJson(vtkSDFNode* node)
 {
   Json j = Json::object();
   j["type"] = node->GetNodeType();
+  auto* grid = vtkSDFGrid::SafeDownCast(node);
+  if (grid && grid->GetFieldName() && *grid->GetFieldName())
+  {
+    j["field"] = grid->GetFieldName();
+  }
   auto* blobs = vtkSDFBlobs::SafeDownCast(node);
   for (int i = 0; i < node->GetNumberOfParameters(); ++i)
   {
@@ -410,8 +417,9 @@ std::string PrettyPrint(const Json& j)
 class Reader
 {
 public:
-  explicit Reader(double time)
+  Reader(double time, vtkFieldData* arrays)
     : Time(time)
+    , Arrays(arrays)
   {
   }
 
@@ -442,6 +450,10 @@ public:
       return nullptr;
     }
     const std::string type = typeIt->get<std::string>();
+    if (type == "grid")
+    {
+      return this->ReadGrid(j, path);
+    }
     vtkSmartPointer<vtkSDFNode> node;
     node.TakeReference(vtkSDFNodeFactory::CreateNode(type.c_str()));
     if (!node)
@@ -545,7 +557,51 @@ public:
 
 private:
   double Time;
+  vtkFieldData* Arrays;
   ErrorCatcher Catcher;
+
+  // A grid's values live in field arrays beside the JSON, which "field" names.
+  vtkSmartPointer<vtkSDFNode> ReadGrid(const Json& j, const std::string& path)
+  {
+    for (auto it = j.begin(); it != j.end(); ++it)
+    {
+      if (it.key() != "type" && it.key() != "field")
+      {
+        this->Fail(Member(path, it.key()), "unknown parameter '" + it.key() + "' for grid");
+        return nullptr;
+      }
+    }
+    auto field = j.find("field");
+    if (field == j.end() || !field->is_string() || field->get<std::string>().empty())
+    {
+      this->Fail(Member(path, "field"), "grid needs a \"field\" string naming its arrays");
+      return nullptr;
+    }
+    if (!this->Arrays)
+    {
+      this->Fail(path, "a grid node can only be read with the field data that holds its values");
+      return nullptr;
+    }
+    vtkNew<vtkSDFGrid> grid;
+    this->Catcher.Observe(grid);
+    grid->SetTime(this->Time);
+    grid->SetFieldName(field->get<std::string>().c_str());
+    std::string error;
+    if (!grid->ReadFieldArrays(this->Arrays, error))
+    {
+      this->Fail(Member(path, "field"), error);
+      return nullptr;
+    }
+    grid->Update();
+    std::string message = this->Catcher.Take();
+    std::string invalid;
+    if (!message.empty() || !grid->Validate(invalid))
+    {
+      this->Fail(path, message.empty() ? invalid : message);
+      return nullptr;
+    }
+    return vtkSmartPointer<vtkSDFNode>(grid.GetPointer());
+  }
 
   // Why a node refused a value the checks above let through (its own error message).
   std::string Rejected()
@@ -799,6 +855,13 @@ vtkSDFNode* vtkSDFSceneIO::ReadNode(const std::string& json, std::string& error)
 vtkSDFNode* vtkSDFSceneIO::ReadNode(
   const std::string& json, std::string& error, const std::string& path, double time)
 {
+  return vtkSDFSceneIO::ReadNode(json, error, path, time, nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkSDFNode* vtkSDFSceneIO::ReadNode(const std::string& json, std::string& error,
+  const std::string& path, double time, vtkFieldData* arrays)
+{
   error.clear();
   Json j;
   try
@@ -817,7 +880,7 @@ vtkSDFNode* vtkSDFSceneIO::ReadNode(
   }
   try
   {
-    Reader reader(time);
+    Reader reader(time, arrays);
     vtkSmartPointer<vtkSDFNode> node = reader.ReadNode(j, path, 0);
     if (!node)
     {

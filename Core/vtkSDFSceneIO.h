@@ -29,6 +29,7 @@
 
 #include <string> // std::string
 
+class vtkFieldData;
 class vtkSDFNode;
 
 class SDFTRACECORE_EXPORT vtkSDFSceneIO : public vtkObject
@@ -48,6 +49,14 @@ public:
   VTK_NEWINSTANCE static vtkSDFNode* ReadNode(
     const std::string& json, std::string& error, const std::string& path, double time);
   ///@}
+
+  /**
+   * As above; "grid" nodes (`{"type": "grid", "field": "SDFGrid0"}`) take their image
+   * from the arrays of `arrays` they name (vtkSDFGrid::ReadFieldArrays()), usually the
+   * field data that carries the JSON. Without `arrays` a grid node is an error.
+   */
+  VTK_NEWINSTANCE static vtkSDFNode* ReadNode(const std::string& json, std::string& error,
+    const std::string& path, double time, vtkFieldData* arrays);
 
   /** Writes a node tree as pretty JSON (two-space indent, short arrays on one line). */
   static std::string WriteNode(vtkSDFNode* node);

@@ -4,6 +4,7 @@
 list(APPEND sampling_classes
   vtkSDFCombine
   vtkSDFFieldData
+  vtkSDFLevelSetFilter
   vtkSDFPrimitiveSource
   vtkSDFSceneSource
   vtkSDFTransformFilter)

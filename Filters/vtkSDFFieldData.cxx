@@ -11,13 +11,16 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSDFGrid.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkSDFFieldData);
 
@@ -40,6 +43,43 @@ bool ValidBox(const double b[6])
     }
   }
   return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
+}
+
+// Grid nodes carry their values as field arrays beside the JSON; each needs a name of
+// its own (two level sets combined may both be called "SDFGrid0").
+void CollectGrids(vtkSDFNode* node, std::vector<vtkSDFGrid*>& grids)
+{
+  if (auto* grid = vtkSDFGrid::SafeDownCast(node))
+  {
+    grids.push_back(grid);
+  }
+  for (int i = 0; i < node->GetNumberOfChildren(); ++i)
+  {
+    CollectGrids(node->GetChild(i), grids);
+  }
+}
+
+bool WriteGridArrays(vtkSDFNode* node, vtkFieldData* fd, std::string& error)
+{
+  std::vector<vtkSDFGrid*> grids;
+  CollectGrids(node, grids);
+  std::vector<std::string> used;
+  for (vtkSDFGrid* grid : grids)
+  {
+    std::string name = grid->GetFieldName() ? grid->GetFieldName() : "";
+    for (int k = 0; name.empty() || std::find(used.begin(), used.end(), name) != used.end(); ++k)
+    {
+      name = "SDFGrid" + std::to_string(k);
+    }
+    grid->SetFieldName(name.c_str());
+    used.push_back(name);
+    if (!grid->WriteFieldArrays(fd))
+    {
+      error = "the grid node '" + name + "' has no valid image";
+      return false;
+    }
+  }
+  return true;
 }
 }
 
@@ -144,7 +184,7 @@ vtkSDFNode* vtkSDFFieldData::ReadNode(vtkDataObject* data, double time, std::str
   const std::string json =
     vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray("SDF"))->GetValue(0);
   std::string msg;
-  vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, msg, "", time);
+  vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, msg, "", time, d->GetFieldData());
   if (!node)
   {
     error = "the input's SDF is not a valid node tree: " + msg;
@@ -218,6 +258,11 @@ bool vtkSDFFieldData::MakeProxy(vtkSDFNode* node, double time, const double regi
     return false;
   }
 
+  vtkNew<vtkFieldData> grids;
+  if (!WriteGridArrays(node, grids, error))
+  {
+    return false;
+  }
   vtkNew<vtkStringArray> text;
   text->SetName(GetSDFArrayName());
   text->InsertNextValue(vtkSDFSceneIO::WriteNode(node));
@@ -239,6 +284,7 @@ bool vtkSDFFieldData::MakeProxy(vtkSDFNode* node, double time, const double regi
       output->GetFieldData()->AddArray(text);
       output->GetFieldData()->AddArray(t);
       output->GetFieldData()->AddArray(whole);
+      output->GetFieldData()->PassData(grids);
       return true;
     }
     int axis = 0;
@@ -259,5 +305,6 @@ bool vtkSDFFieldData::MakeProxy(vtkSDFNode* node, double time, const double regi
   output->GetFieldData()->AddArray(text);
   output->GetFieldData()->AddArray(t);
   output->GetFieldData()->AddArray(whole);
+  output->GetFieldData()->PassData(grids);
   return true;
 }

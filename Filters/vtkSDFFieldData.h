@@ -7,7 +7,10 @@
  * - "SDF": a vtkStringArray with one value, the node tree as JSON (vtkSDFSceneIO),
  * - "SDFTime": a vtkDoubleArray with one value, the time of the expressions,
  * - "SDFBounds": a vtkDoubleArray with six values, the whole box (before a piece split),
- *   so that filters downstream of a piece still know the region of an unbounded SDF.
+ *   so that filters downstream of a piece still know the region of an unbounded SDF,
+ * - for each grid node of the tree (`{"type": "grid", "field": "SDFGrid0"}`), its values
+ *   and geometry ("SDFGrid0", "SDFGrid0Geometry"; vtkSDFGrid::WriteFieldArrays()), which
+ *   MakeProxy() writes (renaming grids that share a name) and ReadNode() resolves.
  * vtkSDFMapper reads the first two; the sources and filters of this module
  * (vtkSDFSceneSource, vtkSDFPrimitiveSource, vtkSDFCombine, vtkSDFTransformFilter)
  * write all three with MakeProxy() and read their inputs with ReadNode().

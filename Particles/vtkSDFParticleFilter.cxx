@@ -336,7 +336,8 @@ int vtkSDFParticleFilter::RequestData(
       if (json != in.InputSDFText || !in.InputSDF)
       {
         std::string error;
-        vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, error);
+        vtkSDFNode* node =
+          vtkSDFSceneIO::ReadNode(json, error, std::string(), 0.0, carrier->GetFieldData());
         if (!node)
         {
           vtkErrorMacro(<< "The SDF input's \"SDF\" field is not a valid scene: " << error);

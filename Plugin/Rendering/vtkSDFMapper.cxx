@@ -103,10 +103,13 @@ vtkSDFNode* vtkSDFMapper::GetEffectiveSDF()
     return nullptr;
   }
   const std::string& json = text->GetValue(0);
-  if (json != this->InputSDFText || !this->InputSDF)
+  vtkFieldData* fd = input->GetFieldData();
+  const bool gridArrays = json.find("\"grid\"") != std::string::npos;
+  if (json != this->InputSDFText || !this->InputSDF ||
+    (gridArrays && fd->GetMTime() != this->InputSDFFieldTime))
   {
     std::string error;
-    vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, error);
+    vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, error, std::string(), 0.0, fd);
     if (!node)
     {
       vtkErrorMacro(<< "The input's SDF field is not a valid scene: " << error);
@@ -118,6 +121,7 @@ vtkSDFNode* vtkSDFMapper::GetEffectiveSDF()
     }
     this->InputSDF = node;
     this->InputSDFText = json;
+    this->InputSDFFieldTime = fd->GetMTime();
   }
   return this->InputSDF;
 }

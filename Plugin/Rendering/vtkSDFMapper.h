@@ -165,6 +165,8 @@ protected:
   vtkSDFNode* ColorSDF = nullptr;
   vtkSDFNode* InputSDF = nullptr;
   std::string InputSDFText;
+  // Grid nodes read their values from the input's field arrays: new arrays, new node.
+  vtkMTimeType InputSDFFieldTime = 0;
   double Time = 0.0;
   double EffectiveTime = 0.0;
   int MaximumSteps = 256;

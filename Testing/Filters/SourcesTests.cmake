@@ -3,3 +3,8 @@
 sdftrace_add_gtest(TestSDFSources SOURCES TestSDFSources.cxx
   LIBRARIES SDFTrace::Filters SDFTrace::Core VTK::CommonExecutionModel VTK::CommonDataModel
   LABELS filters)
+
+# vtkSDFLevelSetFilter: an image of distances as SDF data (a grid node and its arrays).
+sdftrace_add_gtest(TestSDFLevelSetFilter SOURCES TestSDFLevelSetFilter.cxx
+  LIBRARIES SDFTrace::Filters SDFTrace::Core VTK::CommonExecutionModel VTK::CommonDataModel
+  LABELS filters)

@@ -58,8 +58,15 @@ add_test(NAME sdftrace.paraview.pipeline
   COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
     "${CMAKE_CURRENT_SOURCE_DIR}/test_pipeline.py" ${_pv_args})
 
+# An image of distances (SDF Sample of a sphere) through SDF Level Set, shown as SDF
+# Surface, renders like the analytic sphere.
+add_test(NAME sdftrace.paraview.level_set
+  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_level_set.py" ${_pv_args})
+
 set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
-  sdftrace.paraview.state sdftrace.paraview.pipeline PROPERTIES LABELS "paraview" TIMEOUT 300)
+  sdftrace.paraview.state sdftrace.paraview.pipeline sdftrace.paraview.level_set
+  PROPERTIES LABELS "paraview" TIMEOUT 300)
 
 # Two ranks composited by IceT equal the one-rank baseline.
 find_program(SDFTRACE_MPIEXEC NAMES mpiexec mpirun)

@@ -224,6 +224,38 @@
       <Hints><ShowInMenu category="SDF"/></Hints>
     </SourceProxy>
 
+    <SourceProxy name="SDFLevelSet" class="vtkSDFLevelSetFilter" label="SDF Level Set">
+      <Documentation short_help="Makes an image of distances an SDF (a grid node).">
+        Turns an image of signed distances (a .vdb import, an SDF Sample) into SDF data
+        (vtkSDFLevelSetFilter): the image's box carrying a grid node, sampled trilinearly,
+        which the SDF Surface representation sphere-traces and the SDF filters take.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>An image whose point array holds signed distances (negative inside).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ArrayName" command="SetArrayName" number_of_elements="1"
+        default_values="">
+        <Documentation>Point array of distances (empty: the active scalars).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="IsoValue" command="SetIsoValue" number_of_elements="1"
+        default_values="0">
+        <Documentation>The level traced as the surface.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Background" command="SetBackground" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Clamp of the distances (0: the level set's background, else none).</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="SDF"/></Hints>
+    </SourceProxy>
+
     <SourceProxy name="SDFMesh" class="vtkSDFMeshFilter" label="SDF Mesh">
       <Documentation short_help="Triangulates an SDF's iso-surface.">
         Meshes the input's SDF with flying edges on a grid over its padded bounds
