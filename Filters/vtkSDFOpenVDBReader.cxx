@@ -1,5 +1,8 @@
 #include "vtkSDFOpenVDBReader.h"
 
+#include "vtkSDFFieldData.h"
+#include "vtkSDFSceneIO.h"
+
 #include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
@@ -308,6 +311,18 @@ int vtkSDFOpenVDBReader::RequestData(
   this->SDF->SetBackground(this->Background);
   this->SDF->SetImage(image);
   this->SDFValid = true;
+
+  // The image also carries itself as SDF data (vtkSDFFieldData: the grid node's JSON and
+  // its field arrays), so that ParaView's "SDF Surface" traces a .vdb import directly and
+  // the SDF filters take it as their SDF.
+  this->SDF->SetFieldName("SDFGrid0");
+  if (this->SDF->WriteFieldArrays(output->GetFieldData()))
+  {
+    vtkNew<vtkStringArray> sdf;
+    sdf->SetName(vtkSDFFieldData::GetSDFArrayName());
+    sdf->InsertNextValue(vtkSDFSceneIO::WriteNode(this->SDF));
+    output->GetFieldData()->AddArray(sdf);
+  }
   return 1;
 }
 

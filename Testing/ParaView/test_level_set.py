@@ -51,4 +51,27 @@ T.check(abs(sphere_pixels - analytic_pixels) < 0.01, "the level set's silhouette
 # Trilinear over a 40^3 grid of a 3.x box: the surface moves by far less than a pixel
 # in most places; shading differs slightly from the analytic normals.
 T.compare("level set vs analytic sphere", grid_png, analytic_png, 2.0, 0.02)
+
+# A .vdb import carries its own SDF: the reader's image shows as SDF Surface directly.
+if hasattr(simple, "SDFOpenVDBLevelSetReader"):
+    from paraview.simple import SaveData  # noqa: E402
+    vdb = os.path.join(args.out, "level-set-sphere.vdb")
+    if os.path.exists(vdb):
+        os.remove(vdb)
+    SaveData(vdb, proxy=sphere, VoxelSize=0.05)
+    reader = simple.SDFOpenVDBLevelSetReader(FileName=vdb)
+    reader.UpdatePipeline()
+    T.check(reader.GetDataInformation().GetDataSetTypeAsString() == "vtkImageData",
+            "the .vdb reader does not give an image")
+    Hide(level, view)
+    T.show_sdf(reader, view)
+    vdb_png = os.path.join(args.out, "level-set-vdb.png")
+    T.render_to(view, vdb_png)
+    imported = T.read_png(vdb_png)
+    vdb_pixels = (numpy.abs(imported - background).max(axis=2) > 30).mean()
+    print("sphere pixels: .vdb import %.4f" % vdb_pixels)
+    T.check(abs(vdb_pixels - analytic_pixels) < 0.01, "the .vdb import's silhouette differs")
+    T.compare(".vdb import vs analytic sphere", vdb_png, analytic_png, 2.0, 0.02)
+else:
+    print("no OpenVDB in this build: the .vdb import is not traced")
 print("OK")

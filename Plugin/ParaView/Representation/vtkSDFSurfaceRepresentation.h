@@ -15,7 +15,8 @@
  *
  * The tracing settings (SDFColoring, SDFMaximumSteps, ...) are forwarded to the
  * mapper. ParaView XML: Plugin/ParaView/SDFTrace/SDFRepresentation.xml, which adds
- * this representation to GeometryRepresentation and UnstructuredGridRepresentation.
+ * this representation to GeometryRepresentation, UnstructuredGridRepresentation and
+ * UniformGridRepresentation (images carrying an SDF, e.g. a .vdb import).
  * Tests: Testing/ParaView/
  */
 #ifndef vtkSDFSurfaceRepresentation_h

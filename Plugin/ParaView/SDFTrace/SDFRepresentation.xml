@@ -118,5 +118,36 @@
         </ExposedProperties>
       </SubProxy>
     </Extension>
+
+    <Extension name="UniformGridRepresentation">
+      <Documentation>Adds the "SDF Surface" representation type to images that carry an SDF (a .vdb import).</Documentation>
+      <RepresentationType subproxy="SDFSurfaceRepresentation" text="SDF Surface"
+        subtype="Surface"/>
+      <SubProxy>
+        <Proxy name="SDFSurfaceRepresentation" proxygroup="representations"
+          proxyname="SDFSurfaceRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+          <Exception name="Representation"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="SDF Surface">
+            <Property name="SDFColoring"/>
+            <Property name="SDFMaximumSteps"/>
+            <Property name="SDFPixelTolerance"/>
+            <Property name="SDFShadows"/>
+            <Property name="SDFShadowSoftness"/>
+            <Property name="SDFAmbientOcclusion"/>
+            <Property name="SDFAmbientOcclusionScale"/>
+            <Property name="SDFColorRange"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="Representation" value="SDF Surface"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
   </ProxyGroup>
 </ServerManagerConfiguration>
