@@ -93,6 +93,133 @@ class PythonTest(unittest.TestCase):
         values = image.GetPointData().GetArray(0)
         self.assertAlmostEqual(values.GetRange()[0], -1.0, places=4)
 
+    def test_pipeline_filters(self):
+        """Every filter of the pipeline path, each result checked against the analytic
+        SDF: sources, CSG, transforms, sampling, meshing and its error, level sets."""
+        ball = sdftrace.vtkSDFPrimitiveSource()
+        ball.SetNodeType("sphere")
+        ball.SetRadius(1.0)
+        cube = sdftrace.vtkSDFPrimitiveSource()
+        cube.SetNodeType("box")
+        cube.SetCenter(1.0, 0.0, 0.0)
+        cube.SetSize(0.5, 0.5, 0.5)
+        carved = sdftrace.vtkSDFCombine()
+        carved.SetOperationToDifference()
+        carved.AddInputConnection(ball.GetOutputPort())
+        carved.AddInputConnection(cube.GetOutputPort())
+        moved = sdftrace.vtkSDFTransformFilter()
+        moved.SetOperationToTranslate()
+        moved.SetTranslation(0.0, 2.0, 0.0)
+        moved.SetInputConnection(carved.GetOutputPort())
+
+        # Sampling takes the SDF from its input: the carved, moved sphere.
+        sampler = sdftrace.vtkSDFSampler()
+        sampler.SetInputConnection(moved.GetOutputPort())
+        sampler.SetModelBounds(-1.5, 1.5, 0.5, 3.5, -1.5, 1.5)
+        sampler.SetSampleDimensions(31, 31, 31)
+        sampler.Update()
+        image = sampler.GetOutput()
+        distance = image.GetPointData().GetArray("Distance")
+
+        def value_at(x, y, z):
+            return distance.GetValue(image.FindPoint(x, y, z))
+
+        self.assertAlmostEqual(value_at(-1.0, 2.0, 0.0), 0.0, places=4)  # on the sphere
+        self.assertAlmostEqual(value_at(0.0, 2.0, 0.0), -0.5, places=4)  # the cube's face
+        self.assertGreater(value_at(0.9, 2.0, 0.0), 0.0)  # carved out
+
+        # Meshing and the mesh's error against the same SDF.
+        mesher = sdftrace.vtkSDFMesher()
+        mesher.SetInputConnection(moved.GetOutputPort())
+        mesher.SetSampleDimensions(48, 48, 48)
+        accuracy = sdftrace.vtkSDFMeshAccuracy()
+        accuracy.SetInputConnection(mesher.GetOutputPort())
+        exact = sdftrace.vtkSDFTranslate()
+        difference = sdftrace.vtkSDFDifference()
+        sphere = sdftrace.vtkSDFSphere()
+        sphere.SetRadius(1.0)
+        box = sdftrace.vtkSDFBox()
+        box.SetCenter(1.0, 0.0, 0.0)
+        box.SetSize(0.5, 0.5, 0.5)
+        difference.AddChild(sphere)
+        difference.AddChild(box)
+        exact.SetOffset(0.0, 2.0, 0.0)
+        exact.SetInput(difference)
+        accuracy.SetSDF(exact)
+        accuracy.Update()
+        self.assertGreater(mesher.GetOutput().GetNumberOfPolys(), 1000)
+        self.assertEqual(accuracy.GetBoundaryEdges(), 0)
+        # The grid spans the SDF's box (about 2.2 units) in 47 cells: marching cubes errs
+        # by a fraction of a cell, most at the creases the difference cuts.
+        voxel = 2.2 / 47
+        self.assertLess(accuracy.GetMaxDistanceError(), 0.5 * voxel)
+        self.assertLess(accuracy.GetRMSDistanceError(), 0.05 * voxel)
+
+        # A scene from JSON text, and an image of distances back into an SDF.
+        scene = sdftrace.vtkSDFSceneSource()
+        scene.SetSceneText(sdftrace.vtkSDFDefaultScene.GetJSON())
+        scene_sampler = sdftrace.vtkSDFSampler()
+        scene_sampler.SetInputConnection(scene.GetOutputPort())
+        scene_sampler.SetSampleDimensions(12, 12, 12)
+        scene_sampler.Update()
+        lo, hi = scene_sampler.GetOutput().GetPointData().GetArray("Distance").GetRange()
+        self.assertLess(lo, 0.0)
+        self.assertGreater(hi, 0.0)
+        level = sdftrace.vtkSDFLevelSetFilter()
+        level.SetInputConnection(sampler.GetOutputPort())
+        resampler = sdftrace.vtkSDFSampler()
+        resampler.SetInputConnection(level.GetOutputPort())
+        resampler.SetModelBounds(-1.5, 1.5, 0.5, 3.5, -1.5, 1.5)
+        resampler.SetSampleDimensions(31, 31, 31)
+        resampler.Update()
+        again = resampler.GetOutput().GetPointData().GetArray("Distance")
+        worst = max(abs(again.GetValue(i) - distance.GetValue(i))
+                    for i in range(distance.GetNumberOfTuples()))
+        self.assertLess(worst, 1e-4)  # the grid's own points give its values back
+
+    def test_particles(self):
+        if not hasattr(sdftrace, "vtkSDFParticleFilter"):
+            self.fail("the Particles module is not wrapped")
+        floor = sdftrace.vtkSDFPlane()
+        balls = sdftrace.vtkSDFParticleFilter()
+        balls.SetSDF(floor)
+        balls.SetUseGPU(False)
+        balls.SetNumberOfParticles(200)
+        balls.SetEmitterBounds(-1.0, 1.0, 0.5, 1.0, -1.0, 1.0)
+        balls.SetRadiusRange(0.05, 0.05)
+        balls.SetTimeStep(0.01)
+        balls.SetNumberOfTimeSteps(100)
+        balls.UpdateTimeStep(1.0)
+        out = balls.GetOutput()
+        self.assertEqual(out.GetNumberOfPoints(), 200)
+        for name in ("Velocity", "Radius", "Id"):
+            self.assertIsNotNone(out.GetPointData().GetArray(name), name)
+        heights = [out.GetPoint(i)[1] for i in range(200)]
+        # After 1 s the balls have fallen onto the plane y = 0 and rest on it.
+        self.assertGreater(min(heights), 0.05 - 1e-4)
+        self.assertLess(max(heights), 0.5)
+
+    def test_openvdb(self):
+        if not hasattr(sdftrace, "vtkSDFOpenVDBWriter"):
+            self.skipTest("built without OpenVDB")
+        import tempfile
+        sphere = sdftrace.vtkSDFSphere()
+        sphere.SetRadius(1.0)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "sphere.vdb")
+            writer = sdftrace.vtkSDFOpenVDBWriter()
+            writer.SetSDF(sphere)
+            writer.SetVoxelSize(0.05)
+            writer.SetFileName(path)
+            self.assertEqual(writer.Write(), 1)
+            reader = sdftrace.vtkSDFOpenVDBReader()
+            reader.SetFileName(path)
+            reader.Update()
+            grid = reader.GetSDF()
+            self.assertIsNotNone(grid)
+            self.assertAlmostEqual(grid.EvaluateFunction(1.0, 0.0, 0.0), 0.0, places=3)
+            self.assertAlmostEqual(grid.EvaluateFunction(0.0, 0.9, 0.0), -0.1, places=3)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
