@@ -31,6 +31,17 @@ void RunOnThreads(F&& f)
   }
 }
 
+// One ball of the state arrays (position and radius, velocity and clearance bound).
+sdftrace::particles::SDFParticle LoadBall(const float* x, const float* u)
+{
+  sdftrace::particles::SDFParticle b;
+  b.Position = glm::vec3(x[0], x[1], x[2]);
+  b.Radius = x[3];
+  b.Velocity = glm::vec3(u[0], u[1], u[2]);
+  b.Spare = u[3];
+  return b;
+}
+
 // The first thing a sub-step does for a ball whose clearance bound (Spare) does not cover
 // its free motion is one evaluation at its centre; when that distance does cover the
 // motion, the ball moves freely and the step ends. Evaluating those centres here as one
@@ -40,29 +51,28 @@ void RunOnThreads(F&& f)
 void SeedClearanceBounds(const vtkSDFNode* node,
   const sdftrace::particles::SDFParticleParameters& k, const float* pr, float* vs, int n)
 {
+  using namespace sdftrace::particles;
   glm::vec3 centres[vtkSDFNode::MaximumBatchSize];
   float distances[vtkSDFNode::MaximumBatchSize];
   float reach[vtkSDFNode::MaximumBatchSize];
   int which[vtkSDFNode::MaximumBatchSize];
-  const float h = k.TimeStep;
   int m = 0;
   for (int i = 0; i < n; ++i)
   {
     const float* x = pr + 4 * i;
     const float* u = vs + 4 * i;
-    if (!(x[3] > 0.0f))
+    const SDFParticle b = LoadBall(x, u);
+    if (!(b.Radius > 0.0f))
     {
       continue;
     }
-    const glm::vec3 v = glm::vec3(u[0], u[1], u[2]) * (1.0f / (1.0f + k.Damping * h));
-    const float motion = glm::length(v * h + k.Gravity * (0.5f * h * h));
-    const float skin = 1e-3f * x[3];
-    if (u[3] >= motion + skin)
+    const float needed = sdfParticleFreeReach(b, k);
+    if (b.Spare >= needed)
     {
       continue;
     }
-    centres[m] = glm::vec3(x[0], x[1], x[2]);
-    reach[m] = motion + skin;
+    centres[m] = b.Position;
+    reach[m] = needed;
     which[m] = i;
     ++m;
   }
@@ -160,12 +170,7 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
             {
               float* x = pr + 4 * i;
               float* u = vs + 4 * i;
-              SDFParticle b;
-              b.Position = glm::vec3(x[0], x[1], x[2]);
-              b.Radius = x[3];
-              b.Velocity = glm::vec3(u[0], u[1], u[2]);
-              b.Spare = u[3];
-              b = sdfParticleStep(b, k);
+              const SDFParticle b = sdfParticleStep(LoadBall(x, u), k);
               x[0] = b.Position.x;
               x[1] = b.Position.y;
               x[2] = b.Position.z;

@@ -122,6 +122,22 @@ struct GridOptions
   double MemoryLimit = 0.0;
 };
 
+// The scene of a `sample` or `mesh` command at its time, once its output is known to be
+// writable; nullptr after printing why not.
+vtkSmartPointer<vtkSDFScene> LoadGridScene(const GridOptions& o)
+{
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
+  if (!scene || !CheckWritable(o.Out))
+  {
+    return nullptr;
+  }
+  if (o.HaveTime)
+  {
+    scene->SetTime(o.Time);
+  }
+  return scene;
+}
+
 // Parses option argv[i] if it is a shared one: 1 consumed, 0 not ours, -1 usage error
 // (printed).
 int ParseGridOption(int argc, char** argv, int& i, GridOptions& o, int& status)
@@ -381,16 +397,8 @@ int SampleCommand(int argc, char** argv)
   {
     return Usage("sample writes VTK XML images: --out must end in .vti");
   }
-  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
+  vtkSmartPointer<vtkSDFScene> scene = LoadGridScene(o);
   if (!scene)
-  {
-    return 1;
-  }
-  if (o.HaveTime)
-  {
-    scene->SetTime(o.Time);
-  }
-  if (!CheckWritable(o.Out))
   {
     return 1;
   }
@@ -485,16 +493,8 @@ int MeshCommand(int argc, char** argv)
   {
     return Usage("mesh writes .vtp, .stl or .ply: unknown extension of --out");
   }
-  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
+  vtkSmartPointer<vtkSDFScene> scene = LoadGridScene(o);
   if (!scene)
-  {
-    return 1;
-  }
-  if (o.HaveTime)
-  {
-    scene->SetTime(o.Time);
-  }
-  if (!CheckWritable(o.Out))
   {
     return 1;
   }

@@ -196,10 +196,20 @@ struct SDFParticleFreeMove
   bool Done;
 };
 
+// How far a ball's clearance must reach for it to move one sub-step freely: the length of
+// its free motion (damped velocity, gravity) plus the contact skin. The CPU reference asks
+// it too, to pick the balls whose centres it evaluates as one batch.
+float sdfParticleFreeReach(SDFParticle b, SDFParticleParameters k)
+{
+  float h = k.TimeStep;
+  vec3 v = b.Velocity * (1.0f / (1.0f + k.Damping * h));
+  return length(v * h + k.Gravity * (0.5f * h * h)) + 1e-3f * b.Radius;
+}
+
 SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters k)
 {
+  float reach = sdfParticleFreeReach(b, k);
   float r = b.Radius;
-  float skin = 1e-3f * r; // contact tolerance
   float h = k.TimeStep;
 
   b.Velocity = b.Velocity * (1.0f / (1.0f + k.Damping * h));
@@ -215,9 +225,9 @@ SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters 
   // SIMD rasterizer runs both sides anyway, and one exit keeps its lane masks simple.
   vec3 freeDelta = v * h + a * (0.5f * h * h);
   float freeL = length(freeDelta);
-  bool bounded = b.Spare >= freeL + skin;
+  bool bounded = b.Spare >= reach;
   float d = bounded ? 0.0f : sdfParticleDistance(p, k.InvLipschitz) - r;
-  bool clear = !bounded && d >= freeL + skin;
+  bool clear = !bounded && d >= reach;
   SDFParticleFreeMove m;
   m.Done = bounded || clear;
   m.Ball = b;
