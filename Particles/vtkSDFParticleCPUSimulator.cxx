@@ -47,9 +47,11 @@ sdftrace::particles::SDFParticle LoadBall(const float* x, const float* u)
 // motion, the ball moves freely and the step ends. Evaluating those centres here as one
 // batch and storing the distance as the bound gives the step exactly that outcome: its
 // free-motion branch computes the same position, velocity and new bound from it. Balls
-// whose distance does not cover the motion are left alone and take the full step.
+// whose distance does not cover the motion take the full step, which is handed the
+// distance (known[i], centre[i]) instead of evaluating it again.
 void SeedClearanceBounds(const vtkSDFNode* node,
-  const sdftrace::particles::SDFParticleParameters& k, const float* pr, float* vs, int n)
+  const sdftrace::particles::SDFParticleParameters& k, const float* pr, float* vs, int n,
+  bool* known, float* centre)
 {
   using namespace sdftrace::particles;
   glm::vec3 centres[vtkSDFNode::MaximumBatchSize];
@@ -59,6 +61,7 @@ void SeedClearanceBounds(const vtkSDFNode* node,
   int m = 0;
   for (int i = 0; i < n; ++i)
   {
+    known[i] = false;
     const float* x = pr + 4 * i;
     const float* u = vs + 4 * i;
     const SDFParticle b = LoadBall(x, u);
@@ -84,6 +87,11 @@ void SeedClearanceBounds(const vtkSDFNode* node,
     if (d >= reach[j])
     {
       vs[4 * i + 3] = d;
+    }
+    else
+    {
+      known[i] = true;
+      centre[i] = d;
     }
   }
 }
@@ -164,13 +172,16 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
                 vs[4 * i + 3] = 0.0f;
               }
             }
-            SeedClearanceBounds(
-              node, k, pr + 4 * chunk, vs + 4 * chunk, static_cast<int>(chunkEnd - chunk));
+            bool known[vtkSDFNode::MaximumBatchSize];
+            float centre[vtkSDFNode::MaximumBatchSize];
+            SeedClearanceBounds(node, k, pr + 4 * chunk, vs + 4 * chunk,
+              static_cast<int>(chunkEnd - chunk), known, centre);
             for (vtkIdType i = chunk; i < chunkEnd; ++i)
             {
               float* x = pr + 4 * i;
               float* u = vs + 4 * i;
-              const SDFParticle b = sdfParticleStep(LoadBall(x, u), k);
+              const SDFParticle b = sdfParticleStepFrom(
+                LoadBall(x, u), k, known[i - chunk], centre[i - chunk]);
               x[0] = b.Position.x;
               x[1] = b.Position.y;
               x[2] = b.Position.z;

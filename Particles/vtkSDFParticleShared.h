@@ -41,17 +41,18 @@ inline float sdfMap(vec3 p)
   return CurrentNode->Evaluate(p);
 }
 
-// The six points of a central difference as one batch: one virtual call per node instead
-// of six. The same points and subtractions as the shared default, so the same values.
+// The four corners of a tetrahedral difference as one batch: one virtual call per node
+// instead of four. The same points and arithmetic as the shared default, so the same values.
 #define SDF_PARTICLE_DIFFERENCES
+vec3 sdfParticleCorner(vec3 p, float e, int i);
+vec3 sdfParticleGradient(float f0, float f1, float f2, float f3);
 inline vec3 sdfParticleDifferences(vec3 p, float e)
 {
-  const vec3 points[6] = { p + vec3(e, 0.0f, 0.0f), p - vec3(e, 0.0f, 0.0f),
-    p + vec3(0.0f, e, 0.0f), p - vec3(0.0f, e, 0.0f), p + vec3(0.0f, 0.0f, e),
-    p - vec3(0.0f, 0.0f, e) };
-  float d[6];
-  CurrentNode->EvaluateBatch(points, d, 6);
-  return vec3(d[0] - d[1], d[2] - d[3], d[4] - d[5]);
+  const vec3 points[4] = { sdfParticleCorner(p, e, 0), sdfParticleCorner(p, e, 1),
+    sdfParticleCorner(p, e, 2), sdfParticleCorner(p, e, 3) };
+  float d[4];
+  CurrentNode->EvaluateBatch(points, d, 4);
+  return sdfParticleGradient(d[0], d[1], d[2], d[3]);
 }
 
 #include "sdfParticleStep.glsl"

@@ -26,7 +26,7 @@
 //     remaining time continues from there (up to SDF_PARTICLE_SEGMENTS pieces);
 //  4. push-out along the normal, PushOutIterations times (one per face of a concave
 //     corner).
-// Normals are central differences of sdfMap, taken a little ahead of the ball along its
+// Normals are tetrahedral differences of sdfMap, taken a little ahead of the ball along its
 // motion, so that in a concave corner the face it moves into answers, not a blend.
 // Resting contact: when gravity presses the ball into the surface and the rebound would
 // not outlast one sub-step, the normal velocity and acceleration are removed and the
@@ -71,23 +71,42 @@ float sdfParticleDistance(vec3 p, float invLipschitz)
   return sdfMap(p) * invLipschitz;
 }
 
-// Central differences of sdfMap at p with step e (6 evaluations, seed item 5), unscaled:
-// (f(p + e x) - f(p - e x), ...). An includer that evaluates the six points faster
-// together (the CPU reference, as one batch) defines SDF_PARTICLE_DIFFERENCES and its
-// own sdfParticleDifferences, with the same points and the same subtractions.
+// The gradient of sdfMap at p times 2 e, from the four corners p + e c_i of a
+// tetrahedron, c_i = (1, -1, -1), (-1, -1, 1), (-1, 1, -1), (1, 1, 1): sum(f_i c_i) is
+// 4 e times the gradient. Seed item 5 takes six samples (central differences); normals
+// were half of all the evaluations of a ball in contact, and four do: exact for a linear
+// field, off by e times the Hessian's off-diagonal terms otherwise (under half a degree
+// for e = 0.1 r on the default scene's curvatures). An includer that evaluates the four
+// points faster together (the CPU reference, as one batch) defines
+// SDF_PARTICLE_DIFFERENCES and its own sdfParticleDifferences with the same points
+// (sdfParticleCorner) and the same arithmetic (sdfParticleGradient).
+vec3 sdfParticleCorner(vec3 p, float e, int i)
+{
+  float x = (i == 0 || i == 3) ? e : -e;
+  float y = (i >= 2) ? e : -e;
+  float z = (i == 1 || i == 3) ? e : -e;
+  return p + vec3(x, y, z);
+}
+
+vec3 sdfParticleGradient(float f0, float f1, float f2, float f3)
+{
+  return vec3((f0 - f1) + (f3 - f2), (f2 - f0) + (f3 - f1), (f1 - f0) + (f3 - f2)) * 0.5f;
+}
+
 #ifndef SDF_PARTICLE_DIFFERENCES
 vec3 sdfParticleDifferences(vec3 p, float e)
 {
-  return vec3(sdfMap(p + vec3(e, 0.0f, 0.0f)) - sdfMap(p - vec3(e, 0.0f, 0.0f)),
-    sdfMap(p + vec3(0.0f, e, 0.0f)) - sdfMap(p - vec3(0.0f, e, 0.0f)),
-    sdfMap(p + vec3(0.0f, 0.0f, e)) - sdfMap(p - vec3(0.0f, 0.0f, e)));
+  return sdfParticleGradient(sdfMap(sdfParticleCorner(p, e, 0)),
+    sdfMap(sdfParticleCorner(p, e, 1)), sdfMap(sdfParticleCorner(p, e, 2)),
+    sdfMap(sdfParticleCorner(p, e, 3)));
 }
 #endif
 
-// Unit normal from the SDF gradient by central differences, or the zero vector where the
-// gradient vanishes. Central differences are second-order accurate, so the step e can be
-// a good fraction of the radius; a large step keeps the rounding of sdfMap (which differs
-// by an ulp between GPU and CPU) from turning the normal: its error is about ulp(d) / e.
+// Unit normal from the SDF gradient by tetrahedral differences, or the zero vector where
+// the gradient vanishes. Their error is small against the curvature of the surfaces a
+// ball touches, so the step e can be a good fraction of the radius; a large step keeps
+// the rounding of sdfMap (which differs by an ulp between GPU and CPU) from turning the
+// normal: its error is about ulp(d) / e.
 vec3 sdfParticleNormal(vec3 p, float e)
 {
   vec3 g = sdfParticleDifferences(p, e);
@@ -146,14 +165,29 @@ SDFParticleContact sdfParticleRespond(
   return c;
 }
 
+// A ball after push-out, and its d - r where Known (the loop ended on an evaluation at
+// the final centre), so that the caller need not evaluate there again.
+struct SDFParticlePushed
+{
+  SDFParticle Ball;
+  float Distance;
+  bool Known;
+};
+
 // Pushes an overlapping ball out along the normal, once per iteration (a concave corner
-// needs one per face), and removes the velocity into the surface.
-SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
+// needs one per face), and removes the velocity into the surface. d is the ball's d - r
+// at its centre, which the caller has always just computed.
+SDFParticlePushed sdfParticlePushOut(SDFParticle b, float d, SDFParticleParameters k)
 {
   float e = 0.1f * b.Radius;
+  bool known = true;
   for (int i = 0; i < k.PushOutIterations; ++i)
   {
-    float d = sdfParticleDistance(b.Position, k.InvLipschitz) - b.Radius;
+    if (i > 0)
+    {
+      d = sdfParticleDistance(b.Position, k.InvLipschitz) - b.Radius;
+      known = true;
+    }
     if (d >= 0.0f)
     {
       break;
@@ -174,13 +208,18 @@ SDFParticle sdfParticlePushOut(SDFParticle b, SDFParticleParameters k)
     float slope = clamp(l * k.InvLipschitz / (2.0f * e), 0.5f * k.InvLipschitz, 1.0f);
     // A hair beyond contact, so that rounding leaves the ball outside.
     b.Position = p + n * ((1e-6f * b.Radius - d) / slope);
+    known = false;
     float vn = dot(b.Velocity, n);
     if (vn < 0.0f)
     {
       b.Velocity = b.Velocity - n * vn;
     }
   }
-  return b;
+  SDFParticlePushed o;
+  o.Ball = b;
+  o.Distance = d;
+  o.Known = known;
+  return o;
 }
 
 // The start of a sub-step: damping, then the two ways a ball can move without touching
@@ -206,7 +245,10 @@ float sdfParticleFreeReach(SDFParticle b, SDFParticleParameters k)
   return length(v * h + k.Gravity * (0.5f * h * h)) + 1e-3f * b.Radius;
 }
 
-SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters k)
+// known: centre is the ball's d - r at its centre, evaluated already (the CPU reference
+// evaluates the centres of many balls as one batch); otherwise it is evaluated here.
+SDFParticleFreeMove sdfParticleFreeSubStepFrom(
+  SDFParticle b, SDFParticleParameters k, bool known, float centre)
 {
   float reach = sdfParticleFreeReach(b, k);
   float r = b.Radius;
@@ -226,7 +268,7 @@ SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters 
   vec3 freeDelta = v * h + a * (0.5f * h * h);
   float freeL = length(freeDelta);
   bool bounded = b.Spare >= reach;
-  float d = bounded ? 0.0f : sdfParticleDistance(p, k.InvLipschitz) - r;
+  float d = bounded ? 0.0f : (known ? centre : sdfParticleDistance(p, k.InvLipschitz) - r);
   bool clear = !bounded && d >= reach;
   SDFParticleFreeMove m;
   m.Done = bounded || clear;
@@ -238,9 +280,14 @@ SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters 
   return m;
 }
 
-SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
+SDFParticleFreeMove sdfParticleFreeSubStep(SDFParticle b, SDFParticleParameters k)
 {
-  SDFParticleFreeMove m = sdfParticleFreeSubStep(b, k);
+  return sdfParticleFreeSubStepFrom(b, k, false, 0.0f);
+}
+
+SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k, bool known, float centre)
+{
+  SDFParticleFreeMove m = sdfParticleFreeSubStepFrom(b, k, known, centre);
   if (m.Done)
   {
     return m.Ball;
@@ -257,10 +304,11 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   float d = m.Distance;
   if (d < 0.0f)
   {
-    b = sdfParticlePushOut(b, k);
+    SDFParticlePushed o = sdfParticlePushOut(b, d, k);
+    b = o.Ball;
     p = b.Position;
     v = b.Velocity;
-    d = sdfParticleDistance(p, k.InvLipschitz) - r;
+    d = o.Known ? o.Distance : sdfParticleDistance(p, k.InvLipschitz) - r;
   }
   if (d < skin)
   {
@@ -273,6 +321,7 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   }
 
   float remaining = h;
+  bool atP = true;         // d is the distance at p (the final push-out starts from it)
   bool clear = false;      // the whole motion stayed clear of the surface
   float clearBound = 0.0f; // then: the clearance bound at the new centre
   for (int seg = 0; seg < SDF_PARTICLE_SEGMENTS; ++seg)
@@ -286,6 +335,7 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
       v = v + a * remaining;
       clear = seg == 0 && d >= L + skin;
       clearBound = d - L; // the centre moved by L and the distance is 1-Lipschitz
+      atP = false;
       remaining = 0.0f;
       break;
     }
@@ -317,13 +367,13 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
       // No contact (or out of tracing steps: the ball stops where tracing stopped).
       p = p + delta * s;
       v = v + a * (remaining * s);
-      d = dPrev;
+      d = dPrev; // evaluated at p + delta * s, this very point
       remaining = 0.0f;
       break;
     }
     // The surface that was hit: the one ahead of the contact point. Taken after the loop,
     // not at the break: a SIMD rasterizer runs a loop's body for every lane until the
-    // last lane leaves, so 6 evaluations inside would cost every tracing step.
+    // last lane leaves, so 4 evaluations inside would cost every tracing step.
     vec3 nHit = sdfParticleContactNormal(p + delta * sHit, delta * (1.0f / L), e);
     // Time is taken proportional to the chord: exact for straight motion and close for
     // the short parabola of one sub-step.
@@ -342,7 +392,7 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k)
   b.Spare = clear ? clearBound : 0.0f;
   if (!clear)
   {
-    b = sdfParticlePushOut(b, k);
+    b = sdfParticlePushOut(b, atP ? d : sdfParticleDistance(p, k.InvLipschitz) - r, k).Ball;
   }
   return b;
 }
@@ -375,7 +425,8 @@ SDFParticleFreeMove sdfParticleFreeStep(SDFParticle b, SDFParticleParameters k)
   return m;
 }
 
-SDFParticle sdfParticleStep(SDFParticle b, SDFParticleParameters k)
+// known, centre: as for sdfParticleFreeSubStepFrom, for the first sub-step.
+SDFParticle sdfParticleStepFrom(SDFParticle b, SDFParticleParameters k, bool known, float centre)
 {
   if (!(b.Radius > 0.0f))
   {
@@ -387,7 +438,12 @@ SDFParticle sdfParticleStep(SDFParticle b, SDFParticleParameters k)
   }
   for (int i = 0; i < k.SubSteps; ++i)
   {
-    b = sdfParticleSubStep(b, k);
+    b = sdfParticleSubStep(b, k, known && i == 0, centre);
   }
   return b;
+}
+
+SDFParticle sdfParticleStep(SDFParticle b, SDFParticleParameters k)
+{
+  return sdfParticleStepFrom(b, k, false, 0.0f);
 }
