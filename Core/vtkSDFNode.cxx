@@ -490,16 +490,27 @@ void vtkSDFNode::EvaluateExpressions()
   }
 }
 
+bool vtkSDFNode::IsParameterTimeDependent(int i) const
+{
+  const Parameter& p = *this->Parameters[static_cast<size_t>(i)];
+  for (int c = 0; c < p.Size; ++c)
+  {
+    if (!p.Expressions[c].empty())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSDFNode::IsTimeDependent()
 {
-  for (auto& p : this->Parameters)
+  for (size_t i = 0; i < this->Parameters.size(); ++i)
   {
-    for (int c = 0; c < p->Size; ++c)
+    if (this->IsParameterTimeDependent(static_cast<int>(i)))
     {
-      if (!p->Expressions[c].empty())
-      {
-        return true;
-      }
+      return true;
     }
   }
   for (vtkSDFNode* c : this->Children)

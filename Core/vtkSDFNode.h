@@ -194,6 +194,9 @@ protected:
   /** Current value of parameter i, component c (as packed, before derivation). */
   double Value(int i, int c = 0) const;
 
+  /** Whether any component of parameter i is an expression (of time). */
+  bool IsParameterTimeDependent(int i) const;
+
   /**
    * Appends values derived from the parameters and the children's state (matrices,
    * Lipschitz constants, regions) after the parameters' own components; the colour

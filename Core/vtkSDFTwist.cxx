@@ -37,6 +37,7 @@ void vtkSDFTwist::ComputeDerivedValues(std::vector<float>& packed)
   }
   const glm::mat3 frame = sdftrace::FrameToY(axis);
   sdftrace::PushMat3(packed, frame);
+  this->AxisIsY = frame == glm::mat3(1.0f);
 
   double cb[6] = { -100, 100, -100, 100, -100, 100 };
   if (this->Children.empty() || !this->Children[0]->ComputeBounds(cb))
@@ -91,8 +92,12 @@ double vtkSDFTwist::GetLipschitz()
 glm::vec3 vtkSDFTwist::MapPoint(const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
-  const glm::mat3 frame = sdftrace::ReadMat3(this->Packed, FrameAt);
   const glm::vec3 pc = clamp(p, this->PackedVec3(LoAt), this->PackedVec3(HiAt));
+  if (this->AxisIsY)
+  {
+    return sdfTwistY(pc, this->PackedFloat(0));
+  }
+  const glm::mat3 frame = sdftrace::ReadMat3(this->Packed, FrameAt);
   return transpose(frame) * sdfTwistY(frame * pc, this->PackedFloat(0));
 }
 
@@ -105,9 +110,17 @@ float vtkSDFTwist::MapDistance(float d, const glm::vec3& p) const
 
 std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
 {
+  const std::string clamped =
+    "clamp(p, " + w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) + ")";
+  // A fixed +Y axis (the usual twist) needs no frame: two matrix products less per
+  // evaluation. An animated axis keeps them, so that its shader stays the same.
+  if (this->AxisIsY && !this->IsParameterTimeDependent(1))
+  {
+    return "  vec3 q = sdfTwistY(" + clamped + ", " + w->Uniform(o) + ");\n";
+  }
   const std::string frame = w->UniformMat3(o + FrameAt);
-  return "  vec3 q = transpose(" + frame + ") * sdfTwistY(" + frame + " * clamp(p, " +
-    w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) + "), " + w->Uniform(o) + ");\n";
+  return "  vec3 q = transpose(" + frame + ") * sdfTwistY(" + frame + " * " + clamped + ", " +
+    w->Uniform(o) + ");\n";
 }
 
 std::string vtkSDFTwist::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
@@ -136,17 +149,34 @@ void vtkSDFTwist::PrintSelf(ostream& os, vtkIndent indent)
 //------------------------------------------------------------------------------
 void vtkSDFTwist::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
 {
+  using namespace sdftrace::glsl;
+  if (!this->AxisIsY)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      q[i] = this->vtkSDFTwist::MapPoint(p[i]);
+    }
+    return;
+  }
+  // MapPoint's +Y branch with the region and rate read once per batch.
+  const glm::vec3 lo = this->PackedVec3(LoAt);
+  const glm::vec3 hi = this->PackedVec3(HiAt);
+  const float k = this->PackedFloat(0);
   for (int i = 0; i < n; ++i)
   {
-    q[i] = this->vtkSDFTwist::MapPoint(p[i]);
+    q[i] = sdfTwistY(clamp(p[i], lo, hi), k);
   }
 }
 
 //------------------------------------------------------------------------------
 void vtkSDFTwist::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
 {
+  using namespace sdftrace::glsl;
+  const glm::vec3 lo = this->PackedVec3(LoAt);
+  const glm::vec3 hi = this->PackedVec3(HiAt);
+  const float lipschitz = this->PackedFloat(LipschitzAt);
   for (int i = 0; i < n; ++i)
   {
-    d[i] = this->vtkSDFTwist::MapDistance(d[i], p[i]);
+    d[i] = sdfClampToRegion(d[i], p[i], lo, hi, lipschitz);
   }
 }

@@ -48,6 +48,10 @@ protected:
   float MapDistance(float d, const glm::vec3& p) const override;
   void MapDistances(float* d, const glm::vec3* p, int n) const override;
 #endif
+
+  // The axis is +Y: the frame is the identity, and its two products are skipped (they
+  // would change no bit, the clamped point being finite).
+  bool AxisIsY = false;
   std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
   void ComputeDerivedValues(std::vector<float>& packed) override;
