@@ -33,6 +33,10 @@ public:
   /** Sets M and offset from the upper 3x4 block of a 4x4 matrix. */
   void SetMatrix(vtkMatrix4x4* m);
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFAffine)
+#endif
+
 protected:
   vtkSDFAffine();
   ~vtkSDFAffine() override = default;

@@ -34,6 +34,10 @@ public:
   double GetRate() { return this->GetParameter("rate"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFBend)
+#endif
+
 protected:
   vtkSDFBend();
   ~vtkSDFBend() override = default;

@@ -32,6 +32,10 @@ public:
   double GetFactor() { return this->GetParameter("factor"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFFoldEvaluateMacro(vtkSDFBlend)
+#endif
+
 protected:
   vtkSDFBlend();
   ~vtkSDFBlend() override = default;

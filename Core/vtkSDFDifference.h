@@ -23,6 +23,10 @@ public:
   int GetMinimumNumberOfChildren() override { return 2; }
   int GetMaximumNumberOfChildren() override { return 2; }
 
+#ifndef __VTK_WRAP__
+  vtkSDFFoldEvaluateMacro(vtkSDFDifference)
+#endif
+
 protected:
   vtkSDFDifference();
   ~vtkSDFDifference() override = default;

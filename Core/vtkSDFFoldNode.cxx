@@ -21,19 +21,16 @@ double vtkSDFFoldNode::GetLipschitz()
 }
 
 //------------------------------------------------------------------------------
+float vtkSDFFoldNode::ClampToRegion(float d, const glm::vec3& p) const
+{
+  return sdftrace::glsl::sdfClampToRegion(
+    d, p, this->PackedVec3(this->RegionAt), this->PackedVec3(this->RegionAt + 3), 1.0f);
+}
+
+//------------------------------------------------------------------------------
 float vtkSDFFoldNode::Evaluate(const glm::vec3& p) const
 {
-  float d = this->Children[0]->Evaluate(p);
-  for (size_t i = 1; i < this->Children.size(); ++i)
-  {
-    d = this->Combine(d, this->Children[i]->Evaluate(p));
-  }
-  if (this->RegionAt >= 0)
-  {
-    d = sdftrace::glsl::sdfClampToRegion(
-      d, p, this->PackedVec3(this->RegionAt), this->PackedVec3(this->RegionAt + 3), 1.0f);
-  }
-  return d;
+  return this->FoldEvaluate(p, [this](float a, float b) { return this->Combine(a, b); });
 }
 
 //------------------------------------------------------------------------------

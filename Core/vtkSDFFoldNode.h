@@ -17,6 +17,17 @@
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
 
+/**
+ * Evaluate() for a subclass, its own Combine() called by name so that it inlines: one
+ * virtual call per child instead of two. The same arithmetic as vtkSDFFoldNode::Evaluate.
+ */
+#define vtkSDFFoldEvaluateMacro(thisClass)                                                        \
+  float Evaluate(const glm::vec3& p) const override                                              \
+  {                                                                                              \
+    return this->FoldEvaluate(                                                                   \
+      p, [this](float a, float b) { return this->thisClass::Combine(a, b); });                   \
+  }
+
 class SDFTRACECORE_EXPORT vtkSDFFoldNode : public vtkSDFNode
 {
 public:
@@ -71,6 +82,19 @@ protected:
    */
   virtual void CombineBatch(float* a, const float* b, int n) const;
   glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
+  /** Evaluate() with the operator given: children folded left to right, then the region. */
+  template <typename Combiner>
+  float FoldEvaluate(const glm::vec3& p, Combiner combine) const
+  {
+    float d = this->Children[0]->Evaluate(p);
+    for (size_t i = 1; i < this->Children.size(); ++i)
+    {
+      d = combine(d, this->Children[i]->Evaluate(p));
+    }
+    return this->RegionAt >= 0 ? this->ClampToRegion(d, p) : d;
+  }
+  /** The distance clamped to the node's region (RegionAt >= 0). */
+  float ClampToRegion(float d, const glm::vec3& p) const;
   /** The operator's parameter (first packed value). */
   float OperatorParameter() const
   {

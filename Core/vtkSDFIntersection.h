@@ -23,6 +23,10 @@ public:
 
   const char* GetNodeType() override { return "intersection"; }
 
+#ifndef __VTK_WRAP__
+  vtkSDFFoldEvaluateMacro(vtkSDFIntersection)
+#endif
+
 protected:
   vtkSDFIntersection();
   ~vtkSDFIntersection() override = default;

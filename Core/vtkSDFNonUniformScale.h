@@ -29,6 +29,10 @@ public:
   void SetFactors(double x, double y, double z) { this->SetParameter("factors", x, y, z); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFNonUniformScale)
+#endif
+
 protected:
   vtkSDFNonUniformScale();
   ~vtkSDFNonUniformScale() override = default;

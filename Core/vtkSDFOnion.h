@@ -29,6 +29,10 @@ public:
   double GetThickness() { return this->GetParameter("thickness"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFOnion)
+#endif
+
 protected:
   vtkSDFOnion();
   ~vtkSDFOnion() override = default;

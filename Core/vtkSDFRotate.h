@@ -31,6 +31,10 @@ public:
   double GetAngle() { return this->GetParameter("angle"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFRotate)
+#endif
+
 protected:
   vtkSDFRotate();
   ~vtkSDFRotate() override = default;

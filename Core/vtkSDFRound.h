@@ -30,6 +30,10 @@ public:
   double GetRadius() { return this->GetParameter("radius"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFRound)
+#endif
+
 protected:
   vtkSDFRound();
   ~vtkSDFRound() override = default;

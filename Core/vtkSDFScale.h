@@ -29,6 +29,10 @@ public:
   double GetFactor() { return this->GetParameter("factor"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFScale)
+#endif
+
 protected:
   vtkSDFScale();
   ~vtkSDFScale() override = default;

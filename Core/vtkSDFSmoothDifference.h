@@ -30,6 +30,10 @@ public:
   double GetRadius() { return this->GetParameter("radius"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFFoldEvaluateMacro(vtkSDFSmoothDifference)
+#endif
+
 protected:
   vtkSDFSmoothDifference();
   ~vtkSDFSmoothDifference() override = default;

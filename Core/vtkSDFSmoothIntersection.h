@@ -28,6 +28,10 @@ public:
   double GetRadius() { return this->GetParameter("radius"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFFoldEvaluateMacro(vtkSDFSmoothIntersection)
+#endif
+
 protected:
   vtkSDFSmoothIntersection();
   ~vtkSDFSmoothIntersection() override = default;

@@ -29,6 +29,10 @@ public:
   double GetRadius() { return this->GetParameter("radius"); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFFoldEvaluateMacro(vtkSDFSmoothUnion)
+#endif
+
 protected:
   vtkSDFSmoothUnion();
   ~vtkSDFSmoothUnion() override = default;

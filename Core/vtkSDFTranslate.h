@@ -28,6 +28,10 @@ public:
   void SetOffset(double x, double y, double z) { this->SetParameter("offset", x, y, z); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFTranslate)
+#endif
+
 protected:
   vtkSDFTranslate();
   ~vtkSDFTranslate() override = default;

@@ -38,6 +38,10 @@ public:
   void SetAxis(double x, double y, double z) { this->SetParameter("axis", x, y, z); }
   ///@}
 
+#ifndef __VTK_WRAP__
+  vtkSDFUnaryEvaluateMacro(vtkSDFTwist)
+#endif
+
 protected:
   vtkSDFTwist();
   ~vtkSDFTwist() override = default;

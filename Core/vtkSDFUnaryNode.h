@@ -13,6 +13,18 @@
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
 
+/**
+ * Evaluate() for a subclass, its own MapPoint() and MapDistance() called by name so that
+ * they inline: a unary node then costs one virtual call (its child's) instead of three.
+ * The same arithmetic as vtkSDFUnaryNode::Evaluate, so the same values.
+ */
+#define vtkSDFUnaryEvaluateMacro(thisClass)                                                       \
+  float Evaluate(const glm::vec3& p) const override                                              \
+  {                                                                                              \
+    return this->thisClass::MapDistance(                                                         \
+      this->Children[0]->Evaluate(this->thisClass::MapPoint(p)), p);                             \
+  }
+
 class SDFTRACECORE_EXPORT vtkSDFUnaryNode : public vtkSDFNode
 {
 public:

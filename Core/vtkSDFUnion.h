@@ -21,6 +21,10 @@ public:
 
   const char* GetNodeType() override { return "union"; }
 
+#ifndef __VTK_WRAP__
+  vtkSDFFoldEvaluateMacro(vtkSDFUnion)
+#endif
+
 protected:
   vtkSDFUnion();
   ~vtkSDFUnion() override = default;

@@ -24,3 +24,7 @@ vtk_module_add_module(SDFTrace::Particles
   PRIVATE_HEADERS ${private_headers} ${shader_headers})
 # The CPU side #includes the shared step as C++.
 vtk_module_include(SDFTrace::Particles PRIVATE "${PROJECT_SOURCE_DIR}/Shaders/particles")
+# As in Core: nothing here reads errno, so sqrt (a length per ball and sub-step) is one
+# instruction instead of a test and a possible call.
+vtk_module_compile_options(SDFTrace::Particles
+  PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>")
