@@ -9,6 +9,9 @@
 #include "sdfPrimitives.h"
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <locale>
 #include <sstream>
 
 vtkStandardNewMacro(vtkSDFGLSLWriter);
@@ -27,6 +30,8 @@ void vtkSDFGLSLWriter::Reset()
     r->UnRegister(this);
   }
   this->Roots.clear();
+  this->Values.clear();
+  this->TimeDependence.clear();
   for (vtkImageData* t : this->Textures)
   {
     t->UnRegister(this);
@@ -52,6 +57,14 @@ bool vtkSDFGLSLWriter::AddScene(vtkSDFNode* root, const char* entry)
   }
   root->Register(this);
   this->Roots.push_back(root);
+  if (this->InlineConstants)
+  {
+    // The root's values start at the current NumberOfValues, as its Reserve() calls do.
+    this->Values.resize(static_cast<size_t>(this->NumberOfValues), 0.0f);
+    this->TimeDependence.resize(static_cast<size_t>(this->NumberOfValues), 1);
+    root->AppendPackedValues(this->Values);
+    root->AppendPackedTimeDependence(this->TimeDependence);
+  }
   std::string name = root->EmitGLSL(this);
   this->AddFunction(std::string("float ") + entry + "(vec3 p) { return " + name + "(p); }\n");
   this->AddFunction(std::string("vec4 ") + entry + "c(vec3 p) { return " + name + "c(p); }\n");
@@ -110,6 +123,22 @@ void vtkSDFGLSLWriter::AddFunction(const std::string& code)
 
 std::string vtkSDFGLSLWriter::Uniform(int index)
 {
+  const size_t i = static_cast<size_t>(index);
+  if (this->InlineConstants && i < this->Values.size() && !this->TimeDependence[i] &&
+    std::isfinite(this->Values[i]))
+  {
+    // Nine significant digits give the float back exactly, in the C locale whatever the
+    // application's; the parentheses keep a minus sign from merging with an operator.
+    std::ostringstream text;
+    text.imbue(std::locale::classic());
+    text << std::setprecision(9) << this->Values[i];
+    std::string literal = text.str();
+    if (literal.find_first_of(".e") == std::string::npos)
+    {
+      literal += ".0";
+    }
+    return "(" + literal + ")";
+  }
   return "sdfP[" + std::to_string(index) + "]";
 }
 

@@ -38,6 +38,20 @@ public:
   /** Forgets every tree added so far. */
   void Reset();
 
+  ///@{
+  /**
+   * Off (default): every packed value is an element of the uniform array sdfP, so that
+   * editing a parameter changes no shader. On: values that do not change with time are
+   * written into the source as literals, which the GLSL compiler folds (a zero centre,
+   * an identity matrix, a constant radius); the source then changes with any edit, so
+   * a caller that rebuilds its shader when the source changes sees each edit. For
+   * shaders run many times per edit (the particle step). Set it before AddScene().
+   */
+  vtkSetMacro(InlineConstants, bool);
+  vtkGetMacro(InlineConstants, bool);
+  vtkBooleanMacro(InlineConstants, bool);
+  ///@}
+
   /**
    * Emits the tree rooted at root and entry points `float <entry>(vec3 p)` and
    * `vec4 <entry>c(vec3 p)`. Returns false (with an error) for an incomplete tree.
@@ -88,6 +102,9 @@ private:
   void operator=(const vtkSDFGLSLWriter&) = delete;
 
   std::vector<vtkSDFNode*> Roots;
+  bool InlineConstants = false;
+  std::vector<float> Values;        // the packed values of the trees, when inlining
+  std::vector<char> TimeDependence; // AppendPackedTimeDependence() of the trees
   std::vector<vtkImageData*> Textures;
   std::string Functions;
   int NumberOfValues = 0;

@@ -655,6 +655,30 @@ void vtkSDFNode::AppendPackedValues(std::vector<float>& out)
   }
 }
 
+void vtkSDFNode::AppendPackedTimeDependence(std::vector<char>& out)
+{
+  this->Update();
+  const size_t start = out.size();
+  for (auto& p : this->Parameters)
+  {
+    for (int c = 0; c < p->Size; ++c)
+    {
+      out.push_back(p->Expressions[c].empty() ? 0 : 1);
+    }
+  }
+  // Derived values (matrices, regions, Lipschitz constants) follow from the parameters
+  // and the children; the colour (last three) from neither.
+  const size_t derivedEnd = start + this->Packed.size() - 3;
+  const char derived = this->IsTimeDependent() ? 1 : 0;
+  out.resize(derivedEnd, derived);
+  out.resize(start + this->Packed.size(), 0);
+  for (vtkSDFNode* c : this->Children)
+  {
+    c->AppendPackedTimeDependence(out);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkSDFNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
 {
   for (int i = 0; i < n; ++i)

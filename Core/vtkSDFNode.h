@@ -172,6 +172,13 @@ public:
   /** Appends the packed values of the subtree in emission (pre-order) order. */
   void AppendPackedValues(std::vector<float>& out);
 
+  /**
+   * For each value AppendPackedValues() appends, 1 where it may change with time and 0
+   * where only an edit changes it: a parameter component without an expression, or a
+   * value derived in a subtree that does not depend on time, or a colour.
+   */
+  void AppendPackedTimeDependence(std::vector<char>& out);
+
   /** Packed values of this node (without children). */
   const std::vector<float>& GetPackedValues() const
   {

@@ -98,6 +98,9 @@ struct vtkSDFParticleGPUSimulator::SceneTexture
 vtkSDFParticleGPUSimulator::vtkSDFParticleGPUSimulator()
 {
   this->Writer = vtkSDFGLSLWriter::New();
+  // The step runs every frame and the scene is edited rarely: constants folded into the
+  // shader (see BuildProgram) make each evaluation cheaper.
+  this->Writer->InlineConstantsOn();
 }
 
 //------------------------------------------------------------------------------
@@ -387,8 +390,9 @@ bool vtkSDFParticleGPUSimulator::GetState(sdftrace::particles::State& state)
 bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf, int subSteps)
 {
   auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
-  // Emitting is cheap; the shader is rebuilt only when the source (the tree's structure)
-  // changes, and the writer always holds the tree whose values go up as sdfP.
+  // Emitting is cheap; the shader is rebuilt only when the source changes: the tree's
+  // structure, or a value that does not depend on time (written as a literal), that is,
+  // an edit. The values that change with time go up as sdfP every step.
   this->Writer->Reset();
   if (!this->Writer->AddScene(sdf, "sdfMap"))
   {

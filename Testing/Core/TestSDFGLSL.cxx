@@ -4,9 +4,11 @@
 #include "SDFTestUtilities.h"
 
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFSphere.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -187,6 +189,86 @@ TEST(SDFGLSL, ParameterValuesChangeUniformsOnly)
   EXPECT_NE(v2, v3);
   EXPECT_EQ(Emit(root), src0);
   EXPECT_EQ(root->GetStructureKey(), key0);
+}
+
+//------------------------------------------------------------------------------
+// InlineConstants: the values that do not depend on time are literals (exactly the
+// packed floats), the others stay uniforms, so time still changes no shader while an
+// edit does; the source compiles.
+TEST(SDFGLSL, InlinedConstantsAreLiteralsAndTimeStaysUniform)
+{
+  auto root = SeedScene();
+  root->SetTime(0.5);
+  auto inlined = [&]()
+  {
+    vtkNew<vtkSDFGLSLWriter> w;
+    w->InlineConstantsOn();
+    EXPECT_TRUE(w->AddScene(root, "sdfMap"));
+    return w->GetSource();
+  };
+  const std::string src = inlined();
+  std::vector<char> timeDependent;
+  root->AppendPackedTimeDependence(timeDependent);
+  std::vector<float> values;
+  root->AppendPackedValues(values);
+  ASSERT_EQ(timeDependent.size(), values.size());
+
+  // Every sdfP[i] left in the body is a time-dependent value, and every time-dependent
+  // value that the distance uses is one: the twist's rate and the blend's factor.
+  static const std::regex index("sdfP\\[([0-9]+)\\]");
+  const std::string library = vtkSDFGLSLWriter::GetLibrarySource();
+  ASSERT_NE(src.find(library), std::string::npos);
+  const std::string body = src.substr(src.find(library) + library.size());
+  std::set<int> used;
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), index);
+       it != std::sregex_iterator(); ++it) {
+    used.insert(std::stoi((*it)[1].str()));
+  }
+  ASSERT_FALSE(used.empty());
+  for (int i : used) {
+    EXPECT_TRUE(timeDependent[static_cast<size_t>(i)]) << "sdfP[" << i << "] is constant";
+  }
+  const int dependent =
+    static_cast<int>(std::count(timeDependent.begin(), timeDependent.end(), 1));
+  EXPECT_GE(dependent, 2);
+  EXPECT_LT(dependent, static_cast<int>(values.size()) / 3);
+
+  // The sphere's radius 3 and the torus's radii as literals that read back exactly.
+  EXPECT_NE(src.find("(3.0)"), std::string::npos) << src;
+  EXPECT_NE(src.find("(5.0)"), std::string::npos) << src;
+  static const std::regex literal("\\((-?[0-9][0-9.e+-]*)\\)");
+  std::set<float> packed(values.begin(), values.end());
+  int literals = 0;
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), literal);
+       it != std::sregex_iterator(); ++it, ++literals) {
+    const float v = std::strtof((*it)[1].str().c_str(), nullptr);
+    EXPECT_TRUE(packed.count(v)) << (*it)[1].str() << " is no packed value";
+  }
+  EXPECT_GT(literals, 10);
+
+  // Time moves uniforms only; an edit of a constant changes the source.
+  root->SetTime(1.7);
+  EXPECT_EQ(inlined(), src);
+  auto sphere = vtkSDFSphere::SafeDownCast(root->GetChild(0)->GetChild(0));
+  ASSERT_NE(sphere, nullptr);
+  sphere->SetRadius(2.5);
+  const std::string edited = inlined();
+  EXPECT_NE(edited, src);
+  EXPECT_NE(edited.find("(2.5)"), std::string::npos);
+  // Off (the default), the same tree is all uniforms.
+  EXPECT_EQ(Emit(root).find("(2.5)"), std::string::npos);
+
+  const std::string validator = FindValidator();
+  if (!validator.empty()) {
+    std::string log;
+    EXPECT_EQ(Validate(validator, edited, "inlined", log), 0) << log;
+    EXPECT_EQ(Validate(validator, [&]() {
+      vtkNew<vtkSDFGLSLWriter> w;
+      w->InlineConstantsOn();
+      EXPECT_TRUE(w->AddScene(EveryNodeTree(), "sdfMap"));
+      return w->GetSource();
+    }(), "inlined_every_node", log), 0) << log;
+  }
 }
 
 //------------------------------------------------------------------------------
