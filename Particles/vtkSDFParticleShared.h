@@ -55,6 +55,16 @@ inline vec3 sdfParticleDifferences(vec3 p, float e)
   return sdfParticleGradient(d[0], d[1], d[2], d[3]);
 }
 
+// The corners and q as one batch of five.
+inline vec4 sdfParticleDifferencesAndValue(vec3 p, float e, vec3 q)
+{
+  const vec3 points[5] = { sdfParticleCorner(p, e, 0), sdfParticleCorner(p, e, 1),
+    sdfParticleCorner(p, e, 2), sdfParticleCorner(p, e, 3), q };
+  float d[5];
+  CurrentNode->EvaluateBatch(points, d, 5);
+  return vec4(sdfParticleGradient(d[0], d[1], d[2], d[3]), d[4]);
+}
+
 #include "sdfParticleStep.glsl"
 
 #if defined(__GNUC__)

@@ -93,12 +93,20 @@ vec3 sdfParticleGradient(float f0, float f1, float f2, float f3)
   return vec3((f0 - f1) + (f3 - f2), (f2 - f0) + (f3 - f1), (f1 - f0) + (f3 - f2)) * 0.5f;
 }
 
+// sdfParticleDifferencesAndValue(p, e, q): the differences at p and, as w, sdfMap(q),
+// for a caller that needs both (a contact: the normal ahead, the distance at the contact
+// point); the same values as the two calls.
 #ifndef SDF_PARTICLE_DIFFERENCES
 vec3 sdfParticleDifferences(vec3 p, float e)
 {
   return sdfParticleGradient(sdfMap(sdfParticleCorner(p, e, 0)),
     sdfMap(sdfParticleCorner(p, e, 1)), sdfMap(sdfParticleCorner(p, e, 2)),
     sdfMap(sdfParticleCorner(p, e, 3)));
+}
+
+vec4 sdfParticleDifferencesAndValue(vec3 p, float e, vec3 q)
+{
+  return vec4(sdfParticleDifferences(p, e), sdfMap(q));
 }
 #endif
 
@@ -107,11 +115,15 @@ vec3 sdfParticleDifferences(vec3 p, float e)
 // ball touches, so the step e can be a good fraction of the radius; a large step keeps
 // the rounding of sdfMap (which differs by an ulp between GPU and CPU) from turning the
 // normal: its error is about ulp(d) / e.
-vec3 sdfParticleNormal(vec3 p, float e)
+vec3 sdfParticleUnit(vec3 g)
 {
-  vec3 g = sdfParticleDifferences(p, e);
   float l = length(g);
   return (l > 1e-30f) ? g * (1.0f / l) : vec3(0.0f);
+}
+
+vec3 sdfParticleNormal(vec3 p, float e)
+{
+  return sdfParticleUnit(sdfParticleDifferences(p, e));
 }
 
 // Normal of the surface a ball at p touches while moving along dir (unit, or zero): the
@@ -374,17 +386,20 @@ SDFParticle sdfParticleSubStep(SDFParticle b, SDFParticleParameters k, bool know
     // The surface that was hit: the one ahead of the contact point. Taken after the loop,
     // not at the break: a SIMD rasterizer runs a loop's body for every lane until the
     // last lane leaves, so 4 evaluations inside would cost every tracing step.
-    vec3 nHit = sdfParticleContactNormal(p + delta * sHit, delta * (1.0f / L), e);
+    // With it, the distance at the contact point, where the next piece starts.
+    p = p + delta * sHit;
+    vec3 dir = delta * (1.0f / L);
+    vec4 hit = sdfParticleDifferencesAndValue(p + dir * (3.0f * e), e, p);
+    vec3 nHit = sdfParticleUnit(vec3(hit.x, hit.y, hit.z));
     // Time is taken proportional to the chord: exact for straight motion and close for
     // the short parabola of one sub-step.
     float t = remaining * sHit;
-    p = p + delta * sHit;
     v = v + a * t;
     remaining = remaining - t;
     SDFParticleContact c = sdfParticleRespond(v, a, nHit, remaining, k);
     v = c.Velocity;
     a = c.Acceleration;
-    d = sdfParticleDistance(p, k.InvLipschitz) - r;
+    d = hit.w * k.InvLipschitz - r;
   }
 
   b.Position = p;
