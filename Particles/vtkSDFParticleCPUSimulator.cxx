@@ -48,34 +48,27 @@ sdftrace::particles::SDFParticle LoadBall(const float* x, const float* u)
 // batch and storing the distance as the bound gives the step exactly that outcome: its
 // free-motion branch computes the same position, velocity and new bound from it. Balls
 // whose distance does not cover the motion take the full step, which is handed the
-// distance (known[i], centre[i]) instead of evaluating it again.
+// distance (known[i], centre[i]) instead of evaluating it again, and sets its own bound.
+// void: the SDF moved, every bound is void and every centre is evaluated, so the reach of
+// the free motion is not needed here (the step computes it).
 void SeedClearanceBounds(const vtkSDFNode* node,
   const sdftrace::particles::SDFParticleParameters& k, const float* pr, float* vs, int n,
-  bool* known, float* centre)
+  bool void_, bool* known, float* centre)
 {
   using namespace sdftrace::particles;
   glm::vec3 centres[vtkSDFNode::MaximumBatchSize];
   float distances[vtkSDFNode::MaximumBatchSize];
-  float reach[vtkSDFNode::MaximumBatchSize];
   int which[vtkSDFNode::MaximumBatchSize];
   int m = 0;
   for (int i = 0; i < n; ++i)
   {
     known[i] = false;
-    const float* x = pr + 4 * i;
-    const float* u = vs + 4 * i;
-    const SDFParticle b = LoadBall(x, u);
-    if (!(b.Radius > 0.0f))
-    {
-      continue;
-    }
-    const float needed = sdfParticleFreeReach(b, k);
-    if (b.Spare >= needed)
+    const SDFParticle b = LoadBall(pr + 4 * i, vs + 4 * i);
+    if (!(b.Radius > 0.0f) || (!void_ && b.Spare >= sdfParticleFreeReach(b, k)))
     {
       continue;
     }
     centres[m] = b.Position;
-    reach[m] = needed;
     which[m] = i;
     ++m;
   }
@@ -84,15 +77,9 @@ void SeedClearanceBounds(const vtkSDFNode* node,
   {
     const int i = which[j];
     const float d = distances[j] * k.InvLipschitz - pr[4 * i + 3];
-    if (d >= reach[j])
-    {
-      vs[4 * i + 3] = d;
-    }
-    else
-    {
-      known[i] = true;
-      centre[i] = d;
-    }
+    vs[4 * i + 3] = d;
+    known[i] = true;
+    centre[i] = d;
   }
 }
 }
@@ -146,8 +133,8 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   k.InvLipschitz = static_cast<float>(1.0 / lipschitz);
   k.PushOutIterations = s.PushOutIterations;
   k.SubSteps = s.SubSteps;
-  // A changed SDF voids the clearance bounds here, before the batched evaluation below
-  // refills them, so the step itself is told nothing changed.
+  // A changed SDF voids the clearance bounds: the batched evaluation below replaces every
+  // one of them, so the step itself is told nothing changed.
   k.SDFChanged = 0;
   const bool voidBounds = s.SDFChanged;
 
@@ -165,17 +152,10 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
           {
             const vtkIdType chunkEnd =
               std::min<vtkIdType>(end, chunk + vtkSDFNode::MaximumBatchSize);
-            if (voidBounds)
-            {
-              for (vtkIdType i = chunk; i < chunkEnd; ++i)
-              {
-                vs[4 * i + 3] = 0.0f;
-              }
-            }
             bool known[vtkSDFNode::MaximumBatchSize];
             float centre[vtkSDFNode::MaximumBatchSize];
             SeedClearanceBounds(node, k, pr + 4 * chunk, vs + 4 * chunk,
-              static_cast<int>(chunkEnd - chunk), known, centre);
+              static_cast<int>(chunkEnd - chunk), voidBounds, known, centre);
             for (vtkIdType i = chunk; i < chunkEnd; ++i)
             {
               float* x = pr + 4 * i;
