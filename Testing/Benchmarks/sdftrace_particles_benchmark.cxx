@@ -14,7 +14,9 @@
 // time step of N sub-steps (default 1). With --animate off the scene's time-dependent
 // parameters stay put, so the balls' cached clearance bounds survive from step to step
 // (conservative advancement); on (the default) the scene moves and voids them each step.
-// Prints a Markdown table. Not a test: numbers
+// Every measurement runs in a child process of its own (its own scene and, for the GPU,
+// its own window): in one process the CPU path measured after the GPU one ran 10-20%
+// slower per CPU-second. Prints a Markdown table. Not a test: numbers
 // depend on the machine; name the machine (and that the "GPU" may be llvmpipe).
 #include "vtkFloatingPointExceptions.h"
 #include "vtkNew.h"
@@ -36,6 +38,8 @@
 #include <vector>
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -116,6 +120,89 @@ Result Run(vtkSDFNode* sdf, vtkIdType n, bool gpu, int substeps, double seconds,
   return res;
 }
 
+// The renderer's name, from the capability report ("OpenGL renderer string: <name>").
+std::string RendererName(vtkRenderWindow* win)
+{
+  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(win);
+  if (!ogl)
+  {
+    return "not run";
+  }
+  ogl->Initialize();
+  const std::string caps = ogl->ReportCapabilities();
+  const std::string key = "OpenGL renderer string:";
+  const size_t at = caps.find(key);
+  if (at == std::string::npos)
+  {
+    return "unknown";
+  }
+  const size_t end = caps.find('\n', at);
+  return caps.substr(
+    at + key.size() + 1, end == std::string::npos ? end : end - at - key.size() - 1);
+}
+
+// What a child process sends back.
+struct ChildResult
+{
+  Result Measured;
+  char Renderer[160] = "not run";
+};
+
+// Run() in a forked child with its own default scene and, for the GPU, its own window.
+ChildResult RunIsolated(vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps,
+  bool animate)
+{
+  ChildResult out;
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    return out;
+  }
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    close(fds[0]);
+    ChildResult cr;
+    vtkSmartPointer<vtkSDFScene> scene;
+    scene.TakeReference(vtkSDFDefaultScene::CreateScene());
+    vtkSmartPointer<vtkRenderWindow> win;
+    if (gpu)
+    {
+      win = vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
+      win->SetOffScreenRendering(1);
+      win->SetSize(1, 1);
+      std::snprintf(cr.Renderer, sizeof(cr.Renderer), "%s", RendererName(win).c_str());
+    }
+    cr.Measured = Run(scene->GetSDF(), n, gpu, substeps, seconds, maxSteps, animate, win);
+    const ssize_t written = write(fds[1], &cr, sizeof(cr));
+    _exit(written == static_cast<ssize_t>(sizeof(cr)) ? 0 : 1);
+  }
+  close(fds[1]);
+  if (pid > 0)
+  {
+    size_t got = 0;
+    auto* bytes = reinterpret_cast<char*>(&out);
+    while (got < sizeof(out))
+    {
+      const ssize_t r = read(fds[0], bytes + got, sizeof(out) - got);
+      if (r <= 0)
+      {
+        break;
+      }
+      got += static_cast<size_t>(r);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (got != sizeof(out))
+    {
+      out = ChildResult();
+    }
+  }
+  close(fds[0]);
+  return out;
+}
+
 std::string Format(const Result& r)
 {
   if (!r.OK)
@@ -189,43 +276,18 @@ int main(int argc, char** argv)
     }
   }
 
-  vtkSmartPointer<vtkSDFScene> scene;
-  scene.TakeReference(vtkSDFDefaultScene::CreateScene());
-  vtkSDFNode* sdf = scene->GetSDF();
-  // One window for every GPU run: one context, one shader compilation.
-  vtkSmartPointer<vtkRenderWindow> win =
-    vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
-  win->SetOffScreenRendering(1);
-  win->SetSize(1, 1);
-  std::string renderer = "not run";
-  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(win);
-  if (runGPU && ogl && ogl->IsA("vtkXOpenGLRenderWindow") && !std::getenv("DISPLAY"))
+  // No window here: each GPU measurement opens its own in its child process.
   {
-    std::fprintf(stderr,
-      "sdftrace_particles_benchmark: no DISPLAY: run under xvfb-run, or "
-      "--paths cpu\n");
-    return 1;
-  }
-  if (runGPU && ogl)
-  {
-    ogl->Initialize();
-    // "OpenGL renderer string: <name>" is one line of the capability report.
-    const std::string caps = ogl->ReportCapabilities();
-    const std::string key = "OpenGL renderer string:";
-    const size_t at = caps.find(key);
-    if (at != std::string::npos)
+    vtkSmartPointer<vtkRenderWindow> probe =
+      vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
+    if (runGPU && probe->IsA("vtkXOpenGLRenderWindow") && !std::getenv("DISPLAY"))
     {
-      const size_t end = caps.find('\n', at);
-      renderer = caps.substr(
-        at + key.size() + 1, end == std::string::npos ? end : end - at - key.size() - 1);
+      std::fprintf(stderr,
+        "sdftrace_particles_benchmark: no DISPLAY: run under xvfb-run, or "
+        "--paths cpu\n");
+      return 1;
     }
   }
-
-  std::printf("Default scene (%s), balls of radius 0.1-0.2 emitted in and around it, "
-              "dt = 1/60 s, %d sub-step(s) per step.\n",
-    animate ? "animated" : "at rest", substeps);
-  std::printf("GPU: %s; CPU reference: vtkSMPTools STDThread, %u hardware threads.\n",
-    renderer.c_str(), std::thread::hardware_concurrency());
   double load[3] = { 0.0, 0.0, 0.0 };
   if (FILE* f = std::fopen("/proc/loadavg", "r"))
   {
@@ -235,6 +297,26 @@ int main(int argc, char** argv)
     }
     std::fclose(f);
   }
+  std::string renderer = "not run";
+  std::vector<ChildResult> gpuRuns;
+  if (runGPU)
+  {
+    // The GPU rows first, so that the header can name the renderer.
+    for (long long c : counts)
+    {
+      gpuRuns.push_back(RunIsolated(c, true, substeps, seconds, maxSteps, animate));
+      if (gpuRuns.back().Measured.OK)
+      {
+        renderer = gpuRuns.back().Renderer;
+      }
+    }
+  }
+
+  std::printf("Default scene (%s), balls of radius 0.1-0.2 emitted in and around it, "
+              "dt = 1/60 s, %d sub-step(s) per step.\n",
+    animate ? "animated" : "at rest", substeps);
+  std::printf("GPU: %s; CPU reference: vtkSMPTools STDThread, %u hardware threads.\n",
+    renderer.c_str(), std::thread::hardware_concurrency());
   std::printf("Load average at start: %.2f (wall-clock rates share the cores with that load; "
               "the per-CPU-second rates do not).\n\n",
     load[0]);
@@ -242,12 +324,13 @@ int main(int argc, char** argv)
               "CPU ball-steps/s | CPU ball-steps/CPU-s | CPU ms/step | GPU/CPU |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
-  for (long long c : counts)
+  for (size_t i = 0; i < counts.size(); ++i)
   {
-    const Result g =
-      runGPU ? Run(sdf, c, true, substeps, seconds, maxSteps, animate, win) : Result();
-    const Result p =
-      runCPU ? Run(sdf, c, false, substeps, seconds, maxSteps, animate, win) : Result();
+    const long long c = counts[i];
+    const Result g = runGPU ? gpuRuns[i].Measured : Result();
+    const Result p = runCPU
+      ? RunIsolated(c, false, substeps, seconds, maxSteps, animate).Measured
+      : Result();
     char ratio[32] = "-";
     if (g.OK && p.OK)
     {
