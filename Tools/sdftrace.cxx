@@ -202,6 +202,8 @@ int Render(int argc, char** argv)
   {
     return 1;
   }
+  // Nothing edits the scene here: its constants can be compiled into the shader.
+  builder->GetSDFMapper()->InlineConstantsOn();
   if (size[0] == 0)
   {
     scene->GetSize(size);

@@ -10,6 +10,7 @@
 #include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
@@ -332,17 +333,36 @@ void vtkSDFMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkSDFMapper::ComputeSceneKey()
+{
+  vtkSDFNode* sdf = this->GetEffectiveSDF();
+  if (!this->InlineConstants)
+  {
+    return (sdf ? sdf->GetStructureKey() : std::string()) + "|" +
+      (this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string());
+  }
+  vtkNew<vtkSDFGLSLWriter> w;
+  w->InlineConstantsOn();
+  if (sdf)
+  {
+    w->AddScene(sdf, "sdfMap");
+  }
+  if (this->ColorSDF)
+  {
+    w->AddScene(this->ColorSDF, "sdfColorField");
+  }
+  return "inline|" + w->GetSource();
+}
+
+//------------------------------------------------------------------------------
 bool vtkSDFMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
-  vtkSDFNode* sdf = this->GetEffectiveSDF();
-  std::string structure = sdf ? sdf->GetStructureKey() : std::string();
-  structure += "|";
-  structure += this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string();
+  const std::string key = this->ComputeSceneKey();
   // Always ask the superclass: it records the lighting complexity the shader is built
   // for, and skipping it on the first build left the first frame unlit.
   const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
-  return rebuild || structure != this->BuiltStructure;
+  return rebuild || key != this->BuiltStructure;
 }
 
 //------------------------------------------------------------------------------
@@ -351,6 +371,7 @@ void vtkSDFMapper::ReplaceShaderValues(
 {
   vtkSDFNode* sdf = this->GetEffectiveSDF();
   this->Writer->Reset();
+  this->Writer->SetInlineConstants(this->InlineConstants);
   if (sdf)
   {
     this->Writer->AddScene(sdf, "sdfMap");
@@ -364,8 +385,7 @@ void vtkSDFMapper::ReplaceShaderValues(
   {
     this->SceneSource += "float sdfColorField(vec3 p) { return 0.0; }\n";
   }
-  this->BuiltStructure = (sdf ? sdf->GetStructureKey() : std::string()) + "|" +
-    (this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string());
+  this->BuiltStructure = this->ComputeSceneKey();
 
   std::string VS = shaders[vtkShader::Vertex]->GetSource();
   std::string FS = shaders[vtkShader::Fragment]->GetSource();
@@ -621,6 +641,7 @@ void vtkSDFMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumSteps: " << this->MaximumSteps << "\n";
   os << indent << "PixelTolerance: " << this->PixelTolerance << "\n";
   os << indent << "Shadows: " << this->Shadows << " (softness " << this->ShadowSoftness << ")\n";
+  os << indent << "InlineConstants: " << this->InlineConstants << "\n";
   os << indent << "AmbientOcclusion: " << this->AmbientOcclusion << " (scale "
      << this->AmbientOcclusionScale << ")\n";
   os << indent << "ColoringMode: " << this->ColoringMode << "\n";

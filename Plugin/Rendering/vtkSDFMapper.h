@@ -128,6 +128,19 @@ public:
   double* GetBounds() override;
   void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
 
+  ///@{
+  /**
+   * Off (default): the SDF's parameters are uniforms, so that editing one (a slider in
+   * ParaView) recompiles nothing. On: the values that do not change with time are
+   * literals in the shader (vtkSDFGLSLWriter::InlineConstants), which the GLSL compiler
+   * folds; tracing is faster and every edit rebuilds the shader. For renders of a scene
+   * that is not being edited: offscreen jobs, animations, benchmarks.
+   */
+  vtkSetMacro(InlineConstants, bool);
+  vtkGetMacro(InlineConstants, bool);
+  vtkBooleanMacro(InlineConstants, bool);
+  ///@}
+
   /** Lipschitz constant the tracer divides by at the last render. */
   vtkGetMacro(LastLipschitz, double);
 
@@ -158,6 +171,11 @@ protected:
   bool PrepareScene();
   bool ComputeSceneBounds(double bounds[6]);
   bool CheckOpenGL(vtkRenderer* ren);
+  /**
+   * What the shader is built for: the trees' structure keys, and with InlineConstants the
+   * emitted source itself (it holds the constant values).
+   */
+  std::string ComputeSceneKey();
   /** Uploads the writer's 3D textures (vtkSDFGrid) when they changed and binds them. */
   void BindTextures(vtkRenderer* ren, vtkShaderProgram* program);
 
@@ -180,6 +198,7 @@ protected:
   double ProxyBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   double SceneBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   double LastLipschitz = 1.0;
+  bool InlineConstants = false;
 
   vtkPolyData* Proxy = nullptr;
   vtkSDFGLSLWriter* Writer = nullptr;

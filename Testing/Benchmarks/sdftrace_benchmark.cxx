@@ -97,6 +97,11 @@ int main(int argc, char** argv)
   mapper->SetShadows(false);
   mapper->SetAmbientOcclusion(false);
   const double plainMs = TimeFrames(win, frames);
+  // The same with the scene's constants compiled into the shader (the first frame, which
+  // rebuilds it, is TimeFrames' warm-up), then back to uniforms.
+  mapper->InlineConstantsOn();
+  const double inlinedMs = TimeFrames(win, frames);
+  mapper->InlineConstantsOff();
 
   // Steps per pixel: a STEPS render through a grey ramp, unlit so colour = table value.
   const int maxSteps = mapper->GetMaximumSteps();
@@ -182,6 +187,8 @@ int main(int argc, char** argv)
   std::printf("|---|---|---|---|---|---|\n");
   std::printf("| sphere tracing, shadows + AO | %.1f | %.1f | %.0f | - | - |\n", traceMs, mean, p99);
   std::printf("| sphere tracing, plain | %.1f | %.1f | %.0f | - | - |\n", plainMs, mean, p99);
+  std::printf("| sphere tracing, plain, InlineConstants | %.1f | %.1f | %.0f | - | - |\n",
+    inlinedMs, mean, p99);
   std::printf("| marching cubes %d^3 (vtkSampleFunction + vtkFlyingEdges3D) | %.1f | - | - | "
               "%lld | %.0f |\n",
     grid, meshMs, static_cast<long long>(triangles), meshBuildMs);

@@ -15,6 +15,9 @@
 #include "vtkLight.h"
 #include "vtkLookupTable.h"
 #include "vtkPNGWriter.h"
+#include "vtkActorCollection.h"
+#include "vtkRendererCollection.h"
+#include "vtkSDFSphere.h"
 #include "vtkSDFTranslate.h"
 #include "vtkTesting.h"
 #include "vtkWindowToImageFilter.h"
@@ -212,6 +215,50 @@ TEST_F(SDFMapperBaseline, ShadowsAndOcclusion)
   auto win = ShadowScene();
   win->Render();
   CheckBaseline(win, "SDFMapperShadows");
+}
+
+// InlineConstants: the shadow scene's picture is the same with the constants written
+// into the shader as with uniforms (its baseline too), and an edit of a constant
+// rebuilds the shader: the edited scene renders as it does with uniforms, not as before.
+TEST_F(SDFMapperBaseline, InlinedConstantsRenderTheSameAndFollowEdits)
+{
+  const char* update = std::getenv("SDFTRACE_UPDATE_BASELINES");
+  if (update && std::string(update) == "1")
+  {
+    GTEST_SKIP() << "updating baselines";
+  }
+  auto mapperOf = [](vtkRenderWindow* win)
+  {
+    vtkRenderer* ren = win->GetRenderers()->GetFirstRenderer();
+    return vtkSDFMapper::SafeDownCast(ren->GetActors()->GetLastActor()->GetMapper());
+  };
+  auto uniforms = ShadowScene();
+  auto inlined = ShadowScene();
+  ASSERT_NE(mapperOf(inlined), nullptr);
+  mapperOf(inlined)->InlineConstantsOn();
+  uniforms->Render();
+  inlined->Render();
+  EXPECT_NE(std::string(mapperOf(inlined)->GetSceneSource()).find("(0.449999988)"), std::string::npos)
+    << "the sphere's radius is not a literal";
+  EXPECT_TRUE(MatchesBaseline(inlined, "SDFMapperShadows"));
+  const RGBImage before = GrabRGB(inlined);
+  const ImageDiff same = Compare(GrabRGB(uniforms), before, 8);
+  EXPECT_LT(same.Mean, 0.5) << same;
+  EXPECT_LT(same.FractionAbove(), 0.002) << same;
+
+  for (vtkRenderWindow* win : { uniforms.GetPointer(), inlined.GetPointer() })
+  {
+    auto* ball = vtkSDFSphere::SafeDownCast(mapperOf(win)->GetSDF()->GetChild(1));
+    ASSERT_NE(ball, nullptr);
+    ball->SetRadius(0.6);
+    win->Render();
+  }
+  const RGBImage after = GrabRGB(inlined);
+  const ImageDiff edited = Compare(GrabRGB(uniforms), after, 8);
+  EXPECT_LT(edited.Mean, 0.5) << edited;
+  EXPECT_LT(edited.FractionAbove(), 0.002) << edited;
+  const ImageDiff changed = Compare(before, after, 8);
+  EXPECT_GT(changed.FractionAbove(), 0.02) << "the edit did not show: " << changed;
 }
 
 // Negative controls: the comparison rejects the shadow scene without shadows and
