@@ -68,7 +68,18 @@ mean, _ = T.image_difference(T.read_png(frame0), T.read_png(frame1))
 T.check(mean > 0.5, "the frame at t=1.5 equals the frame at t=0 (mean difference %.3f)" % mean)
 if "t1.5" in args.reference:
     T.compare("ParaView vs VTK path (t=1.5)", frame1, args.reference["t1.5"], 1.0, 0.01)
+
+# The constants compiled into the shader: the same frames, and the animated radius still
+# follows the time (it stays a uniform).
+display.SDFInlineConstants = 1
+frame1i = os.path.join(out, "paraview-sdf-t1.5-inline%s.png" % suffix)
+T.render_to(view, frame1i)
+T.compare("inline constants vs uniforms (t=1.5)", frame1i, frame1, 0.5, 0.005)
 animation.AnimationTime = 0.0
+frame0i = os.path.join(out, "paraview-sdf-t0-inline%s.png" % suffix)
+T.render_to(view, frame0i)
+T.compare("inline constants vs uniforms (t=0)", frame0i, frame0, 0.5, 0.005)
+display.SDFInlineConstants = 0
 
 if not mpi:
     # 3. A pipeline of the SDF filters: a sphere smoothly joined to the scene, moved up.

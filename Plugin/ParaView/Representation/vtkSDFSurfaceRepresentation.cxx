@@ -89,6 +89,18 @@ bool vtkSDFSurfaceRepresentation::GetSDFShadows()
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFSurfaceRepresentation::SetSDFInlineConstants(bool on)
+{
+  ForBoth(this->Mapper, this->LODMapper, [&](vtkSDFSurfaceMapper* m) { m->SetInlineConstants(on); });
+  this->Modified();
+}
+
+bool vtkSDFSurfaceRepresentation::GetSDFInlineConstants()
+{
+  return this->GetSDFMapper()->GetInlineConstants();
+}
+
+//------------------------------------------------------------------------------
 void vtkSDFSurfaceRepresentation::SetSDFShadowSoftness(double k)
 {
   ForBoth(this->Mapper, this->LODMapper, [&](vtkSDFSurfaceMapper* m) { m->SetShadowSoftness(k); });

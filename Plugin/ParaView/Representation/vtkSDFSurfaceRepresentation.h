@@ -54,6 +54,9 @@ public:
   double GetSDFPixelTolerance();
   void SetSDFShadows(bool on);
   bool GetSDFShadows();
+  /** vtkSDFMapper::InlineConstants: faster frames, a shader rebuild per edit. */
+  void SetSDFInlineConstants(bool on);
+  bool GetSDFInlineConstants();
   void SetSDFShadowSoftness(double k);
   void SetSDFAmbientOcclusion(bool on);
   bool GetSDFAmbientOcclusion();

@@ -30,6 +30,14 @@
         <DoubleRangeDomain name="range" min="0.0001" max="10"/>
         <Documentation>Hit tolerance as a fraction of a pixel's footprint.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SDFInlineConstants" label="SDF Inline Constants"
+        command="SetSDFInlineConstants" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Compile the SDF's constant values into the tracing shader: faster
+          frames (animations, batch renders), but every parameter edit rebuilds the
+          shader.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SDFShadows" label="SDF Shadows" command="SetSDFShadows"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
@@ -75,6 +83,7 @@
             <Property name="SDFMaximumSteps"/>
             <Property name="SDFPixelTolerance"/>
             <Property name="SDFShadows"/>
+            <Property name="SDFInlineConstants"/>
             <Property name="SDFShadowSoftness"/>
             <Property name="SDFAmbientOcclusion"/>
             <Property name="SDFAmbientOcclusionScale"/>
@@ -106,6 +115,7 @@
             <Property name="SDFMaximumSteps"/>
             <Property name="SDFPixelTolerance"/>
             <Property name="SDFShadows"/>
+            <Property name="SDFInlineConstants"/>
             <Property name="SDFShadowSoftness"/>
             <Property name="SDFAmbientOcclusion"/>
             <Property name="SDFAmbientOcclusionScale"/>
@@ -137,6 +147,7 @@
             <Property name="SDFMaximumSteps"/>
             <Property name="SDFPixelTolerance"/>
             <Property name="SDFShadows"/>
+            <Property name="SDFInlineConstants"/>
             <Property name="SDFShadowSoftness"/>
             <Property name="SDFAmbientOcclusion"/>
             <Property name="SDFAmbientOcclusionScale"/>
