@@ -62,24 +62,19 @@ bool Finite3(const double v[3])
 // Tries per emitted ball to find a place outside the SDF.
 constexpr int EmitTries = 32;
 
-
 // Puts the balls in Z (Morton) order of their centres within box b. Balls close in memory
 // are then close in space, so the SDF evaluation of neighbouring balls takes the same
 // branches: the CPU predicts them and the GPU's lanes (llvmpipe's SIMD lanes) agree.
 void SortAlongZCurve(sdftrace::particles::State& state, const double b[6])
 {
   const size_t n = state.PositionRadius.size() / 4;
+  const double lo[3] = { b[0], b[2], b[4] };
+  const double hi[3] = { b[1], b[3], b[5] };
   std::vector<std::pair<uint32_t, uint32_t>> keys(n);
   for (size_t i = 0; i < n; ++i)
   {
-    uint32_t code = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double len = b[2 * c + 1] - b[2 * c];
-      const double u = len > 0.0 ? (state.PositionRadius[4 * i + c] - b[2 * c]) / len : 0.0;
-      code |= sdftrace::particles::Spread3(static_cast<uint32_t>(std::min(std::max(u, 0.0), 1.0) * 1023.0)) << c;
-    }
-    keys[i] = { code, static_cast<uint32_t>(i) };
+    keys[i] = { sdftrace::particles::MortonCode(state.PositionRadius.data() + 4 * i, lo, hi),
+      static_cast<uint32_t>(i) };
   }
   std::sort(keys.begin(), keys.end());
   sdftrace::particles::State sorted = state;

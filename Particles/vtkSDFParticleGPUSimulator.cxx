@@ -42,13 +42,13 @@ void ComputeTexels(
 {
   const vtkIdType n = state.GetNumberOfBalls();
   const float* pr = state.PositionRadius.data();
-  float lo[3] = { 0.0f, 0.0f, 0.0f };
-  float hi[3] = { 0.0f, 0.0f, 0.0f };
+  double lo[3] = { 0.0, 0.0, 0.0 };
+  double hi[3] = { 0.0, 0.0, 0.0 };
   for (vtkIdType i = 0; i < n; ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const float x = pr[4 * i + c];
+      const double x = pr[4 * i + c];
       lo[c] = (i == 0 || x < lo[c]) ? x : lo[c];
       hi[c] = (i == 0 || x > hi[c]) ? x : hi[c];
     }
@@ -56,15 +56,7 @@ void ComputeTexels(
   std::vector<std::pair<uint32_t, vtkIdType>> keys(static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
-    uint32_t key = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const float extent = hi[c] - lo[c];
-      const float u = extent > 0.0f ? (pr[4 * i + c] - lo[c]) / extent : 0.0f;
-      const uint32_t q = static_cast<uint32_t>(std::min(std::max(u, 0.0f), 1.0f) * 1023.0f);
-      key |= sdftrace::particles::Spread3(q) << c;
-    }
-    keys[static_cast<size_t>(i)] = { key, i };
+    keys[static_cast<size_t>(i)] = { sdftrace::particles::MortonCode(pr + 4 * i, lo, hi), i };
   }
   std::sort(keys.begin(), keys.end());
   texels.assign(static_cast<size_t>(n), 0);

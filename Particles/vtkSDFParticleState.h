@@ -55,6 +55,23 @@ inline uint32_t Spread3(uint32_t v)
   return v;
 }
 
+/**
+ * The 30-bit Morton code of the point x within the box lo..hi (clamped to it, 10 bits per
+ * axis), to sort balls along a Z curve.
+ */
+inline uint32_t MortonCode(const float x[3], const double lo[3], const double hi[3])
+{
+  uint32_t code = 0;
+  for (int c = 0; c < 3; ++c)
+  {
+    const double len = hi[c] - lo[c];
+    const double u = len > 0.0 ? (x[c] - lo[c]) / len : 0.0;
+    const double clamped = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    code |= Spread3(static_cast<uint32_t>(clamped * 1023.0)) << c;
+  }
+  return code;
+}
+
 /** Parameters of one time step (the SDF comes separately). */
 struct Settings
 {

@@ -10,7 +10,6 @@
 #include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
@@ -336,22 +335,34 @@ void vtkSDFMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
 std::string vtkSDFMapper::ComputeSceneKey()
 {
   vtkSDFNode* sdf = this->GetEffectiveSDF();
+  std::string key = (sdf ? sdf->GetStructureKey() : std::string()) + "|" +
+    (this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string());
   if (!this->InlineConstants)
   {
-    return (sdf ? sdf->GetStructureKey() : std::string()) + "|" +
-      (this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string());
+    return key;
   }
-  vtkNew<vtkSDFGLSLWriter> w;
-  w->InlineConstantsOn();
-  if (sdf)
+  // The literals are the values that do not depend on time: their bits join the key
+  // (checked every frame, so without emitting the source).
+  key += "|inline|";
+  for (vtkSDFNode* tree : { sdf, this->ColorSDF })
   {
-    w->AddScene(sdf, "sdfMap");
+    if (!tree)
+    {
+      continue;
+    }
+    std::vector<float> values;
+    std::vector<char> timeDependent;
+    tree->AppendPackedValues(values);
+    tree->AppendPackedTimeDependence(timeDependent);
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      if (!timeDependent[i])
+      {
+        key.append(reinterpret_cast<const char*>(&values[i]), sizeof(float));
+      }
+    }
   }
-  if (this->ColorSDF)
-  {
-    w->AddScene(this->ColorSDF, "sdfColorField");
-  }
-  return "inline|" + w->GetSource();
+  return key;
 }
 
 //------------------------------------------------------------------------------

@@ -173,7 +173,7 @@ protected:
   bool CheckOpenGL(vtkRenderer* ren);
   /**
    * What the shader is built for: the trees' structure keys, and with InlineConstants the
-   * emitted source itself (it holds the constant values).
+   * values written into it as literals (those that do not depend on time).
    */
   std::string ComputeSceneKey();
   /** Uploads the writer's 3D textures (vtkSDFGrid) when they changed and binds them. */

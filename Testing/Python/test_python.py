@@ -112,12 +112,17 @@ class PythonTest(unittest.TestCase):
         moved.SetTranslation(0.0, 2.0, 0.0)
         moved.SetInputConnection(carved.GetOutputPort())
 
+        def sample(port):
+            # The same 31^3 grid around the moved sphere for every SDF sampled here.
+            s = sdftrace.vtkSDFSampler()
+            s.SetInputConnection(port)
+            s.SetModelBounds(-1.5, 1.5, 0.5, 3.5, -1.5, 1.5)
+            s.SetSampleDimensions(31, 31, 31)
+            s.Update()
+            return s
+
         # Sampling takes the SDF from its input: the carved, moved sphere.
-        sampler = sdftrace.vtkSDFSampler()
-        sampler.SetInputConnection(moved.GetOutputPort())
-        sampler.SetModelBounds(-1.5, 1.5, 0.5, 3.5, -1.5, 1.5)
-        sampler.SetSampleDimensions(31, 31, 31)
-        sampler.Update()
+        sampler = sample(moved.GetOutputPort())
         image = sampler.GetOutput()
         distance = image.GetPointData().GetArray("Distance")
 
@@ -167,12 +172,7 @@ class PythonTest(unittest.TestCase):
         self.assertGreater(hi, 0.0)
         level = sdftrace.vtkSDFLevelSetFilter()
         level.SetInputConnection(sampler.GetOutputPort())
-        resampler = sdftrace.vtkSDFSampler()
-        resampler.SetInputConnection(level.GetOutputPort())
-        resampler.SetModelBounds(-1.5, 1.5, 0.5, 3.5, -1.5, 1.5)
-        resampler.SetSampleDimensions(31, 31, 31)
-        resampler.Update()
-        again = resampler.GetOutput().GetPointData().GetArray("Distance")
+        again = sample(level.GetOutputPort()).GetOutput().GetPointData().GetArray("Distance")
         worst = max(abs(again.GetValue(i) - distance.GetValue(i))
                     for i in range(distance.GetNumberOfTuples()))
         self.assertLess(worst, 1e-4)  # the grid's own points give its values back
