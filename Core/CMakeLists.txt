@@ -1,46 +1,62 @@
-set(classes
-  vtkSDFAffine
-  vtkSDFFoldNode
-  vtkSDFFromImplicitFunction
-  vtkSDFImplicitFunction
-  vtkSDFBend
-  vtkSDFBlend
-  vtkSDFBlobs
+# The primitives: each is its shared GLSL function (Shaders/sdf/sdfPrimitives.glsl) and
+# one short class declaring it (vtkSDFPrimitive). This list also registers them with
+# vtkSDFNodeFactory, so a new primitive is a function, a class and a line here.
+set(primitive_classes
   vtkSDFBox
   vtkSDFCappedCylinder
   vtkSDFCapsule
   vtkSDFCone
   vtkSDFCylinder
-  vtkSDFDefaultScene
-  vtkSDFDifference
   vtkSDFEllipsoid
+  vtkSDFHexPrism
+  vtkSDFPlane
+  vtkSDFRoundedBox
+  vtkSDFSphere
+  vtkSDFTorus)
+
+set(classes
+  ${primitive_classes}
+  vtkSDFAffine
+  vtkSDFBend
+  vtkSDFBlend
+  vtkSDFBlobs
+  vtkSDFBoolean
+  vtkSDFDefaultScene
+  vtkSDFFoldNode
+  vtkSDFFromImplicitFunction
   vtkSDFGLSLWriter
   vtkSDFGrid
-  vtkSDFIntersection
+  vtkSDFImplicitFunction
   vtkSDFNode
   vtkSDFNodeFactory
   vtkSDFNonUniformScale
   vtkSDFOnion
-  vtkSDFPlane
+  vtkSDFPrimitive
   vtkSDFRotate
   vtkSDFRound
-  vtkSDFRoundedBox
   vtkSDFScale
   vtkSDFScene
   vtkSDFSceneIO
-  vtkSDFSmoothDifference
-  vtkSDFSmoothIntersection
-  vtkSDFSmoothUnion
-  vtkSDFSphere
-  vtkSDFTorus
+  vtkSDFSmoothBoolean
   vtkSDFTranslate
   vtkSDFTwist
-  vtkSDFUnaryNode
-  vtkSDFUnion)
+  vtkSDFUnaryNode)
+
+set(primitive_includes "")
+set(primitive_rows "")
+foreach (class IN LISTS primitive_classes)
+  string(APPEND primitive_includes "#include \"${class}.h\"\n")
+  string(APPEND primitive_rows "  []() -> vtkSDFPrimitive* { return ${class}::New(); },\n")
+endforeach ()
+configure_file(vtkSDFPrimitiveTable.h.in
+  "${CMAKE_CURRENT_BINARY_DIR}/vtkSDFPrimitiveTable.h" @ONLY)
 
 set(private_headers
+  vtkSDFFoldDefinition.h
   vtkSDFNodeUtilities.h
-  vtkSDFShared.h)
+  vtkSDFPrimitiveDefinition.h
+  vtkSDFShared.h
+  "${CMAKE_CURRENT_BINARY_DIR}/vtkSDFPrimitiveTable.h")
 
 sdftrace_embed_shaders(shader FILES
   "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfPrimitives.glsl"

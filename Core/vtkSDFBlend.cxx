@@ -1,28 +1,33 @@
 #include "vtkSDFBlend.h"
 
 #include "vtkObjectFactory.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFFoldDefinition.h"
 
 #include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkSDFBlend);
 
-//------------------------------------------------------------------------------
-vtkSDFBlend::vtkSDFBlend()
+namespace
+{
+using BlendOperators = sdftrace::FoldOperators<
+  sdftrace::SharedFold<&sdftrace::glsl::sdfBlend, &sdftrace::glsl::sdfBlendC>>;
+}
+
+vtkSDFFoldDefinitionMacro(vtkSDFBlend, BlendOperators)
+
+  //------------------------------------------------------------------------------
+  vtkSDFBlend::vtkSDFBlend()
 {
   this->AddParameter("factor", 0.5, UNIT_INTERVAL);
 }
 
 //------------------------------------------------------------------------------
-float vtkSDFBlend::Combine(float a, float b) const
+const vtkSDFFoldNode::Operator* vtkSDFBlend::GetOperators(int& count) const
 {
-  return sdftrace::glsl::sdfBlend(a, b, this->OperatorParameter());
-}
-
-glm::vec4 vtkSDFBlend::CombineColor(const glm::vec4& a, const glm::vec4& b) const
-{
-  return sdftrace::glsl::sdfBlendC(a, b, this->OperatorParameter());
+  static const Operator blend = { "blend", "sdfBlend", UNION_BOUNDS, 2, 2 };
+  count = 1;
+  return &blend;
 }
 
 //------------------------------------------------------------------------------
@@ -43,13 +48,4 @@ double vtkSDFBlend::GetLipschitz()
 void vtkSDFBlend::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFBlend::CombineBatch(float* __restrict a, const float* __restrict b, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    a[i] = this->vtkSDFBlend::Combine(a[i], b[i]);
-  }
 }

@@ -21,9 +21,6 @@ public:
   vtkTypeMacro(vtkSDFBlend, vtkSDFFoldNode);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  const char* GetNodeType() override { return "blend"; }
-  int GetMinimumNumberOfChildren() override { return 2; }
-  int GetMaximumNumberOfChildren() override { return 2; }
   double GetLipschitz() override;
 
   ///@{
@@ -33,18 +30,15 @@ public:
   ///@}
 
 #ifndef __VTK_WRAP__
-  vtkSDFFoldEvaluateMacro(vtkSDFBlend)
+  float Evaluate(const glm::vec3& p) const override;
 #endif
 
 protected:
   vtkSDFBlend();
   ~vtkSDFBlend() override = default;
 
-  int GetBoundsRule() const override { return UNION_BOUNDS; }
-  const char* GetOperatorName() const override { return "sdfBlend"; }
-  bool HasOperatorParameter() const override { return true; }
 #ifndef __VTK_WRAP__
-  float Combine(float a, float b) const override;
+  const Operator* GetOperators(int& count) const override;
   void CombineBatch(float* a, const float* b, int n) const override;
   glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
 #endif

@@ -1,38 +1,33 @@
 /**
  * @class   vtkSDFCappedCylinder
- * @brief   Cylinder along Y about a centre, with a radius and a half height, closed by flat caps
- * (exact distance).
+ * @brief   A cylinder along Y about a centre, of a radius and a half height (exact distance).
  *
- * Parameters (numbers or time expressions, see vtkSDFNode):
+ * Parameters (numbers or time expressions, see vtkSDFNode), in the call order of
+ * sdfCappedCylinder() of Shaders/sdf/sdfPrimitives.glsl:
  *   - `center` (vec3, any, default 0, 0, 0)
- *   - `radius` (float, positive, default 1.0)
- *   - `halfHeight` (float, positive, default 1.0)
+ *   - `radius` (float, positive, default 1)
+ *   - `halfHeight` (float, positive, default 1)
  *
  * JSON: `{"type": "cappedCylinder", "radius": 1, "halfHeight": 2}`
- * The formula is written once in Shaders/sdf/sdfPrimitives.glsl and shared by the CPU
- * evaluation and the GPU tracer.
+ * The class is declared once (vtkSDFPrimitive): the CPU evaluation, the GPU tracer,
+ * the JSON keys and the ParaView source all call or follow sdfCappedCylinder.
  */
 #ifndef vtkSDFCappedCylinder_h
 #define vtkSDFCappedCylinder_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFPrimitive.h"
 
-class SDFTRACECORE_EXPORT vtkSDFCappedCylinder : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFCappedCylinder : public vtkSDFPrimitive
 {
 public:
   static vtkSDFCappedCylinder* New();
-  vtkTypeMacro(vtkSDFCappedCylinder, vtkSDFNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "cappedCylinder"; }
-  double GetLipschitz() override { return 1.0; }
-  bool ComputeBounds(double bounds[6]) override;
+  vtkTypeMacro(vtkSDFCappedCylinder, vtkSDFPrimitive);
 
   ///@{
   /** Typed access to the parameters. */
   void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]);
+  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
   void SetRadius(double v) { this->SetParameter("radius", v); }
   double GetRadius() { return this->GetParameter("radius"); }
   void SetHalfHeight(double v) { this->SetParameter("halfHeight", v); }
@@ -40,15 +35,13 @@ public:
   ///@}
 
 #ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
+  vtkSDFPrimitiveEvaluateMacro();
 #endif
 
 protected:
   vtkSDFCappedCylinder();
   ~vtkSDFCappedCylinder() override = default;
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
+  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
 
 private:
   vtkSDFCappedCylinder(const vtkSDFCappedCylinder&) = delete;

@@ -1,65 +1,23 @@
 #include "vtkSDFCylinder.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFPrimitiveDefinition.h"
 
-#include <algorithm>
-
-vtkStandardNewMacro(vtkSDFCylinder);
-
-using sdftrace::SetBox;
-
-//------------------------------------------------------------------------------
-vtkSDFCylinder::vtkSDFCylinder()
+namespace
 {
-  this->AddParameter("center", 0, 0, 0, ANY);
-  this->AddParameter("radius", 1.0, POSITIVE);
+const vtkSDFPrimitiveDeclaration Declaration = { "cylinder",
+  "An infinite cylinder along Y through a centre (exact distance; unbounded).",
+  {
+    { "center", 3, { 0, 0, 0 }, vtkSDFNode::ANY },
+    { "radius", 1, { 1 }, vtkSDFNode::POSITIVE },
+  } };
 }
 
-//------------------------------------------------------------------------------
-float vtkSDFCylinder::Evaluate(const glm::vec3& p) const
-{
-  using namespace sdftrace::glsl;
-  return sdfInfiniteCylinder(p - this->PackedVec3(0), this->PackedFloat(3));
-}
+vtkSDFPrimitiveDefinitionMacro(vtkSDFCylinder, sdfInfiniteCylinder, Declaration);
 
 //------------------------------------------------------------------------------
-void vtkSDFCylinder::WriteGLSL(
-  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
+bool vtkSDFCylinder::ComputeExtent(glm::vec3& lo, glm::vec3& hi) const
 {
-  floatBody =
-    "  return sdfInfiniteCylinder(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ");\n";
-}
-
-//------------------------------------------------------------------------------
-bool vtkSDFCylinder::ComputeBounds(double b[6])
-{
-  this->Update();
-  (void)b;
+  (void)lo;
+  (void)hi;
   return false;
-}
-
-void vtkSDFCylinder::GetCenter(double v[3])
-{
-  for (int i = 0; i < 3; ++i)
-  {
-    v[i] = this->GetParameter("center", i);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFCylinder::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFCylinder::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = this->vtkSDFCylinder::Evaluate(p[i]);
-  }
 }

@@ -1,51 +1,44 @@
 /**
  * @class   vtkSDFEllipsoid
- * @brief   Ellipsoid about a centre with semi-axes `radii`: a distance bound (Lipschitz 1), not
- * exact.
+ * @brief   An axis-aligned ellipsoid about a centre with semi-axes radii (a bound, Lipschitz 1).
  *
- * Parameters (numbers or time expressions, see vtkSDFNode):
+ * Parameters (numbers or time expressions, see vtkSDFNode), in the call order of
+ * sdfEllipsoid() of Shaders/sdf/sdfPrimitives.glsl:
  *   - `center` (vec3, any, default 0, 0, 0)
  *   - `radii` (vec3, positive, default 1, 0.5, 0.25)
  *
  * JSON: `{"type": "ellipsoid", "radii": [2, 1, 0.5]}`
- * The formula is written once in Shaders/sdf/sdfPrimitives.glsl and shared by the CPU
- * evaluation and the GPU tracer.
+ * The class is declared once (vtkSDFPrimitive): the CPU evaluation, the GPU tracer,
+ * the JSON keys and the ParaView source all call or follow sdfEllipsoid.
  */
 #ifndef vtkSDFEllipsoid_h
 #define vtkSDFEllipsoid_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFPrimitive.h"
 
-class SDFTRACECORE_EXPORT vtkSDFEllipsoid : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFEllipsoid : public vtkSDFPrimitive
 {
 public:
   static vtkSDFEllipsoid* New();
-  vtkTypeMacro(vtkSDFEllipsoid, vtkSDFNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "ellipsoid"; }
-  double GetLipschitz() override { return 1.0; }
-  bool ComputeBounds(double bounds[6]) override;
+  vtkTypeMacro(vtkSDFEllipsoid, vtkSDFPrimitive);
 
   ///@{
   /** Typed access to the parameters. */
   void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]);
+  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
   void SetRadii(double x, double y, double z) { this->SetParameter("radii", x, y, z); }
-  void GetRadii(double v[3]);
+  void GetRadii(double v[3]) { this->GetParameterVector("radii", v); }
   ///@}
 
 #ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
+  vtkSDFPrimitiveEvaluateMacro();
 #endif
 
 protected:
   vtkSDFEllipsoid();
   ~vtkSDFEllipsoid() override = default;
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
+  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
 
 private:
   vtkSDFEllipsoid(const vtkSDFEllipsoid&) = delete;

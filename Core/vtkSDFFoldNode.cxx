@@ -28,9 +28,55 @@ float vtkSDFFoldNode::ClampToRegion(float d, const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-float vtkSDFFoldNode::Evaluate(const glm::vec3& p) const
+const vtkSDFFoldNode::Operator& vtkSDFFoldNode::GetOperator() const
 {
-  return this->FoldEvaluate(p, [this](float a, float b) { return this->Combine(a, b); });
+  int count = 0;
+  const Operator* operators = this->GetOperators(count);
+  return operators[this->Operation >= 0 && this->Operation < count ? this->Operation : 0];
+}
+
+void vtkSDFFoldNode::SetOperation(int operation)
+{
+  int count = 0;
+  this->GetOperators(count);
+  if (operation < 0 || operation >= count)
+  {
+    vtkErrorMacro(<< this->GetNodeType() << ": no operation " << operation << " (0 to " << count - 1
+                  << ")");
+    return;
+  }
+  if (operation != this->Operation)
+  {
+    this->Operation = operation;
+    this->Modified();
+  }
+}
+
+int vtkSDFFoldNode::GetNumberOfOperations()
+{
+  int count = 0;
+  this->GetOperators(count);
+  return count;
+}
+
+const char* vtkSDFFoldNode::GetNodeType()
+{
+  return this->GetOperator().Type;
+}
+
+const char* vtkSDFFoldNode::GetOperatorName()
+{
+  return this->GetOperator().Function;
+}
+
+int vtkSDFFoldNode::GetMinimumNumberOfChildren()
+{
+  return this->GetOperator().MinimumChildren;
+}
+
+int vtkSDFFoldNode::GetMaximumNumberOfChildren()
+{
+  return this->GetOperator().MaximumChildren;
 }
 
 //------------------------------------------------------------------------------
@@ -55,15 +101,6 @@ void vtkSDFFoldNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restr
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFFoldNode::CombineBatch(float* __restrict a, const float* __restrict b, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    a[i] = this->Combine(a[i], b[i]);
-  }
-}
-
-//------------------------------------------------------------------------------
 glm::vec4 vtkSDFFoldNode::EvaluateChildrenColor(const glm::vec3& p) const
 {
   glm::vec4 d = this->Children[0]->EvaluateColor(p);
@@ -83,7 +120,7 @@ glm::vec4 vtkSDFFoldNode::EvaluateChildrenColor(const glm::vec3& p) const
 void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
   std::string& floatBody, std::string& colorBody)
 {
-  const std::string op = this->GetOperatorName();
+  const std::string op = this->GetOperator().Function;
   const std::string extra = this->HasOperatorParameter() ? ", " + w->Uniform(o) : "";
   floatBody = "  float d = " + children[0] + "(p);\n";
   colorBody = "  vec4 d = " + children[0] + "c(p);\n";
@@ -107,7 +144,7 @@ void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std
 void vtkSDFFoldNode::ComputeDerivedValues(std::vector<float>& packed)
 {
   this->RegionAt = -1;
-  if (this->GetBoundsRule() == INTERSECTION_BOUNDS)
+  if (this->GetOperator().BoundsRule == INTERSECTION_BOUNDS)
   {
     // The max of the children only underestimates the distance to the intersection's
     // box (by up to sqrt(3) where different children are nearest along different axes);
@@ -128,11 +165,11 @@ bool vtkSDFFoldNode::ComputeChildBounds(double b[6])
   {
     return false;
   }
-  if (this->GetBoundsRule() == FIRST_CHILD_BOUNDS)
+  if (this->GetOperator().BoundsRule == FIRST_CHILD_BOUNDS)
   {
     return this->Children[0]->ComputeBounds(b);
   }
-  const bool intersect = this->GetBoundsRule() == INTERSECTION_BOUNDS;
+  const bool intersect = this->GetOperator().BoundsRule == INTERSECTION_BOUNDS;
   bool any = false;
   for (vtkSDFNode* c : this->Children)
   {

@@ -1,7 +1,13 @@
 /**
  * @class   vtkSDFFoldNode
- * @brief   Base of the operators that fold their children pairwise with one shared
- *          operator: union, intersection, difference, their smooth versions, blend.
+ * @brief   Base of the operator families that fold their children pairwise with one
+ *          shared operator: vtkSDFBoolean (union, intersection, difference),
+ *          vtkSDFSmoothBoolean (their smooth versions) and vtkSDFBlend.
+ *
+ * A family is one class whose Operation selects a row of its operator table
+ * (vtkSDFFoldNode::Operator: JSON type, shared function, bounds rule, child counts), the
+ * way vtkImplicitBoolean is one class with an operation enum; vtkSDFFoldDefinition.h
+ * defines its evaluation from the shared functions.
  *
  * value = op(...op(op(c0, c1), c2)..., cn), where op and its colour variant are the
  * shared functions <OperatorName> and <OperatorName>C of Shaders/sdf/sdfOperators.glsl,
@@ -17,17 +23,6 @@
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
 
-/**
- * Evaluate() for a subclass, its own Combine() called by name so that it inlines: one
- * virtual call per child instead of two. The same arithmetic as vtkSDFFoldNode::Evaluate.
- */
-#define vtkSDFFoldEvaluateMacro(thisClass)                                                        \
-  float Evaluate(const glm::vec3& p) const override                                              \
-  {                                                                                              \
-    return this->FoldEvaluate(                                                                   \
-      p, [this](float a, float b) { return this->thisClass::Combine(a, b); });                   \
-  }
-
 class SDFTRACECORE_EXPORT vtkSDFFoldNode : public vtkSDFNode
 {
 public:
@@ -36,17 +31,22 @@ public:
 
   double GetLipschitz() override;
   bool ComputeBounds(double bounds[6]) override;
-  int GetMinimumNumberOfChildren() override { return 1; }
-  int GetMaximumNumberOfChildren() override { return -1; }
+  const char* GetNodeType() override;
+  int GetMinimumNumberOfChildren() override;
+  int GetMaximumNumberOfChildren() override;
+
+  ///@{
+  /** The operator, an index into the family's table (see the subclass's enum). */
+  void SetOperation(int operation);
+  vtkGetMacro(Operation, int);
+  /** The number of operators of the family. */
+  int GetNumberOfOperations();
+  /** The shared GLSL function of the operator, e.g. "sdfSmoothUnion". */
+  const char* GetOperatorName();
+  ///@}
 
 #ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
   void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
-#endif
-
-protected:
-  vtkSDFFoldNode();
-  ~vtkSDFFoldNode() override;
 
   /** How the node's box follows from its children's. */
   enum BoundsRules
@@ -55,15 +55,32 @@ protected:
     INTERSECTION_BOUNDS, ///< the common part of the bounded children
     FIRST_CHILD_BOUNDS   ///< the first child's box (differences)
   };
-  virtual int GetBoundsRule() const = 0;
 
-  /** The shared GLSL function name, e.g. "sdfSmoothUnion". */
-  virtual const char* GetOperatorName() const = 0;
+  /** One row of a family's operator table. */
+  struct Operator
+  {
+    const char* Type;     ///< the JSON type
+    const char* Function; ///< the shared GLSL function (and its colour variant + "C")
+    int BoundsRule;
+    int MinimumChildren;
+    int MaximumChildren; ///< -1: unlimited
+  };
+#endif
+
+protected:
+  vtkSDFFoldNode();
+  ~vtkSDFFoldNode() override;
+
+#ifndef __VTK_WRAP__
+  /** The family's operator table and its length. */
+  virtual const Operator* GetOperators(int& count) const = 0;
+  const Operator& GetOperator() const;
+#endif
 
   /** True when the operator takes the node's first packed value as third argument. */
-  virtual bool HasOperatorParameter() const
+  bool HasOperatorParameter()
   {
-    return false;
+    return this->GetNumberOfParameters() > 0;
   }
 
   /** How far the surface may grow beyond the union of the children's boxes. */
@@ -74,13 +91,9 @@ protected:
 
 #ifndef __VTK_WRAP__
   /** The operator in C++: the same shared function as GetOperatorName() names. */
-  virtual float Combine(float a, float b) const = 0;
   virtual glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const = 0;
-  /**
-   * a[i] = Combine(a[i], b[i]) over a batch. The default loops the virtual Combine();
-   * subclasses override it with a loop of their own non-virtual call.
-   */
-  virtual void CombineBatch(float* a, const float* b, int n) const;
+  /** a[i] = op(a[i], b[i]) over a batch. */
+  virtual void CombineBatch(float* a, const float* b, int n) const = 0;
   glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
   /** Evaluate() with the operator given: children folded left to right, then the region. */
   template <typename Combiner>
@@ -113,6 +126,9 @@ private:
   bool ComputeChildBounds(double b[6]);
 
   int RegionAt = -1; // packed index of the clamping region, -1 when none
+
+protected:
+  int Operation = 0;
 };
 
 #endif

@@ -11,15 +11,13 @@
 #include "vtkObjectFactory.h"
 #include "vtkPlane.h"
 #include "vtkSDFAffine.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFBox.h"
 #include "vtkSDFCylinder.h"
-#include "vtkSDFDifference.h"
-#include "vtkSDFIntersection.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFRotate.h"
 #include "vtkSDFSphere.h"
 #include "vtkSDFTranslate.h"
-#include "vtkSDFUnion.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphere.h"
 
@@ -141,17 +139,17 @@ vtkSDFNode* vtkSDFFromImplicitFunction::ConvertShape(vtkImplicitFunction* f)
       this->LastError = "vtkImplicitBoolean without functions";
       return nullptr;
     }
-    vtkSmartPointer<vtkSDFNode> op;
+    auto op = vtkSmartPointer<vtkSDFBoolean>::New();
     switch (boolean->GetOperationType())
     {
       case vtkImplicitBoolean::VTK_UNION:
-        op.TakeReference(vtkSDFUnion::New());
+        op->SetOperationToUnion();
         break;
       case vtkImplicitBoolean::VTK_INTERSECTION:
-        op.TakeReference(vtkSDFIntersection::New());
+        op->SetOperationToIntersection();
         break;
       case vtkImplicitBoolean::VTK_DIFFERENCE:
-        op.TakeReference(vtkSDFDifference::New());
+        op->SetOperationToDifference();
         break;
       default:
         this->LastError = "vtkImplicitBoolean union of magnitudes has no SDF equivalent";
@@ -172,7 +170,7 @@ vtkSDFNode* vtkSDFFromImplicitFunction::ConvertShape(vtkImplicitFunction* f)
     if (boolean->GetOperationType() == vtkImplicitBoolean::VTK_DIFFERENCE && children.size() > 2)
     {
       // VTK subtracts every later function from the first: first minus their union.
-      vtkNew<vtkSDFUnion> rest;
+      vtkNew<vtkSDFBoolean> rest;
       for (size_t i = 1; i < children.size(); ++i)
       {
         rest->AddChild(children[i]);
@@ -183,7 +181,7 @@ vtkSDFNode* vtkSDFFromImplicitFunction::ConvertShape(vtkImplicitFunction* f)
     else if (boolean->GetOperationType() == vtkImplicitBoolean::VTK_DIFFERENCE &&
       children.size() == 1)
     {
-      op.TakeReference(vtkSDFUnion::New());
+      op->SetOperationToUnion();
       op->AddChild(children[0]);
     }
     else

@@ -121,6 +121,10 @@ public:
 #endif
 
 protected:
+  bool HasExternalData() const override
+  {
+    return true;
+  }
   vtkSDFGrid();
   ~vtkSDFGrid() override;
 

@@ -58,6 +58,10 @@ public:
 #endif
 
 protected:
+  bool HasExternalData() const override
+  {
+    return true;
+  }
   vtkSDFImplicitFunction();
   ~vtkSDFImplicitFunction() override;
 

@@ -6,6 +6,8 @@
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSmartPointer.h"
 
+#include <glm/glm.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -50,6 +52,8 @@ const char* ConstraintText(int c)
       return "a number in [0, 1]";
     case vtkSDFNode::NEGATIVE:
       return "a negative number";
+    case vtkSDFNode::DIRECTION:
+      return "a finite component of a non-zero direction";
     default:
       return "a finite number";
   }
@@ -143,11 +147,70 @@ vtkSDFNode* vtkSDFNode::GetChild(int i)
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFNode::AddChild(vtkSDFNode* child)
+bool vtkSDFNode::Contains(vtkSDFNode* node)
+{
+  // An explicit stack: a tree may be deeper than the call stack allows.
+  std::vector<vtkSDFNode*> pending{ this };
+  while (!pending.empty())
+  {
+    vtkSDFNode* n = pending.back();
+    pending.pop_back();
+    if (n == node)
+    {
+      return true;
+    }
+    pending.insert(pending.end(), n->Children.begin(), n->Children.end());
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFNode::AcceptChild(vtkSDFNode* child)
 {
   if (!child)
   {
     vtkErrorMacro(<< this->GetNodeType() << ": cannot add a null child");
+    return false;
+  }
+  // A node below itself would make evaluation, emission and serialisation endless.
+  if (child->Contains(this))
+  {
+    vtkErrorMacro(<< this->GetNodeType() << ": cannot add a " << child->GetNodeType()
+                  << " that contains this node as its child (the tree would have a cycle)");
+    return false;
+  }
+  return true;
+}
+
+void vtkSDFNode::ChildModified(vtkObject*, unsigned long, void* clientData, void*)
+{
+  static_cast<vtkSDFNode*>(clientData)->Modified();
+}
+
+void vtkSDFNode::WatchChild(vtkSDFNode* child, size_t i)
+{
+  if (!this->ChildObserver)
+  {
+    this->ChildObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+    this->ChildObserver->SetCallback(&vtkSDFNode::ChildModified);
+    this->ChildObserver->SetClientData(this);
+  }
+  child->Register(this);
+  this->Children[i] = child;
+  this->ChildTags[i] = child->AddObserver(vtkCommand::ModifiedEvent, this->ChildObserver);
+}
+
+void vtkSDFNode::ForgetChild(size_t i)
+{
+  this->Children[i]->RemoveObserver(this->ChildTags[i]);
+  this->Children[i]->UnRegister(this);
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::AddChild(vtkSDFNode* child)
+{
+  if (!this->AcceptChild(child))
+  {
     return;
   }
   int maxChildren = this->GetMaximumNumberOfChildren();
@@ -156,8 +219,9 @@ void vtkSDFNode::AddChild(vtkSDFNode* child)
     vtkErrorMacro(<< this->GetNodeType() << " takes at most " << maxChildren << " children");
     return;
   }
-  child->Register(this);
-  this->Children.push_back(child);
+  this->Children.push_back(nullptr);
+  this->ChildTags.push_back(0);
+  this->WatchChild(child, this->Children.size() - 1);
   this->Modified();
 }
 
@@ -169,27 +233,35 @@ void vtkSDFNode::SetChild(int i, vtkSDFNode* child)
     this->AddChild(child);
     return;
   }
-  if (i < 0 || i > this->GetNumberOfChildren() || !child)
+  if (i < 0 || i > this->GetNumberOfChildren())
   {
     vtkErrorMacro(<< this->GetNodeType() << ": invalid child index " << i);
     return;
   }
-  child->Register(this);
-  this->Children[static_cast<size_t>(i)]->UnRegister(this);
-  this->Children[static_cast<size_t>(i)] = child;
+  if (!this->AcceptChild(child))
+  {
+    return;
+  }
+  // Register the new child before releasing the old one: they may be the same node.
+  vtkSDFNode* old = this->Children[static_cast<size_t>(i)];
+  old->Register(this);
+  this->ForgetChild(static_cast<size_t>(i));
+  this->WatchChild(child, static_cast<size_t>(i));
+  old->UnRegister(this);
   this->Modified();
 }
 
 //------------------------------------------------------------------------------
 void vtkSDFNode::RemoveAllChildren()
 {
-  for (vtkSDFNode* c : this->Children)
+  for (size_t i = 0; i < this->Children.size(); ++i)
   {
-    c->UnRegister(this);
+    this->ForgetChild(i);
   }
   if (!this->Children.empty())
   {
     this->Children.clear();
+    this->ChildTags.clear();
     this->Modified();
   }
 }
@@ -383,6 +455,14 @@ double vtkSDFNode::GetParameter(const char* name, int component)
   return this->Parameters[static_cast<size_t>(i)]->Values[component];
 }
 
+void vtkSDFNode::GetParameterVector(const char* name, double v[3])
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    v[c] = this->GetParameter(name, c);
+  }
+}
+
 int vtkSDFNode::GetParameterConstraint(int i)
 {
   return (i >= 0 && i < this->GetNumberOfParameters())
@@ -556,31 +636,78 @@ vtkMTimeType vtkSDFNode::GetMTime()
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFNode::PackParameter(const Parameter& p, std::vector<float>& packed)
+{
+  glm::vec3 v(0.0f);
+  for (int c = 0; c < p.Size; ++c)
+  {
+    v[c] = static_cast<float>(p.Values[c]);
+  }
+  if (p.Constraint == DIRECTION && p.Size == 3)
+  {
+    const float length = glm::length(v);
+    if (!(length > 0.0f))
+    {
+      vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << " must not be zero; using 0, 1, 0");
+      v = glm::vec3(0.0f, 1.0f, 0.0f);
+    }
+    else
+    {
+      v /= length;
+    }
+  }
+  for (int c = 0; c < p.Size; ++c)
+  {
+    packed.push_back(v[c]);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFNode::IsUpToDate()
+{
+  if (this->Packed.empty())
+  {
+    return false;
+  }
+  // Children forward their Modified() here, so the own MTime covers every node below;
+  // only data outside the tree needs the recursive GetMTime().
+  const vtkMTimeType changed =
+    this->ExternalInSubtree ? this->GetMTime() : this->vtkObject::GetMTime();
+  return this->PackedTime > changed;
+}
+
 void vtkSDFNode::Update()
 {
+  if (this->IsUpToDate())
+  {
+    return;
+  }
+  // Threads evaluating one tree (vtkSampleFunction's SMP loop) may all find it stale.
+  std::lock_guard<std::recursive_mutex> lock(this->UpdateMutex);
+  if (this->IsUpToDate())
+  {
+    return;
+  }
+  bool external = this->HasExternalData();
   for (vtkSDFNode* c : this->Children)
   {
     c->Update();
+    external = external || c->ExternalInSubtree;
   }
-  if (this->PackedTime < this->GetMTime() || this->Packed.empty())
+  std::vector<float> packed;
+  for (auto& p : this->Parameters)
   {
-    std::vector<float> packed;
-    for (auto& p : this->Parameters)
-    {
-      for (int c = 0; c < p->Size; ++c)
-      {
-        packed.push_back(static_cast<float>(p->Values[c]));
-      }
-    }
-    this->ComputeDerivedValues(packed);
-    // Every node packs its colour last, so per-node colours are uniforms too.
-    glm::vec3 color = this->GetColorVector();
-    packed.push_back(color.x);
-    packed.push_back(color.y);
-    packed.push_back(color.z);
-    this->Packed.swap(packed);
-    this->PackedTime.Modified();
+    this->PackParameter(*p, packed);
   }
+  this->ComputeDerivedValues(packed);
+  // Every node packs its colour last, so per-node colours are uniforms too.
+  glm::vec3 color = this->GetColorVector();
+  packed.push_back(color.x);
+  packed.push_back(color.y);
+  packed.push_back(color.z);
+  this->Packed.swap(packed);
+  this->ExternalInSubtree = external;
+  this->PackedTime.Modified();
 }
 
 //------------------------------------------------------------------------------

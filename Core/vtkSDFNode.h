@@ -22,6 +22,9 @@
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkImplicitFunction.h"
+#include "vtkSmartPointer.h" // vtkSmartPointer
+
+#include <mutex> // std::recursive_mutex
 
 #include <memory> // std::unique_ptr
 #include <string> // std::string
@@ -32,6 +35,7 @@
 #include <glm/vec4.hpp> // glm::vec4
 #endif
 
+class vtkCallbackCommand;
 class vtkSDFGLSLWriter;
 
 class SDFTRACECORE_EXPORT vtkSDFNode : public vtkImplicitFunction
@@ -47,7 +51,8 @@ public:
     POSITIVE = 1,
     NON_NEGATIVE = 2,
     UNIT_INTERVAL = 3,
-    NEGATIVE = 4
+    NEGATIVE = 4,
+    DIRECTION = 5 ///< a vector of finite components, packed normalized (must not be zero)
   };
 
   /** The JSON "type" of this node, e.g. "sphere". */
@@ -98,6 +103,8 @@ public:
   const char* GetParameterExpression(const char* name, int component);
   /** Current (time-evaluated) value of a component. */
   double GetParameter(const char* name, int component = 0);
+  /** Current values of a three-component parameter. */
+  void GetParameterVector(const char* name, double v[3]);
   /** The ParameterConstraint of parameter i. */
   int GetParameterConstraint(int i);
   /** Whether v satisfies the constraint, and the constraint in words. */
@@ -128,14 +135,21 @@ public:
    */
   std::string GetStructureKey();
 
-  /** MTime of the subtree. */
+  /** MTime of the subtree, external data (a grid's image, a wrapped function) included. */
   vtkMTimeType GetMTime() override;
 
   /**
    * Recomputes packed values in the subtree (children first) when anything changed.
-   * Evaluate() and GLSL emission use the packed values; call this after edits.
+   * Evaluate() and GLSL emission use the packed values; call this after edits. A child's
+   * Modified() marks its parents modified too, so an unchanged tree is recognised in O(1)
+   * at its root (EvaluateFunction() and so vtkImplicitFunction::FunctionValue() call this
+   * per point); subtrees with external data compare the data's MTime as well. Safe to call
+   * from several threads.
    */
   void Update();
+
+  /** True when `node` is this node or lies in its subtree. */
+  bool Contains(vtkSDFNode* node);
 
   /** Checks that the subtree is complete (child counts); fills msg on failure. */
   bool Validate(std::string& msg);
@@ -205,6 +219,16 @@ protected:
   bool IsParameterTimeDependent(int i) const;
 
   /**
+   * True for nodes whose values follow data outside the tree (an image, a VTK implicit
+   * function) that can change without the node being told; Update() then compares
+   * GetMTime() with the packed values' time instead of trusting the node's own MTime.
+   */
+  virtual bool HasExternalData() const
+  {
+    return false;
+  }
+
+  /**
    * Appends values derived from the parameters and the children's state (matrices,
    * Lipschitz constants, regions) after the parameters' own components; the colour
    * is packed last, at GetPackedValues().size() - 3.
@@ -253,10 +277,22 @@ private:
 
   bool CheckValue(int i, double v);
   void EvaluateExpressions();
-
+  bool AcceptChild(vtkSDFNode* child);
+  void WatchChild(vtkSDFNode* child, size_t i);
+  void ForgetChild(size_t i);
+  bool IsUpToDate();
   struct Parameter;
+  void PackParameter(const Parameter& p, std::vector<float>& packed);
+  static void ChildModified(vtkObject*, unsigned long, void* clientData, void*);
+
   std::vector<std::unique_ptr<Parameter>> Parameters;
   vtkTimeStamp PackedTime;
+  // Observers that forward a child's ModifiedEvent to this node, one per child slot.
+  vtkSmartPointer<vtkCallbackCommand> ChildObserver;
+  std::vector<unsigned long> ChildTags;
+  // Whether the subtree held a node with external data at the last Update().
+  bool ExternalInSubtree = false;
+  std::recursive_mutex UpdateMutex;
 };
 
 #endif

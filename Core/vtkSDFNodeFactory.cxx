@@ -7,96 +7,101 @@
 #include "vtkSDFBend.h"
 #include "vtkSDFBlend.h"
 #include "vtkSDFBlobs.h"
-#include "vtkSDFBox.h"
-#include "vtkSDFCappedCylinder.h"
-#include "vtkSDFCapsule.h"
-#include "vtkSDFCone.h"
-#include "vtkSDFCylinder.h"
-#include "vtkSDFDifference.h"
-#include "vtkSDFEllipsoid.h"
-#include "vtkSDFIntersection.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFNonUniformScale.h"
 #include "vtkSDFOnion.h"
-#include "vtkSDFPlane.h"
+#include "vtkSDFPrimitive.h"
+#include "vtkSDFPrimitiveTable.h"
 #include "vtkSDFRotate.h"
 #include "vtkSDFRound.h"
-#include "vtkSDFRoundedBox.h"
 #include "vtkSDFScale.h"
-#include "vtkSDFSmoothDifference.h"
-#include "vtkSDFSmoothIntersection.h"
-#include "vtkSDFSmoothUnion.h"
-#include "vtkSDFSphere.h"
-#include "vtkSDFTorus.h"
+#include "vtkSDFSmoothBoolean.h"
 #include "vtkSDFTranslate.h"
 #include "vtkSDFTwist.h"
-#include "vtkSDFUnion.h"
 
 #include <cstring>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
 
 vtkStandardNewMacro(vtkSDFNodeFactory);
 
 namespace
 {
-struct Entry
+template <typename Fold, int Operation>
+vtkSDFNode* NewFold()
 {
-  const char* Type;
-  vtkSDFNode* (*Create)();
-};
+  Fold* node = Fold::New();
+  node->SetOperation(Operation);
+  return node;
+}
 
-const Entry Entries[] = {
-  { "affine", []() -> vtkSDFNode* { return vtkSDFAffine::New(); } },
-  { "bend", []() -> vtkSDFNode* { return vtkSDFBend::New(); } },
-  { "blend", []() -> vtkSDFNode* { return vtkSDFBlend::New(); } },
-  { "blobs", []() -> vtkSDFNode* { return vtkSDFBlobs::New(); } },
-  { "box", []() -> vtkSDFNode* { return vtkSDFBox::New(); } },
-  { "cappedCylinder", []() -> vtkSDFNode* { return vtkSDFCappedCylinder::New(); } },
-  { "capsule", []() -> vtkSDFNode* { return vtkSDFCapsule::New(); } },
-  { "cone", []() -> vtkSDFNode* { return vtkSDFCone::New(); } },
-  { "cylinder", []() -> vtkSDFNode* { return vtkSDFCylinder::New(); } },
-  { "difference", []() -> vtkSDFNode* { return vtkSDFDifference::New(); } },
-  { "ellipsoid", []() -> vtkSDFNode* { return vtkSDFEllipsoid::New(); } },
-  { "intersection", []() -> vtkSDFNode* { return vtkSDFIntersection::New(); } },
-  { "nonUniformScale", []() -> vtkSDFNode* { return vtkSDFNonUniformScale::New(); } },
-  { "onion", []() -> vtkSDFNode* { return vtkSDFOnion::New(); } },
-  { "plane", []() -> vtkSDFNode* { return vtkSDFPlane::New(); } },
-  { "rotate", []() -> vtkSDFNode* { return vtkSDFRotate::New(); } },
-  { "round", []() -> vtkSDFNode* { return vtkSDFRound::New(); } },
-  { "roundedBox", []() -> vtkSDFNode* { return vtkSDFRoundedBox::New(); } },
-  { "scale", []() -> vtkSDFNode* { return vtkSDFScale::New(); } },
-  { "smoothDifference", []() -> vtkSDFNode* { return vtkSDFSmoothDifference::New(); } },
-  { "smoothIntersection", []() -> vtkSDFNode* { return vtkSDFSmoothIntersection::New(); } },
-  { "smoothUnion", []() -> vtkSDFNode* { return vtkSDFSmoothUnion::New(); } },
-  { "sphere", []() -> vtkSDFNode* { return vtkSDFSphere::New(); } },
-  { "torus", []() -> vtkSDFNode* { return vtkSDFTorus::New(); } },
-  { "translate", []() -> vtkSDFNode* { return vtkSDFTranslate::New(); } },
-  { "twist", []() -> vtkSDFNode* { return vtkSDFTwist::New(); } },
-  { "union", []() -> vtkSDFNode* { return vtkSDFUnion::New(); } },
-};
+using Constructor = std::function<vtkSDFNode*()>;
+
+// Every node type by its JSON type: the operators and transforms here, the primitives
+// from the generated table (each asked for its type once).
+const std::map<std::string, Constructor>& Constructors()
+{
+  static std::map<std::string, Constructor> table;
+  static std::once_flag filled;
+  std::call_once(filled,
+    []
+    {
+      table = {
+        { "affine", []() -> vtkSDFNode* { return vtkSDFAffine::New(); } },
+        { "bend", []() -> vtkSDFNode* { return vtkSDFBend::New(); } },
+        { "blend", []() -> vtkSDFNode* { return vtkSDFBlend::New(); } },
+        { "blobs", []() -> vtkSDFNode* { return vtkSDFBlobs::New(); } },
+        { "difference", NewFold<vtkSDFBoolean, vtkSDFBoolean::DIFFERENCE> },
+        { "intersection", NewFold<vtkSDFBoolean, vtkSDFBoolean::INTERSECTION> },
+        { "nonUniformScale", []() -> vtkSDFNode* { return vtkSDFNonUniformScale::New(); } },
+        { "onion", []() -> vtkSDFNode* { return vtkSDFOnion::New(); } },
+        { "rotate", []() -> vtkSDFNode* { return vtkSDFRotate::New(); } },
+        { "round", []() -> vtkSDFNode* { return vtkSDFRound::New(); } },
+        { "scale", []() -> vtkSDFNode* { return vtkSDFScale::New(); } },
+        { "smoothDifference",
+          NewFold<vtkSDFSmoothBoolean, vtkSDFSmoothBoolean::SMOOTH_DIFFERENCE> },
+        { "smoothIntersection",
+          NewFold<vtkSDFSmoothBoolean, vtkSDFSmoothBoolean::SMOOTH_INTERSECTION> },
+        { "smoothUnion", NewFold<vtkSDFSmoothBoolean, vtkSDFSmoothBoolean::SMOOTH_UNION> },
+        { "translate", []() -> vtkSDFNode* { return vtkSDFTranslate::New(); } },
+        { "twist", []() -> vtkSDFNode* { return vtkSDFTwist::New(); } },
+        { "union", NewFold<vtkSDFBoolean, vtkSDFBoolean::UNION> },
+      };
+      for (sdftrace::PrimitiveConstructor create : sdftrace::PrimitiveConstructors)
+      {
+        vtkSDFPrimitive* node = create();
+        table[node->GetNodeType()] = [create]() -> vtkSDFNode* { return create(); };
+        node->Delete();
+      }
+    });
+  return table;
+}
 }
 
 vtkSDFNode* vtkSDFNodeFactory::CreateNode(const char* type)
 {
-  for (const Entry& e : Entries)
+  if (!type)
   {
-    if (type && std::strcmp(type, e.Type) == 0)
-    {
-      return e.Create();
-    }
+    return nullptr;
   }
-  return nullptr;
+  const auto& table = Constructors();
+  auto found = table.find(type);
+  return found == table.end() ? nullptr : found->second();
 }
 
 void vtkSDFNodeFactory::GetNodeTypes(vtkStringArray* names)
 {
   names->Reset();
-  for (const Entry& e : Entries)
+  for (const auto& entry : Constructors())
   {
-    names->InsertNextValue(e.Type);
+    names->InsertNextValue(entry.first);
   }
 }
 
 void vtkSDFNodeFactory::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NodeTypes: " << sizeof(Entries) / sizeof(Entries[0]) << "\n";
+  os << indent << "NodeTypes: " << Constructors().size() << "\n";
 }

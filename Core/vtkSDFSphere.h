@@ -1,50 +1,44 @@
 /**
  * @class   vtkSDFSphere
- * @brief   Sphere of a given radius about a centre (exact distance).
+ * @brief   A sphere of a given radius about a centre (exact distance).
  *
- * Parameters (numbers or time expressions, see vtkSDFNode):
+ * Parameters (numbers or time expressions, see vtkSDFNode), in the call order of
+ * sdfSphere() of Shaders/sdf/sdfPrimitives.glsl:
  *   - `center` (vec3, any, default 0, 0, 0)
- *   - `radius` (float, positive, default 1.0)
+ *   - `radius` (float, positive, default 1)
  *
  * JSON: `{"type": "sphere", "center": [0, 5, 0], "radius": 3}`
- * The formula is written once in Shaders/sdf/sdfPrimitives.glsl and shared by the CPU
- * evaluation and the GPU tracer.
+ * The class is declared once (vtkSDFPrimitive): the CPU evaluation, the GPU tracer,
+ * the JSON keys and the ParaView source all call or follow sdfSphere.
  */
 #ifndef vtkSDFSphere_h
 #define vtkSDFSphere_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFPrimitive.h"
 
-class SDFTRACECORE_EXPORT vtkSDFSphere : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFSphere : public vtkSDFPrimitive
 {
 public:
   static vtkSDFSphere* New();
-  vtkTypeMacro(vtkSDFSphere, vtkSDFNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "sphere"; }
-  double GetLipschitz() override { return 1.0; }
-  bool ComputeBounds(double bounds[6]) override;
+  vtkTypeMacro(vtkSDFSphere, vtkSDFPrimitive);
 
   ///@{
   /** Typed access to the parameters. */
   void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]);
+  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
   void SetRadius(double v) { this->SetParameter("radius", v); }
   double GetRadius() { return this->GetParameter("radius"); }
   ///@}
 
 #ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
+  vtkSDFPrimitiveEvaluateMacro();
 #endif
 
 protected:
   vtkSDFSphere();
   ~vtkSDFSphere() override = default;
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
+  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
 
 private:
   vtkSDFSphere(const vtkSDFSphere&) = delete;

@@ -1,69 +1,27 @@
 #include "vtkSDFTorus.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFPrimitiveDefinition.h"
 
-#include <algorithm>
-
-vtkStandardNewMacro(vtkSDFTorus);
-
-using sdftrace::SetBox;
-
-//------------------------------------------------------------------------------
-vtkSDFTorus::vtkSDFTorus()
+namespace
 {
-  this->AddParameter("center", 0, 0, 0, ANY);
-  this->AddParameter("majorRadius", 1.0, POSITIVE);
-  this->AddParameter("minorRadius", 0.25, POSITIVE);
+const vtkSDFPrimitiveDeclaration Declaration = { "torus",
+  "A torus about the Y axis: majorRadius from the centre to the tube centre, minorRadius of the "
+  "tube (exact distance).",
+  {
+    { "center", 3, { 0, 0, 0 }, vtkSDFNode::ANY },
+    { "majorRadius", 1, { 1 }, vtkSDFNode::POSITIVE },
+    { "minorRadius", 1, { 0.25 }, vtkSDFNode::POSITIVE },
+  } };
 }
 
-//------------------------------------------------------------------------------
-float vtkSDFTorus::Evaluate(const glm::vec3& p) const
-{
-  using namespace sdftrace::glsl;
-  return sdfTorus(p - this->PackedVec3(0), this->PackedFloat(3), this->PackedFloat(4));
-}
+vtkSDFPrimitiveDefinitionMacro(vtkSDFTorus, sdfTorus, Declaration);
 
 //------------------------------------------------------------------------------
-void vtkSDFTorus::WriteGLSL(
-  vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
+bool vtkSDFTorus::ComputeExtent(glm::vec3& lo, glm::vec3& hi) const
 {
-  floatBody = "  return sdfTorus(p - " + w->UniformVec3(o + 0) + ", " + w->Uniform(o + 3) + ", " +
-    w->Uniform(o + 4) + ");\n";
-}
-
-//------------------------------------------------------------------------------
-bool vtkSDFTorus::ComputeBounds(double b[6])
-{
-  this->Update();
-  const glm::vec3 c = this->PackedVec3(0);
-  const float R = this->PackedFloat(3) + this->PackedFloat(4);
   const float r = this->PackedFloat(4);
-  SetBox(b, c - glm::vec3(R, r, R), c + glm::vec3(R, r, R));
+  const float R = this->PackedFloat(3) + r;
+  hi = glm::vec3(R, r, R);
+  lo = -hi;
   return true;
-}
-
-void vtkSDFTorus::GetCenter(double v[3])
-{
-  for (int i = 0; i < 3; ++i)
-  {
-    v[i] = this->GetParameter("center", i);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFTorus::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFTorus::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = this->vtkSDFTorus::Evaluate(p[i]);
-  }
 }

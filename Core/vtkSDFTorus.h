@@ -1,38 +1,34 @@
 /**
  * @class   vtkSDFTorus
- * @brief   Torus in the XZ plane about a centre: major radius (centre to tube centre) and minor
- * (tube) radius (exact distance).
+ * @brief   A torus about the Y axis: majorRadius from the centre to the tube centre, minorRadius of
+ * the tube (exact distance).
  *
- * Parameters (numbers or time expressions, see vtkSDFNode):
+ * Parameters (numbers or time expressions, see vtkSDFNode), in the call order of
+ * sdfTorus() of Shaders/sdf/sdfPrimitives.glsl:
  *   - `center` (vec3, any, default 0, 0, 0)
- *   - `majorRadius` (float, positive, default 1.0)
+ *   - `majorRadius` (float, positive, default 1)
  *   - `minorRadius` (float, positive, default 0.25)
  *
  * JSON: `{"type": "torus", "majorRadius": 5, "minorRadius": 3}`
- * The formula is written once in Shaders/sdf/sdfPrimitives.glsl and shared by the CPU
- * evaluation and the GPU tracer.
+ * The class is declared once (vtkSDFPrimitive): the CPU evaluation, the GPU tracer,
+ * the JSON keys and the ParaView source all call or follow sdfTorus.
  */
 #ifndef vtkSDFTorus_h
 #define vtkSDFTorus_h
 
 #include "SDFTraceCoreModule.h" // export macro
-#include "vtkSDFNode.h"
+#include "vtkSDFPrimitive.h"
 
-class SDFTRACECORE_EXPORT vtkSDFTorus : public vtkSDFNode
+class SDFTRACECORE_EXPORT vtkSDFTorus : public vtkSDFPrimitive
 {
 public:
   static vtkSDFTorus* New();
-  vtkTypeMacro(vtkSDFTorus, vtkSDFNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "torus"; }
-  double GetLipschitz() override { return 1.0; }
-  bool ComputeBounds(double bounds[6]) override;
+  vtkTypeMacro(vtkSDFTorus, vtkSDFPrimitive);
 
   ///@{
   /** Typed access to the parameters. */
   void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]);
+  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
   void SetMajorRadius(double v) { this->SetParameter("majorRadius", v); }
   double GetMajorRadius() { return this->GetParameter("majorRadius"); }
   void SetMinorRadius(double v) { this->SetParameter("minorRadius", v); }
@@ -40,15 +36,13 @@ public:
   ///@}
 
 #ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
+  vtkSDFPrimitiveEvaluateMacro();
 #endif
 
 protected:
   vtkSDFTorus();
   ~vtkSDFTorus() override = default;
-  void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
-    std::string& floatBody, std::string& colorBody) override;
+  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
 
 private:
   vtkSDFTorus(const vtkSDFTorus&) = delete;

@@ -31,6 +31,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFDefaultScene.h"
 #include "vtkSDFMapper.h"
 #include "vtkSDFNode.h"
@@ -38,7 +39,6 @@
 #include "vtkSDFPlane.h"
 #include "vtkSDFScene.h"
 #include "vtkSDFSceneBuilder.h"
-#include "vtkSDFUnion.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -257,7 +257,7 @@ int SimulateCommand(int argc, char** argv)
   int planes = 0;
   if (ground)
   {
-    auto both = vtkSmartPointer<vtkSDFUnion>::New();
+    auto both = vtkSmartPointer<vtkSDFBoolean>::New();
     both->AddChild(sdf);
     for (int i = 0; i < scene->GetNumberOfProps(); ++i)
     {

@@ -28,7 +28,7 @@ scene = sdftrace.vtkSDFDefaultScene.CreateScene()
 ground = sdftrace.vtkSDFPlane()
 ground.SetNormal(0.0, 1.0, 0.0)
 ground.SetOffset(-20.5)
-collider = sdftrace.vtkSDFUnion()
+collider = sdftrace.vtkSDFBoolean()
 collider.AddChild(scene.GetSDF())
 collider.AddChild(ground)
 

@@ -91,3 +91,18 @@ float sdfBlobTerm(vec3 p, vec3 s)
   vec3 d = p - s;
   return 1.0f / max(dot(d, d), 1e-20f);
 }
+
+// Hexagonal prism along Y: a regular hexagon in the XZ plane with apothem r (flat sides
+// facing +-Z, corners on +-X at 2r / sqrt(3)), extruded to half height h. The fold by
+// the 30-degree mirror maps every point of the hexagon's plane into the sector of the
+// side facing +Z; the distance to that side's segment then holds for the whole hexagon.
+float sdfHexPrism(vec3 p, float r, float h)
+{
+  vec2 k = vec2(-0.866025404f, 0.5f);
+  vec2 q = abs(vec2(p.x, p.z));
+  q = q - 2.0f * min(dot(k, q), 0.0f) * k;
+  float side = 0.577350269f * r;
+  vec2 e = q - vec2(clamp(q.x, -side, side), r);
+  vec2 d = vec2(length(e) * sign(q.y - r), abs(p.y) - h);
+  return min(max(d.x, d.y), 0.0f) + length(max(d, vec2(0.0f)));
+}

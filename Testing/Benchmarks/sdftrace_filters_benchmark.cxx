@@ -380,6 +380,7 @@ int main(int argc, char** argv)
 
   // Evaluation alone, one thread, random points in the scene's box: what every filter's
   // inner loop costs per point.
+  double evaluateNs = 0.0;
   {
     double b[6];
     bounds(64, b);
@@ -422,6 +423,7 @@ int main(int argc, char** argv)
       });
     const double batchNs =
       perPoint([&]() { sdf->EvaluateMany(points.data(), values.data(), points.size()); });
+    evaluateNs = scalarNs;
     std::printf("Evaluation of the SDF, one thread, ns per point: vtkImplicitFunction::"
                 "FunctionValue %.1f, Evaluate %.1f, EvaluateMany (batches of %d) %.1f "
                 "(checksum %g)\n\n",
@@ -439,6 +441,10 @@ int main(int argc, char** argv)
     base = Best(repeat, vtkSample(sampleSize, false));
     row("sampling", sampleSize, "vtkSampleFunction (float, no normals)", base, 0.0);
   }
+  // What a VTK user pays per point handing the tree to vtkSampleFunction, by CPU time (its
+  // threads included), against one thread's Evaluate on random points above.
+  const auto vtkPerPoint = [&](const Result& r)
+  { return r.Ok && r.Evaluations > 0 ? 1e6 * r.CpuMs / static_cast<double>(r.Evaluations) : 0.0; };
   const Result dense = Best(repeat, ourSample(sampleSize, false));
   row("sampling", sampleSize, "vtkSDFSampler", dense, base.Ok ? base.Ms : 0.0);
   const Result band = Best(repeat, ourSample(sampleSize, true));
@@ -522,6 +528,12 @@ int main(int argc, char** argv)
     }
   }
 #endif
+  if (base.Ok && evaluateNs > 0.0)
+  {
+    std::printf("\nvtkSampleFunction on the tree (FunctionValue per point): %.1f ns of CPU per "
+                "point, %.2fx Evaluate (%.1f ns)\n",
+      vtkPerPoint(base), vtkPerPoint(base) / evaluateNs, evaluateNs);
+  }
   std::printf(
     "\nspeed-up: wall-clock ratio to the row marked base. CPU ms: user + system time "
     "of all threads. peak MiB: growth of the resident set of the process that ran the "

@@ -14,14 +14,14 @@
 #include "vtkSDFBend.h"
 #include "vtkSDFBlend.h"
 #include "vtkSDFBlobs.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFBox.h"
 #include "vtkSDFCappedCylinder.h"
 #include "vtkSDFCapsule.h"
 #include "vtkSDFCone.h"
 #include "vtkSDFCylinder.h"
-#include "vtkSDFDifference.h"
 #include "vtkSDFEllipsoid.h"
-#include "vtkSDFIntersection.h"
+#include "vtkSDFHexPrism.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFNodeFactory.h"
 #include "vtkSDFNonUniformScale.h"
@@ -31,14 +31,11 @@
 #include "vtkSDFRound.h"
 #include "vtkSDFRoundedBox.h"
 #include "vtkSDFScale.h"
-#include "vtkSDFSmoothDifference.h"
-#include "vtkSDFSmoothIntersection.h"
-#include "vtkSDFSmoothUnion.h"
+#include "vtkSDFSmoothBoolean.h"
 #include "vtkSDFSphere.h"
 #include "vtkSDFTorus.h"
 #include "vtkSDFTranslate.h"
 #include "vtkSDFTwist.h"
-#include "vtkSDFUnion.h"
 
 #include <glm/glm.hpp>
 
@@ -52,12 +49,13 @@
 #include <utility>
 #include <vector>
 
-namespace sdftest {
+namespace sdftest
+{
 using dvec3 = glm::dvec3;
 using NodePtr = vtkSmartPointer<vtkSDFNode>;
 constexpr double Pi = 3.14159265358979323846;
 
-template<class T>
+template <class T>
 vtkSmartPointer<T> Make()
 {
   return vtkSmartPointer<T>::New();
@@ -110,10 +108,12 @@ public:
   }
   dvec3 Direction()
   {
-    for (;;) {
+    for (;;)
+    {
       dvec3 d(this->Uniform(-1, 1), this->Uniform(-1, 1), this->Uniform(-1, 1));
       double l = glm::length(d);
-      if (l > 1e-3 && l <= 1.0) {
+      if (l > 1e-3 && l <= 1.0)
+      {
         return d / l;
       }
     }
@@ -129,7 +129,8 @@ private:
 inline std::array<double, 6> ScaledBox(const double b[6], double s, double minHalf = 0.0)
 {
   std::array<double, 6> o;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     const double c = 0.5 * (b[2 * i] + b[2 * i + 1]);
     const double h = std::max(0.5 * (b[2 * i + 1] - b[2 * i]) * s, minHalf);
     o[2 * i] = c - h;
@@ -157,11 +158,13 @@ inline double BoxDistance(const dvec3& p, const dvec3& c, const dvec3& h)
 {
   const dvec3 q = p - c;
   const dvec3 nearest = glm::clamp(q, -h, h);
-  if (nearest != q) {
+  if (nearest != q)
+  {
     return glm::length(q - nearest);
   }
   double inside = std::numeric_limits<double>::max();
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     inside = std::min(inside, h[i] - std::abs(q[i]));
   }
   return -inside;
@@ -181,14 +184,17 @@ inline double SegmentDistance(const dvec3& p, const dvec3& a, const dvec3& b)
 {
   const dvec3 ab = b - a;
   const double len2 = glm::dot(ab, ab);
-  if (len2 == 0.0) {
+  if (len2 == 0.0)
+  {
     return glm::length(p - a);
   }
   const double t = glm::dot(p - a, ab) / len2;
-  if (t <= 0.0) {
+  if (t <= 0.0)
+  {
     return glm::length(p - a);
   }
-  if (t >= 1.0) {
+  if (t >= 1.0)
+  {
     return glm::length(p - b);
   }
   return glm::length(glm::cross(p - a, ab)) / std::sqrt(len2);
@@ -217,17 +223,20 @@ inline double RevolvedPolygonDistance(const dvec3& p, const std::vector<glm::dve
   double outside = std::numeric_limits<double>::max();
   double surface = std::numeric_limits<double>::max();
   const size_t n = poly.size();
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < n; ++i)
+  {
     const glm::dvec2 a = poly[i];
     const glm::dvec2 b = poly[(i + 1) % n];
     const glm::dvec2 e = b - a;
     const double cross = e.x * (q.y - a.y) - e.y * (q.x - a.x);
-    if (cross < 0.0) {
+    if (cross < 0.0)
+    {
       inside = false;
     }
     const double d = Segment2Distance(q, a, b);
     outside = std::min(outside, d);
-    if (!(a.x == 0.0 && b.x == 0.0)) {
+    if (!(a.x == 0.0 && b.x == 0.0))
+    {
       surface = std::min(surface, d);
     }
   }
@@ -249,6 +258,31 @@ inline double CappedCylinderDistance(const dvec3& p, const dvec3& c, double r, d
 inline double InfiniteCylinderDistance(const dvec3& p, const dvec3& c, double r)
 {
   return std::hypot(p.x - c.x, p.z - c.z) - r;
+}
+
+/**
+ * Hexagonal prism along Y, apothem r, corners on +-X: the signed distance to the hexagon
+ * (its six edges as segments) combined with the slab |y| <= h like a capped cylinder.
+ */
+inline double HexPrismDistance(const dvec3& p, const dvec3& c, double r, double h)
+{
+  const glm::dvec2 q(p.x - c.x, p.z - c.z);
+  const double corner = 2.0 * r / std::sqrt(3.0);
+  double edge = 1e300;
+  bool inside = true;
+  for (int i = 0; i < 6; ++i)
+  {
+    const double a0 = i * Pi / 3.0;
+    const double a1 = (i + 1) * Pi / 3.0;
+    const glm::dvec2 v0 = corner * glm::dvec2(std::cos(a0), std::sin(a0));
+    const glm::dvec2 v1 = corner * glm::dvec2(std::cos(a1), std::sin(a1));
+    const glm::dvec2 e = v1 - v0;
+    const double t = glm::clamp(glm::dot(q - v0, e) / glm::dot(e, e), 0.0, 1.0);
+    edge = std::min(edge, glm::length(q - v0 - t * e));
+    inside = inside && (e.x * (q.y - v0.y) - e.y * (q.x - v0.x)) >= 0.0;
+  }
+  const glm::dvec2 d(inside ? -edge : edge, std::abs(p.y - c.y) - h);
+  return std::min(std::max(d.x, d.y), 0.0) + glm::length(glm::max(d, glm::dvec2(0.0)));
 }
 
 inline double PlaneDistance(const dvec3& p, const dvec3& n, double offset)
@@ -273,13 +307,16 @@ inline double EllipsoidTrueDistance(const dvec3& p, const dvec3& c, const dvec3&
   // Reflect into the positive octant and nudge zero components (the root formula needs
   // q_i != 0 along the smallest axis; a 1e-12 nudge moves the distance by less).
   dvec3 q = glm::abs(p - c);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     q[i] = std::max(q[i], 1e-12);
   }
   const double rmin = std::min({ r.x, r.y, r.z });
-  auto F = [&](double t) {
+  auto F = [&](double t)
+  {
     double s = 0.0;
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3; ++i)
+    {
       const double v = r[i] * q[i] / (r[i] * r[i] + t);
       s += v * v;
     }
@@ -287,16 +324,19 @@ inline double EllipsoidTrueDistance(const dvec3& p, const dvec3& c, const dvec3&
   };
   double lo = -rmin * rmin * (1.0 - 1e-15);
   double hi = std::max(1.0, glm::length(q) * std::max({ r.x, r.y, r.z }));
-  while (F(hi) > 0.0) {
+  while (F(hi) > 0.0)
+  {
     hi *= 2.0;
   }
-  for (int it = 0; it < 200; ++it) {
+  for (int it = 0; it < 200; ++it)
+  {
     const double mid = 0.5 * (lo + hi);
     (F(mid) > 0.0 ? lo : hi) = mid;
   }
   const double t = 0.5 * (lo + hi);
   dvec3 x;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i)
+  {
     x[i] = r[i] * r[i] * q[i] / (r[i] * r[i] + t);
   }
   return glm::length(q - x);
@@ -404,38 +444,61 @@ inline vtkSmartPointer<vtkSDFBlobs> Blobs(const std::vector<dvec3>& centres, dou
 {
   auto n = Make<vtkSDFBlobs>();
   n->SetThreshold(threshold);
-  for (const dvec3& c : centres) {
+  for (const dvec3& c : centres)
+  {
     n->AddCenter(c.x, c.y, c.z);
   }
   return n;
 }
 
 /** Any node type with the given children. */
-template<class T>
+template <class T>
 vtkSmartPointer<T> With(std::initializer_list<vtkSDFNode*> children)
 {
   auto n = Make<T>();
-  for (vtkSDFNode* c : children) {
+  for (vtkSDFNode* c : children)
+  {
     n->AddChild(c);
   }
   return n;
 }
 
-template<class T>
+/** A fold family's node with its operation set (e.g. vtkSDFBoolean::INTERSECTION). */
+template <class T>
+vtkSmartPointer<T> MakeOp(int operation)
+{
+  auto n = Make<T>();
+  n->SetOperation(operation);
+  return n;
+}
+
+/** A fold family's node with its operation and children. */
+template <class T>
+vtkSmartPointer<T> WithOp(int operation, std::initializer_list<vtkSDFNode*> children)
+{
+  auto n = MakeOp<T>(operation);
+  for (vtkSDFNode* c : children)
+  {
+    n->AddChild(c);
+  }
+  return n;
+}
+
+template <class T>
 vtkSmartPointer<T> Param(vtkSmartPointer<T> n, const char* name, double v)
 {
   n->SetParameter(name, v);
   return n;
 }
 
-template<class T>
+template <class T>
 vtkSmartPointer<T> Param(vtkSmartPointer<T> n, const char* name, dvec3 v)
 {
   n->SetParameter(name, v.x, v.y, v.z);
   return n;
 }
 
-template<class T>
+template <class T>
 vtkSmartPointer<T> Expr(vtkSmartPointer<T> n, const char* name, int c, const char* e)
 {
   n->SetParameterExpression(name, c, e);
@@ -452,7 +515,7 @@ inline NodePtr SeedScene()
   auto blend =
     With<vtkSDFBlend>({ RoundedBox(dvec3(0.0), dvec3(6, 3, 3), 0.5), Torus(dvec3(0.0), 5.0, 3.0) });
   blend->SetParameterExpression("factor", 0, "sin(t)*0.5+0.5");
-  return With<vtkSDFUnion>({ lifted, twist, blend });
+  return With<vtkSDFBoolean>({ lifted, twist, blend });
 }
 
 //------------------------------------------------------------------------------
@@ -475,14 +538,14 @@ public:
   size_t Count() const { return this->Messages.size(); }
   bool Contains(const std::string& s) const
   {
-    return std::any_of(this->Messages.begin(), this->Messages.end(), [&](const std::string& m) {
-      return m.find(s) != std::string::npos;
-    });
+    return std::any_of(this->Messages.begin(), this->Messages.end(),
+      [&](const std::string& m) { return m.find(s) != std::string::npos; });
   }
   std::string All() const
   {
     std::string all;
-    for (const std::string& m : this->Messages) {
+    for (const std::string& m : this->Messages)
+    {
       all += m;
     }
     return all;
@@ -519,77 +582,65 @@ struct Case
 inline std::vector<Case> Catalogue()
 {
   std::vector<Case> cases;
-  auto add = [&](std::string name,
-               std::function<NodePtr()> build,
-               bool exact,
-               std::function<double(const dvec3&)> distance = nullptr,
-               double time = 0.0) {
+  auto add = [&](std::string name, std::function<NodePtr()> build, bool exact,
+               std::function<double(const dvec3&)> distance = nullptr, double time = 0.0) {
     cases.push_back({ std::move(name), std::move(build), time, exact, std::move(distance) });
   };
   const dvec3 c(0.3, -0.2, 0.5);
 
   // Primitives.
   add(
-    "sphere",
-    [=] { return Sphere(c, 1.3); },
-    true,
+    "sphere", [=] { return Sphere(c, 1.3); }, true,
     [=](const dvec3& p) { return SphereDistance(p, c, 1.3); });
   add(
-    "box",
-    [=] { return Box(c, dvec3(1.0, 0.5, 1.5)); },
-    true,
+    "box", [=] { return Box(c, dvec3(1.0, 0.5, 1.5)); }, true,
     [=](const dvec3& p) { return BoxDistance(p, c, dvec3(1.0, 0.5, 1.5)); });
   add(
-    "roundedBox",
-    [=] { return RoundedBox(c, dvec3(0.8, 0.4, 1.2), 0.3); },
-    true,
+    "roundedBox", [=] { return RoundedBox(c, dvec3(0.8, 0.4, 1.2), 0.3); }, true,
     [=](const dvec3& p) { return BoxDistance(p, c, dvec3(0.8, 0.4, 1.2)) - 0.3; });
   add(
-    "torus",
-    [=] { return Torus(c, 1.5, 0.4); },
-    true,
+    "torus", [=] { return Torus(c, 1.5, 0.4); }, true,
     [=](const dvec3& p) { return TorusDistance(p, c, 1.5, 0.4); });
   add(
-    "capsule",
-    [] { return Capsule(dvec3(-1, 0.5, 0.2), dvec3(1, -0.3, 0.7), 0.45); },
-    true,
-    [](const dvec3& p) {
-      return CapsuleDistance(p, dvec3(-1, 0.5, 0.2), dvec3(1, -0.3, 0.7), 0.45);
-    });
+    "capsule", [] { return Capsule(dvec3(-1, 0.5, 0.2), dvec3(1, -0.3, 0.7), 0.45); }, true,
+    [](const dvec3& p)
+    { return CapsuleDistance(p, dvec3(-1, 0.5, 0.2), dvec3(1, -0.3, 0.7), 0.45); });
   add(
-    "cappedCylinder",
-    [=] { return CappedCylinder(c, 0.9, 1.4); },
-    true,
+    "cappedCylinder", [=] { return CappedCylinder(c, 0.9, 1.4); }, true,
     [=](const dvec3& p) { return CappedCylinderDistance(p, c, 0.9, 1.4); });
   add(
-    "cylinder",
-    [=] { return Cylinder(c, 0.7); },
-    true,
+    "cylinder", [=] { return Cylinder(c, 0.7); }, true,
     [=](const dvec3& p) { return InfiniteCylinderDistance(p, c, 0.7); });
   add(
-    "cone",
-    [=] { return Cone(c, 1.2, 1.0, 0.25); },
-    true,
+    "cone", [=] { return Cone(c, 1.2, 1.0, 0.25); }, true,
     [=](const dvec3& p) { return ConeDistance(p, c, 1.2, 1.0, 0.25); });
   add(
-    "coneInverted",
-    [=] { return Cone(c, 0.8, 0.0, 1.1); },
-    true,
+    "coneInverted", [=] { return Cone(c, 0.8, 0.0, 1.1); }, true,
     [=](const dvec3& p) { return ConeDistance(p, c, 0.8, 0.0, 1.1); });
   add(
-    "plane",
-    [] { return Plane(dvec3(1, 2, -2), 0.4); },
-    true,
+    "hexPrism",
+    [=]
+    {
+      auto n = Make<vtkSDFHexPrism>();
+      n->SetCenter(c.x, c.y, c.z);
+      n->SetRadius(0.8);
+      n->SetHalfHeight(1.1);
+      return n;
+    },
+    true, [=](const dvec3& p) { return HexPrismDistance(p, c, 0.8, 1.1); });
+  add(
+    "plane", [] { return Plane(dvec3(1, 2, -2), 0.4); }, true,
     [](const dvec3& p) { return PlaneDistance(p, dvec3(1, 2, -2), 0.4); });
   add(
     "ellipsoid", [=] { return Ellipsoid(c, dvec3(2.0, 1.0, 0.5)); }, false);
-  for (int n = 1; n <= 4; ++n) {
+  for (int n = 1; n <= 4; ++n)
+  {
     add(
       "blobs" + std::to_string(n),
-      [n] {
-        std::vector<dvec3> centres = {
-          { -0.8, 0, 0 }, { 0.9, 0.2, 0 }, { 0, 1.1, 0.3 }, { 0.2, -0.4, -1.0 }
-        };
+      [n]
+      {
+        std::vector<dvec3> centres = { { -0.8, 0, 0 }, { 0.9, 0.2, 0 }, { 0, 1.1, 0.3 },
+          { 0.2, -0.4, -1.0 } };
         centres.resize(static_cast<size_t>(n));
         return Blobs(centres, -0.6);
       },
@@ -599,116 +650,118 @@ inline std::vector<Case> Catalogue()
   // Operators.
   add(
     "union",
-    [] {
-      return With<vtkSDFUnion>(
+    []
+    {
+      return With<vtkSDFBoolean>(
         { Sphere(dvec3(-0.6, 0, 0), 1.0), Box(dvec3(0.8, 0.2, 0), dvec3(0.6, 0.9, 0.5)) });
     },
     false,
-    [](const dvec3& p) {
+    [](const dvec3& p)
+    {
       return std::min(SphereDistance(p, dvec3(-0.6, 0, 0), 1.0),
         BoxDistance(p, dvec3(0.8, 0.2, 0), dvec3(0.6, 0.9, 0.5)));
     });
   add(
     "intersection",
-    [] {
-      return With<vtkSDFIntersection>(
+    []
+    {
+      return WithOp<vtkSDFBoolean>(vtkSDFBoolean::INTERSECTION,
         { Sphere(dvec3(0.0), 1.2), Box(dvec3(0.5, 0, 0), dvec3(1, 1, 0.6)) });
     },
     false);
   add(
     "difference",
-    [] {
-      return With<vtkSDFDifference>(
+    []
+    {
+      return WithOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE,
         { Box(dvec3(0.0), dvec3(1.0)), Sphere(dvec3(0.6, 0.6, 0.6), 0.9) });
     },
     false);
   add(
     "smoothUnion",
-    [] {
-      return Param(With<vtkSDFSmoothUnion>(
+    []
+    {
+      return Param(With<vtkSDFSmoothBoolean>(
                      { Sphere(dvec3(-0.7, 0, 0), 0.8), Torus(dvec3(0.6, 0, 0), 0.8, 0.3) }),
-        "radius",
-        0.6);
+        "radius", 0.6);
     },
     false);
   add(
     "smoothIntersection",
-    [] {
-      return Param(With<vtkSDFSmoothIntersection>(
+    []
+    {
+      return Param(WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_INTERSECTION,
                      { Sphere(dvec3(0.0), 1.2), Box(dvec3(0.4, 0, 0), dvec3(1, 0.8, 0.7)) }),
-        "radius",
-        0.4);
+        "radius", 0.4);
     },
     false);
   add(
     "smoothDifference",
-    [] {
-      return Param(With<vtkSDFSmoothDifference>(
+    []
+    {
+      return Param(WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_DIFFERENCE,
                      { Box(dvec3(0.0), dvec3(1.0)), Sphere(dvec3(0.8, 0.8, 0), 0.8) }),
-        "radius",
-        0.3);
+        "radius", 0.3);
     },
     false);
   add(
     "blend",
-    [] {
+    []
+    {
       return Param(With<vtkSDFBlend>({ RoundedBox(dvec3(0.0), dvec3(1.2, 0.6, 0.6), 0.1),
                      Torus(dvec3(0.0), 1.0, 0.5) }),
-        "factor",
-        0.35);
+        "factor", 0.35);
     },
     false);
   add(
     "round",
     [=] { return Param(With<vtkSDFRound>({ Box(c, dvec3(0.5, 0.7, 0.3)) }), "radius", 0.25); },
-    true,
-    [=](const dvec3& p) { return BoxDistance(p, c, dvec3(0.5, 0.7, 0.3)) - 0.25; });
+    true, [=](const dvec3& p) { return BoxDistance(p, c, dvec3(0.5, 0.7, 0.3)) - 0.25; });
   add(
-    "onion",
-    [=] { return Param(With<vtkSDFOnion>({ Sphere(c, 1.0) }), "thickness", 0.15); },
-    true,
+    "onion", [=] { return Param(With<vtkSDFOnion>({ Sphere(c, 1.0) }), "thickness", 0.15); }, true,
     [=](const dvec3& p) { return std::abs(SphereDistance(p, c, 1.0)) - 0.15; });
 
   // Transforms.
   add(
     "translate",
-    [] {
+    []
+    {
       return Param(
         With<vtkSDFTranslate>({ Torus(dvec3(0.0), 1.0, 0.3) }), "offset", dvec3(0.5, -1.0, 2.0));
     },
-    true,
-    [](const dvec3& p) { return TorusDistance(p, dvec3(0.5, -1.0, 2.0), 1.0, 0.3); });
+    true, [](const dvec3& p) { return TorusDistance(p, dvec3(0.5, -1.0, 2.0), 1.0, 0.3); });
   add(
     "rotate",
-    [] {
+    []
+    {
       auto r = With<vtkSDFRotate>({ Box(dvec3(0.4, 0, 0), dvec3(1.0, 0.3, 0.6)) });
       r->SetParameter("axis", 1, 2, 3);
       r->SetParameter("angle", 37.0);
       return r;
     },
     true,
-    [](const dvec3& p) {
+    [](const dvec3& p)
+    {
       const glm::dmat3 R = Rotation(dvec3(1, 2, 3), 37.0);
       return BoxDistance(glm::transpose(R) * p, dvec3(0.4, 0, 0), dvec3(1.0, 0.3, 0.6));
     });
   add(
     "scaleUp",
-    [] {
+    []
+    {
       return Param(
         With<vtkSDFScale>({ Box(dvec3(0.2, 0, 0), dvec3(0.5, 0.3, 0.4)) }), "factor", 2.5);
     },
-    true,
-    [](const dvec3& p) { return BoxDistance(p, dvec3(0.5, 0, 0), dvec3(1.25, 0.75, 1.0)); });
+    true, [](const dvec3& p) { return BoxDistance(p, dvec3(0.5, 0, 0), dvec3(1.25, 0.75, 1.0)); });
   add(
     "scaleDown",
-    [] { return Param(With<vtkSDFScale>({ Torus(dvec3(0.0), 2.0, 0.5) }), "factor", 0.4); },
-    true,
+    [] { return Param(With<vtkSDFScale>({ Torus(dvec3(0.0), 2.0, 0.5) }), "factor", 0.4); }, true,
     [](const dvec3& p) { return TorusDistance(p, dvec3(0.0), 0.8, 0.2); });
   add(
     "nonUniformScale",
-    [] {
-      return Param(With<vtkSDFNonUniformScale>({ Torus(dvec3(0.0), 1.0, 0.3) }),
-        "factors",
+    []
+    {
+      return Param(With<vtkSDFNonUniformScale>({ Torus(dvec3(0.0), 1.0, 0.3) }), "factors",
         dvec3(2.0, 1.0, 0.5));
     },
     false);
@@ -716,32 +769,32 @@ inline std::vector<Case> Catalogue()
   // Deformations.
   add(
     "twist",
-    [] {
+    []
+    {
       return Param(
         With<vtkSDFTwist>({ RoundedBox(dvec3(0.0), dvec3(0.6, 2.0, 0.3), 0.1) }), "rate", 0.8);
     },
     false);
   add(
     "twistTilted",
-    [] {
+    []
+    {
       auto t = With<vtkSDFTwist>({ Box(dvec3(0.2, 0.1, 0), dvec3(0.4, 1.5, 0.25)) });
       t->SetParameter("rate", -1.1);
       t->SetParameter("axis", 1, 1, 0.3);
       return t;
     },
     false);
-  for (double time : { 0.0, 0.4, 1.3, 2.9 }) {
+  for (double time : { 0.0, 0.4, 1.3, 2.9 })
+  {
     add(
       "twistTime" + std::to_string(static_cast<int>(time * 10)),
-      [] {
-        return Expr(With<vtkSDFTwist>({ RoundedBox(dvec3(0.0), dvec3(3, 20, 3), 0.5) }),
-          "rate",
-          0,
+      []
+      {
+        return Expr(With<vtkSDFTwist>({ RoundedBox(dvec3(0.0), dvec3(3, 20, 3), 0.5) }), "rate", 0,
           "sin(4*t)/10");
       },
-      false,
-      nullptr,
-      time);
+      false, nullptr, time);
   }
   add(
     "bend",
@@ -749,34 +802,34 @@ inline std::vector<Case> Catalogue()
     false);
   add(
     "bendOffset",
-    [] {
+    []
+    {
       return Param(
         With<vtkSDFBend>({ Capsule(dvec3(-1, 1, 0), dvec3(1.5, 1, 0.2), 0.3) }), "rate", -0.9);
     },
     false);
 
   // Nested trees.
-  for (double time : { 0.0, 0.7, 2.2 }) {
+  for (double time : { 0.0, 0.7, 2.2 })
+  {
     add(
-      "seed" + std::to_string(static_cast<int>(time * 10)),
-      [] { return SeedScene(); },
-      false,
-      nullptr,
-      time);
+      "seed" + std::to_string(static_cast<int>(time * 10)), [] { return SeedScene(); }, false,
+      nullptr, time);
   }
   add(
     "twistOfBlobsUnion",
-    [] {
-      auto su = Param(With<vtkSDFSmoothUnion>({ Blobs({ { -0.5, 0, 0 }, { 0.5, 0.3, 0 } }, -0.3),
+    []
+    {
+      auto su = Param(With<vtkSDFSmoothBoolean>({ Blobs({ { -0.5, 0, 0 }, { 0.5, 0.3, 0 } }, -0.3),
                         Box(dvec3(0, -0.8, 0), dvec3(0.3, 0.6, 0.3)) }),
-        "radius",
-        0.3);
+        "radius", 0.3);
       return Param(With<vtkSDFTwist>({ su }), "rate", 1.2);
     },
     false);
   add(
     "bendOfTwist",
-    [] {
+    []
+    {
       auto t = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(1.5, 0.2, 0.4)) }), "rate", 1.5);
       t->SetParameter("axis", 1, 0, 0);
       return Param(With<vtkSDFBend>({ t }), "rate", 0.5);
@@ -784,7 +837,8 @@ inline std::vector<Case> Catalogue()
     false);
   add(
     "scaledTwist",
-    [] {
+    []
+    {
       auto t = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(0.5, 1.0, 0.2)) }), "rate", 0.9);
       auto s = Param(With<vtkSDFNonUniformScale>({ t }), "factors", dvec3(0.5, 1.5, 1.0));
       return Param(With<vtkSDFScale>({ s }), "factor", 1.7);
@@ -792,7 +846,8 @@ inline std::vector<Case> Catalogue()
     false);
   add(
     "roundOnionBend",
-    [] {
+    []
+    {
       auto b = Param(With<vtkSDFBend>({ Box(dvec3(0.0), dvec3(1.5, 0.3, 0.3)) }), "rate", 0.6);
       auto o = Param(With<vtkSDFOnion>({ b }), "thickness", 0.05);
       return Param(With<vtkSDFRound>({ o }), "radius", 0.1);
@@ -800,25 +855,28 @@ inline std::vector<Case> Catalogue()
     false);
   add(
     "blendTwistTorus",
-    [] {
+    []
+    {
       auto t = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(0.4, 1.0, 0.4)) }), "rate", 1.0);
       return Expr(
         With<vtkSDFBlend>({ t, Torus(dvec3(0.0), 1.0, 0.3) }), "factor", 0, "0.5+0.5*sin(t)");
     },
-    false,
-    nullptr,
-    0.9);
+    false, nullptr, 0.9);
   add(
     "csgMix",
-    [] {
+    []
+    {
       auto rot = With<vtkSDFRotate>({ CappedCylinder(dvec3(0.0), 0.4, 1.5) });
       rot->SetParameter("axis", 1, 0, 0);
       rot->SetParameter("angle", 90);
-      auto diff = With<vtkSDFSmoothDifference>({ RoundedBox(dvec3(0.0), dvec3(1.0), 0.1), rot });
-      auto inter = With<vtkSDFSmoothIntersection>({ diff, Sphere(dvec3(0.0), 1.4) });
+      auto diff = WithOp<vtkSDFSmoothBoolean>(
+        vtkSDFSmoothBoolean::SMOOTH_DIFFERENCE, { RoundedBox(dvec3(0.0), dvec3(1.0), 0.1), rot });
+      auto inter = WithOp<vtkSDFSmoothBoolean>(
+        vtkSDFSmoothBoolean::SMOOTH_INTERSECTION, { diff, Sphere(dvec3(0.0), 1.4) });
       auto cone = Param(
         With<vtkSDFTranslate>({ Cone(dvec3(0.0), 0.5, 0.5, 0.0) }), "offset", dvec3(0, 1.6, 0));
-      return With<vtkSDFUnion>({ inter, cone, Ellipsoid(dvec3(1.5, 0, 0), dvec3(0.3, 0.6, 0.2)) });
+      return With<vtkSDFBoolean>(
+        { inter, cone, Ellipsoid(dvec3(1.5, 0, 0), dvec3(0.3, 0.6, 0.2)) });
     },
     false);
   return cases;
@@ -828,33 +886,34 @@ inline std::vector<Case> Catalogue()
 inline NodePtr EveryNodeTree()
 {
   auto twist = Expr(With<vtkSDFTwist>({ RoundedBox(dvec3(0.0), dvec3(0.3, 1.0, 0.3), 0.1) }),
-    "rate",
-    0,
-    "sin(4*t)/10");
+    "rate", 0, "sin(4*t)/10");
   auto bend =
     Param(With<vtkSDFBend>({ Capsule(dvec3(-1, 0, 0), dvec3(1, 0, 0), 0.2) }), "rate", 0.3);
   auto rot = With<vtkSDFRotate>({ Torus(dvec3(0.0), 1.0, 0.2) });
   rot->SetParameter("axis", 1, 0, 0);
   rot->SetParameter("angle", 30);
   auto blend = With<vtkSDFBlend>({ rot, Ellipsoid(dvec3(0.0), dvec3(1.0, 0.5, 0.7)) });
-  auto su = With<vtkSDFSmoothUnion>({ twist, bend, blend });
-  auto inter = With<vtkSDFIntersection>(
+  auto su = With<vtkSDFSmoothBoolean>({ twist, bend, blend });
+  auto inter = WithOp<vtkSDFBoolean>(vtkSDFBoolean::INTERSECTION,
     { Cylinder(dvec3(0.0), 2.0), Plane(dvec3(0, 1, 0), 1.5), Box(dvec3(0.0), dvec3(3.0)) });
-  auto si = With<vtkSDFSmoothIntersection>({ inter, Sphere(dvec3(0.0), 2.5) });
-  auto diff = With<vtkSDFDifference>({ si, su });
+  auto si = WithOp<vtkSDFSmoothBoolean>(
+    vtkSDFSmoothBoolean::SMOOTH_INTERSECTION, { inter, Sphere(dvec3(0.0), 2.5) });
+  auto diff = WithOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE, { si, su });
+  auto hex = Make<vtkSDFHexPrism>();
+  hex->SetRadius(0.3);
   auto cone =
-    Param(With<vtkSDFTranslate>({ Cone(dvec3(0.0), 0.5, 0.4, 0.1) }), "offset", dvec3(3, 0, 0));
+    Param(With<vtkSDFTranslate>({ With<vtkSDFBoolean>({ Cone(dvec3(0.0), 0.5, 0.4, 0.1), hex }) }),
+      "offset", dvec3(3, 0, 0));
   auto onion =
     Param(With<vtkSDFOnion>({ CappedCylinder(dvec3(0.0), 0.5, 0.3) }), "thickness", 0.05);
   auto round = Param(With<vtkSDFRound>({ Box(dvec3(0.0), dvec3(0.2)) }), "radius", 0.1);
-  auto sd = With<vtkSDFSmoothDifference>({ onion, round });
+  auto sd = WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_DIFFERENCE, { onion, round });
   auto scale = Param(With<vtkSDFScale>({ sd }), "factor", 1.5);
   auto nus = Param(With<vtkSDFNonUniformScale>({ Blobs({ { 0, 0, 0 }, { 0.5, 0, 0 } }, -0.2) }),
-    "factors",
-    dvec3(1, 2, 1));
-  auto moved =
-    Param(With<vtkSDFTranslate>({ With<vtkSDFUnion>({ scale, nus }) }), "offset", dvec3(-3, 0, 0));
-  return With<vtkSDFUnion>({ diff, cone, moved });
+    "factors", dvec3(1, 2, 1));
+  auto moved = Param(
+    With<vtkSDFTranslate>({ With<vtkSDFBoolean>({ scale, nus }) }), "offset", dvec3(-3, 0, 0));
+  return With<vtkSDFBoolean>({ diff, cone, moved });
 }
 }
 

@@ -19,12 +19,14 @@
 
 using namespace sdftest;
 
-namespace {
+namespace
+{
 std::string Emit(vtkSDFNode* root, std::vector<float>* values = nullptr)
 {
   vtkNew<vtkSDFGLSLWriter> w;
   EXPECT_TRUE(w->AddScene(root, "sdfMap"));
-  if (values) {
+  if (values)
+  {
     w->CollectUniformValues(*values);
   }
   return w->GetSource();
@@ -37,8 +39,8 @@ int MaxUniformIndex(const std::string& source)
   const std::string body = source.substr(source.find("];") + 2);
   int m = -1;
   for (auto it = std::sregex_iterator(body.begin(), body.end(), index);
-       it != std::sregex_iterator();
-       ++it) {
+       it != std::sregex_iterator(); ++it)
+  {
     m = std::max(m, std::stoi((*it)[1].str()));
   }
   return m;
@@ -49,9 +51,11 @@ std::string FindValidator()
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "");
   std::string dir;
-  while (std::getline(dirs, dir, ':')) {
+  while (std::getline(dirs, dir, ':'))
+  {
     const std::string candidate = dir + "/glslangValidator";
-    if (!dir.empty() && access(candidate.c_str(), X_OK) == 0) {
+    if (!dir.empty() && access(candidate.c_str(), X_OK) == 0)
+    {
       return candidate;
     }
   }
@@ -60,9 +64,7 @@ std::string FindValidator()
 
 // Compiles a fragment shader around the source; returns the validator's exit status and
 // fills log with its output.
-int Validate(const std::string& validator,
-  const std::string& source,
-  const std::string& name,
+int Validate(const std::string& validator, const std::string& source, const std::string& name,
   std::string& log)
 {
   const std::string frag = std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/" + name + ".frag";
@@ -94,13 +96,9 @@ TEST(SDFGLSL, SourceHasEntriesLibraryAndUniforms)
   EXPECT_NE(src.find("uniform float sdfP[" + std::to_string(n) + "];"), std::string::npos);
   EXPECT_NE(src.find("float sdfMap(vec3 p)"), std::string::npos);
   EXPECT_NE(src.find("vec4 sdfMapc(vec3 p)"), std::string::npos);
-  for (const char* f : { "float sdfSphere(",
-         "float sdfCappedCone(",
-         "float sdfSmoothUnion(",
-         "float sdfClampToRegion(",
-         "vec3 sdfTwistY(",
-         "vec3 sdfBendZ(",
-         "float sdfBlobTerm(" }) {
+  for (const char* f : { "float sdfSphere(", "float sdfCappedCone(", "float sdfSmoothUnion(",
+         "float sdfClampToRegion(", "vec3 sdfTwistY(", "vec3 sdfBendZ(", "float sdfBlobTerm(" })
+  {
     EXPECT_NE(src.find(f), std::string::npos) << f;
   }
   EXPECT_NE(vtkSDFGLSLWriter::GetLibrarySource().find("float sdfBox("), std::string::npos);
@@ -118,7 +116,8 @@ TEST(SDFGLSL, SourceHasEntriesLibraryAndUniforms)
   static const std::regex def("\\n(float|vec4) (sdfN[0-9]+c?)\\(vec3 p\\)");
   int defs = 0;
   for (auto it = std::sregex_iterator(src.begin(), src.end(), def); it != std::sregex_iterator();
-       ++it, ++defs) {
+       ++it, ++defs)
+  {
     EXPECT_TRUE(names.insert((*it)[2].str()).second) << (*it)[2].str() << " defined twice";
   }
   EXPECT_GE(defs, 2 * 26);
@@ -131,7 +130,7 @@ TEST(SDFGLSL, UniformOffsetsMatchTheValues)
   // radius follow, then the box.
   auto sphere = Sphere(dvec3(1, 2, 3), 0.75);
   auto box = Box(dvec3(-1, 0, 0), dvec3(0.5, 0.25, 2.0));
-  auto u = With<vtkSDFUnion>({ sphere, box });
+  auto u = With<vtkSDFBoolean>({ sphere, box });
   std::vector<float> values;
   const std::string src = Emit(u, &values);
   EXPECT_NE(src.find("sdfSphere(p - vec3(sdfP[3], sdfP[4], sdfP[5]), sdfP[6])"), std::string::npos)
@@ -153,7 +152,7 @@ TEST(SDFGLSL, ParameterValuesChangeUniformsOnly)
   auto twist =
     Param(With<vtkSDFTwist>({ RoundedBox(dvec3(0.0), dvec3(1, 3, 1), 0.2) }), "rate", 0.1);
   auto blobs = Blobs({ { 0, 0, 0 }, { 1, 0, 0 } }, -0.5);
-  auto root = With<vtkSDFUnion>({ sphere, twist, blobs });
+  auto root = With<vtkSDFBoolean>({ sphere, twist, blobs });
   vtkNew<vtkSDFGLSLWriter> w;
   ASSERT_TRUE(w->AddScene(root, "sdfMap"));
   const std::string src0 = w->GetSource();
@@ -221,15 +220,16 @@ TEST(SDFGLSL, InlinedConstantsAreLiteralsAndTimeStaysUniform)
   const std::string body = src.substr(src.find(library) + library.size());
   std::set<int> used;
   for (auto it = std::sregex_iterator(body.begin(), body.end(), index);
-       it != std::sregex_iterator(); ++it) {
+       it != std::sregex_iterator(); ++it)
+  {
     used.insert(std::stoi((*it)[1].str()));
   }
   ASSERT_FALSE(used.empty());
-  for (int i : used) {
+  for (int i : used)
+  {
     EXPECT_TRUE(timeDependent[static_cast<size_t>(i)]) << "sdfP[" << i << "] is constant";
   }
-  const int dependent =
-    static_cast<int>(std::count(timeDependent.begin(), timeDependent.end(), 1));
+  const int dependent = static_cast<int>(std::count(timeDependent.begin(), timeDependent.end(), 1));
   EXPECT_GE(dependent, 2);
   EXPECT_LT(dependent, static_cast<int>(values.size()) / 3);
 
@@ -240,7 +240,8 @@ TEST(SDFGLSL, InlinedConstantsAreLiteralsAndTimeStaysUniform)
   std::set<float> packed(values.begin(), values.end());
   int literals = 0;
   for (auto it = std::sregex_iterator(body.begin(), body.end(), literal);
-       it != std::sregex_iterator(); ++it, ++literals) {
+       it != std::sregex_iterator(); ++it, ++literals)
+  {
     const float v = std::strtof((*it)[1].str().c_str(), nullptr);
     EXPECT_TRUE(packed.count(v)) << (*it)[1].str() << " is no packed value";
   }
@@ -259,15 +260,22 @@ TEST(SDFGLSL, InlinedConstantsAreLiteralsAndTimeStaysUniform)
   EXPECT_EQ(Emit(root).find("(2.5)"), std::string::npos);
 
   const std::string validator = FindValidator();
-  if (!validator.empty()) {
+  if (!validator.empty())
+  {
     std::string log;
     EXPECT_EQ(Validate(validator, edited, "inlined", log), 0) << log;
-    EXPECT_EQ(Validate(validator, [&]() {
-      vtkNew<vtkSDFGLSLWriter> w;
-      w->InlineConstantsOn();
-      EXPECT_TRUE(w->AddScene(EveryNodeTree(), "sdfMap"));
-      return w->GetSource();
-    }(), "inlined_every_node", log), 0) << log;
+    EXPECT_EQ(Validate(
+                validator,
+                [&]()
+                {
+                  vtkNew<vtkSDFGLSLWriter> w;
+                  w->InlineConstantsOn();
+                  EXPECT_TRUE(w->AddScene(EveryNodeTree(), "sdfMap"));
+                  return w->GetSource();
+                }(),
+                "inlined_every_node", log),
+      0)
+      << log;
   }
 }
 
@@ -275,9 +283,10 @@ TEST(SDFGLSL, InlinedConstantsAreLiteralsAndTimeStaysUniform)
 // A change of tree structure changes the source, and the structure key with it.
 TEST(SDFGLSL, StructureChangesChangeSourceAndKey)
 {
-  auto build = [] {
+  auto build = []
+  {
     auto blobs = Blobs({ { 0, 0, 0 }, { 1, 0, 0 } }, -0.5);
-    return With<vtkSDFUnion>({ Sphere(dvec3(0.0), 1.0), blobs });
+    return With<vtkSDFBoolean>({ Sphere(dvec3(0.0), 1.0), blobs });
   };
   auto root = build();
   const std::string src0 = Emit(root);
@@ -291,7 +300,8 @@ TEST(SDFGLSL, StructureChangesChangeSourceAndKey)
 
   std::set<std::string> sources = { src0 };
   std::set<std::string> keys = { key0 };
-  auto changed = [&](const char* what) {
+  auto changed = [&](const char* what)
+  {
     const std::string src = Emit(root);
     const std::string key = root->GetStructureKey();
     EXPECT_TRUE(sources.insert(src).second) << what << ": the source did not change";
@@ -331,7 +341,8 @@ TEST(SDFGLSL, IncompleteTreesAreRefused)
   ErrorCatcher errors(w);
   EXPECT_FALSE(w->AddScene(nullptr, "sdfMap"));
   EXPECT_FALSE(w->AddScene(Sphere(dvec3(0.0), 1), nullptr));
-  auto bad = With<vtkSDFUnion>({ Sphere(dvec3(0.0), 1), Make<vtkSDFDifference>() });
+  auto bad = With<vtkSDFBoolean>(
+    { Sphere(dvec3(0.0), 1), MakeOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE) });
   EXPECT_FALSE(w->AddScene(bad, "sdfMap"));
   EXPECT_TRUE(errors.Contains("difference")) << errors.All();
   EXPECT_EQ(w->GetSource().find("sdfMap"), std::string::npos);
@@ -370,7 +381,8 @@ TEST(SDFGLSL, SeveralScenesAndReset)
 TEST(SDFGLSL, EmittedSourceCompiles)
 {
   const std::string validator = FindValidator();
-  if (validator.empty()) {
+  if (validator.empty())
+  {
     GTEST_SKIP() << "glslangValidator not found (Debian package glslang-tools); the GLSL "
                     "compile check is skipped";
   }

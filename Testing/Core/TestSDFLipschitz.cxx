@@ -9,7 +9,8 @@
 
 using namespace sdftest;
 
-namespace {
+namespace
+{
 // The glm evaluation (after Update()) is what the tracer and the filters use; it equals
 // EvaluateFunction() and avoids the per-call Update() of the tree in these long loops.
 double Fast(vtkSDFNode* n, const dvec3& p)
@@ -20,7 +21,8 @@ double Fast(vtkSDFNode* n, const dvec3& p)
 std::array<double, 6> SampleBox(vtkSDFNode* n, double scale = 3.0)
 {
   double b[6];
-  if (!n->ComputeBounds(b)) {
+  if (!n->ComputeBounds(b))
+  {
     const double cube[6] = { -4, 4, -4, 4, -4, 4 };
     return ScaledBox(cube, scale / 3.0);
   }
@@ -53,17 +55,22 @@ void CheckLipschitz(const Case& c, double& worstRatio)
   Sampler s(2024);
   worstRatio = 0.0;
   const double steps[] = { 1e-3, 1e-2, 1e-1 };
-  for (int i = 0; i < 15000; ++i) {
+  for (int i = 0; i < 15000; ++i)
+  {
     const std::array<double, 6>& box = boxes[i % 3];
     const dvec3 x = s.InBox(box.data());
     dvec3 y;
-    if (i % 4 == 0) {
+    if (i % 4 == 0)
+    {
       y = s.InBox(box.data());
-    } else {
+    }
+    else
+    {
       y = ToFloat(x + s.Direction() * (steps[i % 4 - 1] * size));
     }
     const double dist = glm::length(x - y);
-    if (dist == 0.0) {
+    if (dist == 0.0)
+    {
       continue;
     }
     const double fx = Fast(n, x);
@@ -71,7 +78,8 @@ void CheckLipschitz(const Case& c, double& worstRatio)
     ASSERT_LE(std::abs(fx - fy), L * dist * (1 + 1e-4) + RoundingSlack(fx, fy))
       << "L = " << L << " x = " << x.x << " " << x.y << " " << x.z << " y = " << y.x << " " << y.y
       << " " << y.z;
-    if (dist > 1e-4 * size) {
+    if (dist > 1e-4 * size)
+    {
       worstRatio = std::max(worstRatio, std::abs(fx - fy) / dist);
     }
   }
@@ -90,29 +98,35 @@ void CheckDistanceBound(const Case& c)
   const auto box = SampleBox(n);
   Sampler s(77);
   int balls = 0;
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0; i < 200; ++i)
+  {
     const dvec3 p = s.InBox(box.data());
     const double f = Fast(n, p);
     const double r = std::abs(f) / L;
-    if (c.Distance) {
+    if (c.Distance)
+    {
       ASSERT_LE(r, std::abs(c.Distance(p)) + 1e-5) << p.x << " " << p.y << " " << p.z;
     }
-    if (r < 1e-4) {
+    if (r < 1e-4)
+    {
       continue;
     }
     ++balls;
     const double sign = f > 0 ? 1.0 : -1.0;
     const double inner = r * (1.0 - 1e-3);
-    for (int k = 0; k < 150; ++k) {
+    for (int k = 0; k < 150; ++k)
+    {
       // Half inside the ball, half on its (slightly shrunk) sphere where a too-large
       // bound shows first.
       const dvec3 q = ToFloat(p + (k % 2 ? s.InBall(inner) : s.Direction() * inner));
       ASSERT_GT(sign * Fast(n, q), -1e-6)
         << "sign change within " << r << " of " << p.x << " " << p.y << " " << p.z;
     }
-    for (int k = 0; k < 12; ++k) {
+    for (int k = 0; k < 12; ++k)
+    {
       const dvec3 d = s.Direction();
-      for (int j = 1; j <= 24; ++j) {
+      for (int j = 1; j <= 24; ++j)
+      {
         const dvec3 q = ToFloat(p + d * (inner * j / 24.0));
         ASSERT_GT(sign * Fast(n, q), -1e-6)
           << "root along a ray within " << r << " of " << p.x << " " << p.y << " " << p.z;
@@ -126,14 +140,18 @@ void CheckDistanceBound(const Case& c)
 //------------------------------------------------------------------------------
 TEST(SDFLipschitz, ConstantHoldsOnRandomPairs)
 {
-  for (const Case& c : Catalogue()) {
+  for (const Case& c : Catalogue())
+  {
     double worst = 0.0;
     CheckLipschitz(c, worst);
-    if (c.Exact) {
+    if (c.Exact)
+    {
       // An exact distance has slope 1 almost everywhere: the sampling must find it, or
       // it could not find a violation either.
       EXPECT_GT(worst, 0.95) << c.Name;
-    } else {
+    }
+    else
+    {
       EXPECT_GT(worst, 0.3) << c.Name << ": the sampling saw almost no slope";
     }
   }
@@ -141,7 +159,8 @@ TEST(SDFLipschitz, ConstantHoldsOnRandomPairs)
 
 TEST(SDFLipschitz, ValueOverLipschitzIsADistanceBound)
 {
-  for (const Case& c : Catalogue()) {
+  for (const Case& c : Catalogue())
+  {
     CheckDistanceBound(c);
   }
 }
@@ -150,8 +169,10 @@ TEST(SDFLipschitz, ValueOverLipschitzIsADistanceBound)
 // The exact nodes report 1; the operators the largest child constant (blend: the mix).
 TEST(SDFLipschitz, ReportedConstants)
 {
-  for (const Case& c : Catalogue()) {
-    if (c.Exact) {
+  for (const Case& c : Catalogue())
+  {
+    if (c.Exact)
+    {
       EXPECT_DOUBLE_EQ(c.Build()->GetLipschitz(), 1.0) << c.Name;
     }
   }
@@ -161,7 +182,8 @@ TEST(SDFLipschitz, ReportedConstants)
   auto twist = With<vtkSDFTwist>({ child });
   EXPECT_NEAR(twist->GetLipschitz(), 1.0, 1e-6);
   double last = 1.0;
-  for (double k : { 0.02, 0.05, 0.1, 0.3 }) {
+  for (double k : { 0.02, 0.05, 0.1, 0.3 })
+  {
     twist->SetRate(-k); // the sign of the rate does not matter
     const double l = twist->GetLipschitz();
     EXPECT_GT(l, last) << k;
@@ -193,7 +215,7 @@ TEST(SDFLipschitz, ReportedConstants)
   auto one = Blobs({ { 1, 2, 3 } }, -0.6);
   EXPECT_NEAR(one->GetLipschitz(), 2.0 * std::sqrt(3.0) * std::sqrt(0.6), 1e-2);
   // Operators.
-  auto u = With<vtkSDFUnion>({ Sphere(dvec3(0.0), 1), blobs });
+  auto u = With<vtkSDFBoolean>({ Sphere(dvec3(0.0), 1), blobs });
   EXPECT_DOUBLE_EQ(u->GetLipschitz(), blobs->GetLipschitz());
   auto blend = Param(With<vtkSDFBlend>({ Sphere(dvec3(0.0), 1), blobs }), "factor", 0.25);
   EXPECT_NEAR(blend->GetLipschitz(), 0.75 + 0.25 * blobs->GetLipschitz(), 1e-6);
@@ -209,7 +231,8 @@ TEST(SDFLipschitz, TimeDependentTwist)
   auto twist = Expr(
     With<vtkSDFTwist>({ RoundedBox(dvec3(0.0), dvec3(3, 20, 3), 0.5) }), "rate", 0, "sin(4*t)/10");
   std::vector<double> constants;
-  for (double t : { 0.0, 0.2, 0.39, 0.8, 1.5 }) {
+  for (double t : { 0.0, 0.2, 0.39, 0.8, 1.5 })
+  {
     twist->SetTime(t);
     constants.push_back(twist->GetLipschitz());
   }
@@ -233,13 +256,15 @@ TEST(SDFLipschitz, FarOutsideTheBounds)
   n->Update();
   const double L = n->GetLipschitz();
   Sampler s(5);
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 20000; ++i)
+  {
     const dvec3 x = s.InCube(60.0);
     const dvec3 y = i % 2 ? s.InCube(60.0) : ToFloat(x + s.Direction() * 0.05);
     const double fx = Fast(n, x);
     const double fy = Fast(n, y);
     ASSERT_LE(std::abs(fx - fy), L * glm::length(x - y) * (1 + 1e-4) + RoundingSlack(fx, fy));
-    if (glm::length(x) > 15.0) {
+    if (glm::length(x) > 15.0)
+    {
       ASSERT_GT(fx, 0.0); // nothing is inside that far out
     }
   }

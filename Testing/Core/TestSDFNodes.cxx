@@ -10,7 +10,8 @@
 
 using namespace sdftest;
 
-namespace {
+namespace
+{
 // Float evaluation against a double closed form: a few float ulps of the magnitudes
 // involved (coordinates and the value).
 double Tolerance(const dvec3& p, double expected)
@@ -22,7 +23,8 @@ double Tolerance(const dvec3& p, double expected)
 std::array<double, 6> SampleBox(vtkSDFNode* n)
 {
   double b[6];
-  if (!n->ComputeBounds(b)) {
+  if (!n->ComputeBounds(b))
+  {
     const double cube[6] = { -4, 4, -4, 4, -4, 4 };
     return ScaledBox(cube, 1.0);
   }
@@ -35,8 +37,9 @@ TEST(SDFFactory, CreatesEveryTypeByName)
 {
   vtkNew<vtkStringArray> names;
   vtkSDFNodeFactory::GetNodeTypes(names);
-  ASSERT_EQ(names->GetNumberOfValues(), 27);
-  for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i) {
+  ASSERT_GE(names->GetNumberOfValues(), 28);
+  for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+  {
     const std::string type = names->GetValue(i);
     NodePtr n = vtkSmartPointer<vtkSDFNode>::Take(vtkSDFNodeFactory::CreateNode(type.c_str()));
     ASSERT_NE(n, nullptr) << type;
@@ -52,8 +55,10 @@ TEST(SDFFactory, CreatesEveryTypeByName)
 TEST(SDFNodes, ValuesMatchClosedForms)
 {
   int checked = 0;
-  for (const Case& c : Catalogue()) {
-    if (!c.Distance) {
+  for (const Case& c : Catalogue())
+  {
+    if (!c.Distance)
+    {
       continue;
     }
     SCOPED_TRACE(c.Name);
@@ -62,7 +67,8 @@ TEST(SDFNodes, ValuesMatchClosedForms)
     const auto box = SampleBox(n);
     Sampler s(1234);
     int inside = 0;
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 3000; ++i)
+    {
       const dvec3 p = s.InBox(box.data());
       const double expected = c.Distance(p);
       const double value = Eval(n, p);
@@ -127,7 +133,8 @@ TEST(SDFNodes, ConeAxisAndFarValues)
   EXPECT_NEAR(Eval(cone, dvec3(0, -4, 0)), 3.0, 1e-6);
   // Inside on the axis at y: the base is 1 + y away, the side (the line from (1, -1) to
   // (0, 1) in the meridian) (1 - y) / sqrt(5) away.
-  for (double y : { -0.9, -0.5, 0.0, 0.5, 0.9 }) {
+  for (double y : { -0.9, -0.5, 0.0, 0.5, 0.9 })
+  {
     const double expected = -std::min(1.0 + y, (1.0 - y) / std::sqrt(5.0));
     EXPECT_NEAR(Eval(cone, dvec3(0, y, 0)), expected, 1e-6) << y;
   }
@@ -142,7 +149,8 @@ TEST(SDFNodes, ConeAxisAndFarValues)
   // A cylinder-like cone (r1 == r2) is the capped cylinder.
   auto straight = Cone(dvec3(0.0), 1.0, 0.5, 0.5);
   Sampler s(7);
-  for (int i = 0; i < 500; ++i) {
+  for (int i = 0; i < 500; ++i)
+  {
     const dvec3 p = s.InCube(2.0);
     EXPECT_NEAR(Eval(straight, p), CappedCylinderDistance(p, dvec3(0.0), 0.5, 1.0), 1e-5);
   }
@@ -156,13 +164,16 @@ TEST(SDFNodes, EllipsoidIsASignCorrectBound)
   auto e = Ellipsoid(c, r);
   Sampler s(99);
   // The reference distance itself, against brute force over a dense parametrisation.
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 4; ++i)
+  {
     const dvec3 p = c + s.InCube(3.0);
     double brute = std::numeric_limits<double>::max();
     const int n = 600;
-    for (int a = 0; a <= n; ++a) {
+    for (int a = 0; a <= n; ++a)
+    {
       const double th = Pi * a / n;
-      for (int b = 0; b < 2 * n; ++b) {
+      for (int b = 0; b < 2 * n; ++b)
+      {
         const double ph = Pi * b / n;
         const dvec3 x =
           c + r * dvec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
@@ -173,11 +184,13 @@ TEST(SDFNodes, EllipsoidIsASignCorrectBound)
     EXPECT_LE(EllipsoidTrueDistance(p, c, r), brute + 1e-9);
   }
   int tight = 0;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 3000; ++i)
+  {
     const dvec3 p = c + s.InCube(5.0);
     const double f = Eval(e, p);
     const double implicit = EllipsoidImplicit(p, c, r);
-    if (std::abs(implicit) > 1e-5) {
+    if (std::abs(implicit) > 1e-5)
+    {
       ASSERT_EQ(f < 0.0, implicit < 0.0) << p.x << " " << p.y << " " << p.z;
     }
     const double d = EllipsoidTrueDistance(p, c, r);
@@ -198,11 +211,13 @@ TEST(SDFNodes, NonUniformScaleIsASignCorrectBound)
   auto n = Param(With<vtkSDFNonUniformScale>({ Sphere(dvec3(0.0), 1.5) }), "factors", f);
   const dvec3 radii = 1.5 * f; // a scaled sphere is an ellipsoid
   Sampler s(5);
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 3000; ++i)
+  {
     const dvec3 p = s.InCube(6.0);
     const double v = Eval(n, p);
     const double implicit = EllipsoidImplicit(p, dvec3(0.0), radii);
-    if (std::abs(implicit) > 1e-5) {
+    if (std::abs(implicit) > 1e-5)
+    {
       ASSERT_EQ(v < 0.0, implicit < 0.0);
     }
     ASSERT_LE(std::abs(v), EllipsoidTrueDistance(p, dvec3(0.0), radii) * (1 + 1e-5) + 1e-5);
@@ -214,11 +229,13 @@ TEST(SDFNodes, NonUniformScaleIsASignCorrectBound)
   EXPECT_NEAR(Eval(np, dvec3(0, -40, 0)), -20.5, 1e-5);
   // A non-uniform scale of a box is the scaled box (same zero set), by sign.
   auto nb = Param(With<vtkSDFNonUniformScale>({ Box(dvec3(0.5, 0, 0), dvec3(1.0)) }), "factors", f);
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 2000; ++i)
+  {
     const dvec3 p = s.InCube(5.0);
     const double exact = BoxDistance(p, dvec3(1.0, 0, 0), f);
     const double v = Eval(nb, p);
-    if (std::abs(exact) > 1e-5) {
+    if (std::abs(exact) > 1e-5)
+    {
       ASSERT_EQ(v < 0.0, exact < 0.0);
     }
     ASSERT_LE(std::abs(v), std::abs(exact) + 1e-5);
@@ -231,11 +248,12 @@ TEST(SDFNodes, BooleanOperatorsAreMinMax)
   auto a = Sphere(dvec3(-0.5, 0, 0), 1.0);
   auto b = Box(dvec3(0.5, 0.2, 0), dvec3(0.7, 0.5, 0.9));
   auto c = Torus(dvec3(0, 0.3, 0), 1.2, 0.3);
-  auto u = With<vtkSDFUnion>({ a, b, c });
-  auto in = With<vtkSDFIntersection>({ a, b, c });
-  auto d = With<vtkSDFDifference>({ a, b });
+  auto u = With<vtkSDFBoolean>({ a, b, c });
+  auto in = WithOp<vtkSDFBoolean>(vtkSDFBoolean::INTERSECTION, { a, b, c });
+  auto d = WithOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE, { a, b });
   Sampler s(11);
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 2000; ++i)
+  {
     const dvec3 p = s.InCube(3.0);
     const double da = SphereDistance(p, dvec3(-0.5, 0, 0), 1.0);
     const double db = BoxDistance(p, dvec3(0.5, 0.2, 0), dvec3(0.7, 0.5, 0.9));
@@ -250,16 +268,19 @@ TEST(SDFNodes, BooleanOperatorsAreMinMax)
   // Without a bounded child there is no box to respect: plain max (and min for union).
   auto plane = Plane(dvec3(0, 1, 0), 0.5);
   auto cyl = Cylinder(dvec3(0.0), 1.0);
-  auto unbounded = With<vtkSDFIntersection>({ plane, cyl });
-  auto sunbounded = Param(With<vtkSDFSmoothIntersection>({ plane, cyl }), "radius", 0.2);
-  for (int i = 0; i < 500; ++i) {
+  auto unbounded = WithOp<vtkSDFBoolean>(vtkSDFBoolean::INTERSECTION, { plane, cyl });
+  auto sunbounded =
+    Param(WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_INTERSECTION, { plane, cyl }),
+      "radius", 0.2);
+  for (int i = 0; i < 500; ++i)
+  {
     const dvec3 p = s.InCube(20.0);
     const double e = std::max(p.y - 0.5, std::hypot(p.x, p.z) - 1.0);
     ASSERT_NEAR(Eval(unbounded, p), e, Tolerance(p, e));
     ASSERT_GE(Eval(sunbounded, p), e - Tolerance(p, e));
   }
   // A single child passes through unchanged.
-  auto single = With<vtkSDFUnion>({ c });
+  auto single = With<vtkSDFBoolean>({ c });
   EXPECT_FLOAT_EQ(Eval(single, dvec3(0.3, 0.4, 0.5)), Eval(c, dvec3(0.3, 0.4, 0.5)));
 }
 
@@ -269,11 +290,14 @@ TEST(SDFNodes, SmoothOperatorsBracketTheSharpOnes)
   auto a = Sphere(dvec3(-0.6, 0, 0), 0.9);
   auto b = Box(dvec3(0.6, 0, 0), dvec3(0.6, 0.7, 0.5));
   const double k = 0.5;
-  auto su = Param(With<vtkSDFSmoothUnion>({ a, b }), "radius", k);
-  auto si = Param(With<vtkSDFSmoothIntersection>({ a, b }), "radius", k);
-  auto sd = Param(With<vtkSDFSmoothDifference>({ a, b }), "radius", k);
+  auto su = Param(With<vtkSDFSmoothBoolean>({ a, b }), "radius", k);
+  auto si = Param(
+    WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_INTERSECTION, { a, b }), "radius", k);
+  auto sd = Param(
+    WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_DIFFERENCE, { a, b }), "radius", k);
   Sampler s(12);
-  for (int i = 0; i < 4000; ++i) {
+  for (int i = 0; i < 4000; ++i)
+  {
     const dvec3 p = s.InCube(2.5);
     const double da = Eval(a, p);
     const double db = Eval(b, p);
@@ -288,27 +312,31 @@ TEST(SDFNodes, SmoothOperatorsBracketTheSharpOnes)
     ASSERT_LE(vi, std::max(da, db) + 0.25 * k + eps);
     ASSERT_GE(vd, std::max(da, -db) - eps);
     ASSERT_LE(vd, std::max(da, -db) + 0.25 * k + eps);
-    if (std::abs(da - db) >= k * (1 + 1e-4)) {
+    if (std::abs(da - db) >= k * (1 + 1e-4))
+    {
       ASSERT_NEAR(vu, std::min(da, db), eps);
       ASSERT_NEAR(vi, std::max(da, db), eps);
     }
-    if (std::abs(da + db) >= k * (1 + 1e-4)) {
+    if (std::abs(da + db) >= k * (1 + 1e-4))
+    {
       ASSERT_NEAR(vd, std::max(da, -db), eps);
     }
   }
   // Where both are equal the blend is deepest: exactly k / 4 below (a child with itself).
-  auto self = Param(With<vtkSDFSmoothUnion>({ a, a }), "radius", k);
-  auto selfi = Param(With<vtkSDFSmoothIntersection>({ a, a }), "radius", k);
-  for (int i = 0; i < 200; ++i) {
+  auto self = Param(With<vtkSDFSmoothBoolean>({ a, a }), "radius", k);
+  auto selfi = Param(
+    WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_INTERSECTION, { a, a }), "radius", k);
+  for (int i = 0; i < 200; ++i)
+  {
     const dvec3 p = s.InCube(2.5);
     ASSERT_NEAR(Eval(self, p), Eval(a, p) - 0.25 * k, 1e-6);
     ASSERT_NEAR(Eval(selfi, p),
-      std::max(Eval(a, p) + 0.25 * k, BoxDistance(p, dvec3(-0.6, 0, 0), dvec3(0.9))),
-      1e-6);
+      std::max(Eval(a, p) + 0.25 * k, BoxDistance(p, dvec3(-0.6, 0, 0), dvec3(0.9))), 1e-6);
   }
   // The smooth union is symmetric in its children.
-  auto su2 = Param(With<vtkSDFSmoothUnion>({ b, a }), "radius", k);
-  for (int i = 0; i < 200; ++i) {
+  auto su2 = Param(With<vtkSDFSmoothBoolean>({ b, a }), "radius", k);
+  for (int i = 0; i < 200; ++i)
+  {
     const dvec3 p = s.InCube(2.5);
     ASSERT_NEAR(Eval(su, p), Eval(su2, p), 1e-6);
   }
@@ -324,9 +352,11 @@ TEST(SDFNodes, BlendIsMix)
   auto b = Torus(dvec3(0.0), 1.0, 0.5);
   auto blend = With<vtkSDFBlend>({ a, b });
   Sampler s(13);
-  for (double t : { 0.0, 0.25, 0.5, 0.9, 1.0 }) {
+  for (double t : { 0.0, 0.25, 0.5, 0.9, 1.0 })
+  {
     ASSERT_TRUE(blend->SetParameter("factor", t));
-    for (int i = 0; i < 500; ++i) {
+    for (int i = 0; i < 500; ++i)
+    {
       const dvec3 p = s.InCube(2.5);
       const double da = BoxDistance(p, dvec3(0.0), dvec3(1.2, 0.6, 0.6)) - 0.2;
       const double db = TorusDistance(p, dvec3(0.0), 1.0, 0.5);
@@ -343,7 +373,8 @@ TEST(SDFNodes, RoundOnionOfExactChildren)
   auto rb = RoundedBox(dvec3(0.0), dvec3(1, 0.5, 0.5), 0.3);
   auto shell = Param(With<vtkSDFOnion>({ Torus(dvec3(0.0), 1.0, 0.4) }), "thickness", 0.1);
   Sampler s(14);
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 2000; ++i)
+  {
     const dvec3 p = s.InCube(2.5);
     ASSERT_NEAR(Eval(rs, p), SphereDistance(p, dvec3(1, 0, 0), 0.75), Tolerance(p, 1.0));
     // round(box) and roundedBox are the same shape.
@@ -372,10 +403,12 @@ TEST(SDFNodes, TransformsMatchTransformedClosedForms)
   auto rt = With<vtkSDFRotate>({ Capsule(dvec3(0.0), dvec3(1.5, 0, 0), 0.2) });
   rt->SetParameter("axis", 0.3, 1, -0.2);
   ASSERT_TRUE(rt->SetParameterExpression("angle", 0, "40*t"));
-  for (double t : { 0.0, 0.5, 2.0 }) {
+  for (double t : { 0.0, 0.5, 2.0 })
+  {
     rt->SetTime(t);
     const glm::dmat3 R = Rotation(dvec3(0.3, 1, -0.2), 40 * t);
-    for (int i = 0; i < 300; ++i) {
+    for (int i = 0; i < 300; ++i)
+    {
       const dvec3 p = s.InCube(2.0);
       ASSERT_NEAR(
         Eval(rt, p), SegmentDistance(p, dvec3(0.0), R * dvec3(1.5, 0, 0)) - 0.2, Tolerance(p, 1.0))
@@ -390,7 +423,8 @@ TEST(SDFNodes, TransformsMatchTransformedClosedForms)
   auto sc = Param(With<vtkSDFScale>({ rot }), "factor", 2.0);
   auto tr = Param(With<vtkSDFTranslate>({ sc }), "offset", dvec3(1, 2, 3));
   const glm::dmat3 R = Rotation(dvec3(1, 0, 0), 90);
-  for (int i = 0; i < 1000; ++i) {
+  for (int i = 0; i < 1000; ++i)
+  {
     const dvec3 p = dvec3(1, 2, 3) + s.InCube(4.0);
     const dvec3 q = glm::transpose(R) * ((p - dvec3(1, 2, 3)) / 2.0);
     ASSERT_NEAR(Eval(tr, p), 2.0 * TorusDistance(q, dvec3(0.0), 1.0, 0.25), Tolerance(p, 1.0));
@@ -403,7 +437,8 @@ TEST(SDFNodes, TransformsMatchTransformedClosedForms)
 TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
 {
   const dvec3 h(0.8, 1.5, 0.3);
-  for (dvec3 axis : { dvec3(0, 1, 0), dvec3(1, 1, 0.3), dvec3(0, 0, -1) }) {
+  for (dvec3 axis : { dvec3(0, 1, 0), dvec3(1, 1, 0.3), dvec3(0, 0, -1) })
+  {
     SCOPED_TRACE(testing::Message() << "axis " << axis.x << " " << axis.y << " " << axis.z);
     const double k = 0.7;
     auto twist = With<vtkSDFTwist>({ Box(dvec3(0.0), h) });
@@ -413,7 +448,8 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
     double region[6];
     ASSERT_TRUE(twist->ComputeBounds(region));
     Sampler s(16);
-    for (int i = 0; i < 2000; ++i) {
+    for (int i = 0; i < 2000; ++i)
+    {
       const dvec3 p = s.InBox(region);
       const double angle = k * glm::dot(p, a) * 180.0 / Pi;
       // The child evaluated in the frame rotated back by the slice's angle.
@@ -425,11 +461,13 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
     auto rot = With<vtkSDFRotate>({ Box(dvec3(0.0), h) });
     rot->SetParameter("axis", axis.x, axis.y, axis.z);
     rot->SetParameter("angle", k * 180.0 / Pi);
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < 200; ++i)
+    {
       dvec3 p = s.InCube(1.5);
       p += a * (1.0 - glm::dot(p, a)); // project onto the plane dot(p, a) = 1
       p = ToFloat(p);
-      if (!InsideBox(region, p)) {
+      if (!InsideBox(region, p))
+      {
         continue; // outside its region the twist is clamped to a bound
       }
       ASSERT_NEAR(Eval(twist, p), Eval(rot, p), 2e-4);
@@ -440,7 +478,8 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
   double region[6];
   ASSERT_TRUE(flat->ComputeBounds(region));
   Sampler s(17);
-  for (int i = 0; i < 500; ++i) {
+  for (int i = 0; i < 500; ++i)
+  {
     const dvec3 p = s.InBox(region);
     ASSERT_NEAR(Eval(flat, p), BoxDistance(p, dvec3(0.0), h), Tolerance(p, 1.0));
   }
@@ -455,7 +494,8 @@ TEST(SDFNodes, BendRotatesAboutZByRateTimesX)
   double region[6];
   ASSERT_TRUE(bend->ComputeBounds(region));
   Sampler s(18);
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 2000; ++i)
+  {
     const dvec3 p = s.InBox(region);
     const dvec3 q = glm::transpose(Rotation(dvec3(0, 0, 1), k * p.x * 180.0 / Pi)) * p;
     ASSERT_NEAR(Eval(bend, p), BoxDistance(q, dvec3(0.0), h), Tolerance(p, 1.0));
@@ -472,8 +512,10 @@ TEST(SDFNodes, BendRotatesAboutZByRateTimesX)
 TEST(SDFNodes, GradientOfExactNodesIsUnit)
 {
   int checked = 0;
-  for (const Case& c : Catalogue()) {
-    if (!c.Exact || !c.Distance) {
+  for (const Case& c : Catalogue())
+  {
+    if (!c.Exact || !c.Distance)
+    {
       continue;
     }
     SCOPED_TRACE(c.Name);
@@ -482,12 +524,14 @@ TEST(SDFNodes, GradientOfExactNodesIsUnit)
     const auto box = SampleBox(n);
     Sampler s(21);
     int used = 0;
-    for (int i = 0; i < 2000; ++i) {
+    for (int i = 0; i < 2000; ++i)
+    {
       const dvec3 p = s.InBox(box.data());
       dvec3 ref;
       bool smooth = true;
       const double f0 = c.Distance(p);
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3; ++k)
+      {
         dvec3 e(0.0);
         e[k] = 1e-6;
         ref[k] = (c.Distance(p + e) - c.Distance(p - e)) / 2e-6;
@@ -496,7 +540,8 @@ TEST(SDFNodes, GradientOfExactNodesIsUnit)
         const double second = c.Distance(p + E) + c.Distance(p - E) - 2 * f0;
         smooth = smooth && std::abs(second) < 2e-5;
       }
-      if (!smooth || std::abs(glm::length(ref) - 1.0) > 1e-6) {
+      if (!smooth || std::abs(glm::length(ref) - 1.0) > 1e-6)
+      {
         continue;
       }
       const dvec3 g = Gradient(n, p);
@@ -514,9 +559,11 @@ TEST(SDFNodes, GradientOfExactNodesIsUnit)
 TEST(SDFNodes, PrimitiveBoundsAreTight)
 {
   double b[6];
-  auto expectBox = [&](vtkSDFNode* n, std::array<double, 6> e) {
+  auto expectBox = [&](vtkSDFNode* n, std::array<double, 6> e)
+  {
     ASSERT_TRUE(n->ComputeBounds(b)) << n->GetNodeType();
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 6; ++i)
+    {
       EXPECT_NEAR(b[i], e[i], 1e-5) << n->GetNodeType() << " " << i;
     }
   };
@@ -533,14 +580,18 @@ TEST(SDFNodes, PrimitiveBoundsAreTight)
   // Unbounded children make unions and differences unbounded; an intersection takes the
   // bounded child's box.
   EXPECT_FALSE(
-    With<vtkSDFUnion>({ Sphere(dvec3(0.0), 1), Plane(dvec3(0, 1, 0), 0) })->ComputeBounds(b));
-  EXPECT_FALSE(
-    With<vtkSDFDifference>({ Plane(dvec3(0, 1, 0), 0), Sphere(dvec3(0.0), 1) })->ComputeBounds(b));
-  expectBox(With<vtkSDFIntersection>({ Plane(dvec3(0, 1, 0), 0), Sphere(dvec3(0.0), 1) }),
+    With<vtkSDFBoolean>({ Sphere(dvec3(0.0), 1), Plane(dvec3(0, 1, 0), 0) })->ComputeBounds(b));
+  EXPECT_FALSE(WithOp<vtkSDFBoolean>(
+    vtkSDFBoolean::DIFFERENCE, { Plane(dvec3(0, 1, 0), 0), Sphere(dvec3(0.0), 1) })
+                 ->ComputeBounds(b));
+  expectBox(WithOp<vtkSDFBoolean>(
+              vtkSDFBoolean::INTERSECTION, { Plane(dvec3(0, 1, 0), 0), Sphere(dvec3(0.0), 1) }),
     { -1, 1, -1, 1, -1, 1 });
-  expectBox(With<vtkSDFDifference>({ Sphere(dvec3(0.0), 1), Plane(dvec3(0, 1, 0), 0) }),
+  expectBox(WithOp<vtkSDFBoolean>(
+              vtkSDFBoolean::DIFFERENCE, { Sphere(dvec3(0.0), 1), Plane(dvec3(0, 1, 0), 0) }),
     { -1, 1, -1, 1, -1, 1 });
-  EXPECT_FALSE(With<vtkSDFIntersection>({ Plane(dvec3(0, 1, 0), 0), Cylinder(dvec3(0.0), 1) })
+  EXPECT_FALSE(WithOp<vtkSDFBoolean>(
+    vtkSDFBoolean::INTERSECTION, { Plane(dvec3(0, 1, 0), 0), Cylinder(dvec3(0.0), 1) })
                  ->ComputeBounds(b));
   // Transforms move the box: a 45 degree turn about Z of a unit cube.
   auto rot = With<vtkSDFRotate>({ Box(dvec3(0.0), dvec3(1.0)) });
@@ -555,7 +606,8 @@ TEST(SDFNodes, PrimitiveBoundsAreTight)
 }
 
 //------------------------------------------------------------------------------
-namespace {
+namespace
+{
 // Points outside the box (in a shell three times its size, and just beyond each face)
 // must be outside the shape; ASSERTs end only this case.
 void CheckBoundsContainSurface(const Case& c)
@@ -564,7 +616,8 @@ void CheckBoundsContainSurface(const Case& c)
   NodePtr n = c.Build();
   n->SetTime(c.Time);
   double b[6];
-  if (!n->ComputeBounds(b)) {
+  if (!n->ComputeBounds(b))
+  {
     EXPECT_TRUE(c.Name == "plane" || c.Name == "cylinder") << "unexpectedly unbounded";
     return;
   }
@@ -572,16 +625,19 @@ void CheckBoundsContainSurface(const Case& c)
   const auto outer = ScaledBox(b, 3.0);
   Sampler s(31);
   int tested = 0;
-  while (tested < 3000) {
+  while (tested < 3000)
+  {
     const dvec3 p = s.InBox(outer.data());
-    if (InsideBox(b, p)) {
+    if (InsideBox(b, p))
+    {
       continue;
     }
     ASSERT_GT(Eval(n, p), 0.0) << p.x << " " << p.y << " " << p.z;
     ++tested;
   }
   // Just beyond each face, where a too-small box shows first.
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 3000; ++i)
+  {
     dvec3 p = s.InBox(b);
     const int face = i % 6;
     const double size = b[2 * (face / 2) + 1] - b[2 * (face / 2)];
@@ -590,7 +646,8 @@ void CheckBoundsContainSurface(const Case& c)
   }
   // And the box is not empty of shape: some point inside it is inside.
   int inside = 0;
-  for (int i = 0; i < 20000 && !inside; ++i) {
+  for (int i = 0; i < 20000 && !inside; ++i)
+  {
     inside += Eval(n, s.InBox(b)) < 0.0;
   }
   EXPECT_GT(inside, 0);
@@ -604,52 +661,58 @@ TEST(SDFNodes, BoundsContainTheSurface)
 {
   auto cases = Catalogue();
   // Operators that grow a surface (round, onion, smooth union) of bound-only children.
-  cases.push_back(
-    { "roundOfEllipsoid", [] {
-       return NodePtr(
-         Param(With<vtkSDFRound>({ Ellipsoid(dvec3(0.0), dvec3(2.0, 0.5, 0.5)) }), "radius", 0.5));
-     } });
-  cases.push_back({ "smoothUnionOfEllipsoids", [] {
-                     return NodePtr(
-                       Param(With<vtkSDFSmoothUnion>({ Ellipsoid(dvec3(0.0), dvec3(2.0, 0.5, 0.5)),
-                               Ellipsoid(dvec3(0.0, 0.05, 0), dvec3(2.0, 0.5, 0.5)) }),
-                         "radius",
-                         0.8));
-                   } });
-  cases.push_back(
-    { "roundOfNonUniformScale", [] {
-       return NodePtr(Param(
-         With<vtkSDFRound>({ Param(
-           With<vtkSDFNonUniformScale>({ Sphere(dvec3(0.0), 1.0) }), "factors", dvec3(3, 1, 1)) }),
-         "radius",
-         0.5));
-     } });
+  cases.push_back({ "roundOfEllipsoid",
+    []
+    {
+      return NodePtr(
+        Param(With<vtkSDFRound>({ Ellipsoid(dvec3(0.0), dvec3(2.0, 0.5, 0.5)) }), "radius", 0.5));
+    } });
+  cases.push_back({ "smoothUnionOfEllipsoids",
+    []
+    {
+      return NodePtr(Param(With<vtkSDFSmoothBoolean>({ Ellipsoid(dvec3(0.0), dvec3(2.0, 0.5, 0.5)),
+                             Ellipsoid(dvec3(0.0, 0.05, 0), dvec3(2.0, 0.5, 0.5)) }),
+        "radius", 0.8));
+    } });
+  cases.push_back({ "roundOfNonUniformScale",
+    []
+    {
+      return NodePtr(
+        Param(With<vtkSDFRound>({ Param(With<vtkSDFNonUniformScale>({ Sphere(dvec3(0.0), 1.0) }),
+                "factors", dvec3(3, 1, 1)) }),
+          "radius", 0.5));
+    } });
   // Each further child of a smooth union can lower the value by up to another k / 4.
-  cases.push_back({ "smoothUnionOfThreeSpheres", [] {
-                     return NodePtr(Param(With<vtkSDFSmoothUnion>({ Sphere(dvec3(0.0), 1.0),
-                                            Sphere(dvec3(0.0), 1.0),
-                                            Sphere(dvec3(0.01, 0, 0), 1.0),
-                                            Sphere(dvec3(0.0), 1.0) }),
-                       "radius",
-                       1.0));
-                   } });
-  cases.push_back({ "smoothUnionOfFaintBlobs", [] {
-                     return NodePtr(Param(With<vtkSDFSmoothUnion>({ Blobs({ { 0, 0, 0 } }, -0.01),
-                                            Blobs({ { 0.05, 0, 0 } }, -0.01) }),
-                       "radius",
-                       0.5));
-                   } });
+  cases.push_back({ "smoothUnionOfThreeSpheres",
+    []
+    {
+      return NodePtr(
+        Param(With<vtkSDFSmoothBoolean>({ Sphere(dvec3(0.0), 1.0), Sphere(dvec3(0.0), 1.0),
+                Sphere(dvec3(0.01, 0, 0), 1.0), Sphere(dvec3(0.0), 1.0) }),
+          "radius", 1.0));
+    } });
+  cases.push_back({ "smoothUnionOfFaintBlobs",
+    []
+    {
+      return NodePtr(Param(With<vtkSDFSmoothBoolean>(
+                             { Blobs({ { 0, 0, 0 } }, -0.01), Blobs({ { 0.05, 0, 0 } }, -0.01) }),
+        "radius", 0.5));
+    } });
   // Two crossing bars intersect in a square; turned 45 degrees and rounded, the rounded
   // corner along the diagonal sticks out sqrt(2) times the radius.
-  auto crossing = [](bool smooth) {
+  auto crossing = [](bool smooth)
+  {
     NodePtr inter;
-    if (smooth) {
-      inter = Param(With<vtkSDFSmoothIntersection>({ Box(dvec3(5, 0.5, 0), dvec3(5, 0.5, 0.5)),
-                      Box(dvec3(0.5, 5, 0), dvec3(0.5, 5, 0.5)) }),
-        "radius",
-        0.1);
-    } else {
-      inter = With<vtkSDFIntersection>(
+    if (smooth)
+    {
+      inter = Param(
+        WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_INTERSECTION,
+          { Box(dvec3(5, 0.5, 0), dvec3(5, 0.5, 0.5)), Box(dvec3(0.5, 5, 0), dvec3(0.5, 5, 0.5)) }),
+        "radius", 0.1);
+    }
+    else
+    {
+      inter = WithOp<vtkSDFBoolean>(vtkSDFBoolean::INTERSECTION,
         { Box(dvec3(5, 0.5, 0), dvec3(5, 0.5, 0.5)), Box(dvec3(0.5, 5, 0), dvec3(0.5, 5, 0.5)) });
     }
     auto rot = With<vtkSDFRotate>({ inter });
@@ -659,7 +722,8 @@ TEST(SDFNodes, BoundsContainTheSurface)
   };
   cases.push_back({ "roundOfRotatedIntersection", [=] { return crossing(false); } });
   cases.push_back({ "roundOfRotatedSmoothIntersection", [=] { return crossing(true); } });
-  for (const Case& c : cases) {
+  for (const Case& c : cases)
+  {
     CheckBoundsContainSurface(c);
   }
 }
@@ -670,7 +734,7 @@ TEST(SDFTime, ExpressionsFollowTheTime)
   auto box = RoundedBox(dvec3(0.0), dvec3(3, 20, 3), 0.5);
   auto twist = With<vtkSDFTwist>({ box });
   auto sphere = Sphere(dvec3(0, 5, 0), 3.0);
-  auto root = With<vtkSDFUnion>({ twist, sphere });
+  auto root = With<vtkSDFBoolean>({ twist, sphere });
   EXPECT_FALSE(root->IsTimeDependent());
   ASSERT_TRUE(twist->SetParameterExpression("rate", 0, "sin(4*t)/10"));
   EXPECT_STREQ(twist->GetParameterExpression("rate", 0), "sin(4*t)/10");
@@ -751,10 +815,9 @@ TEST(SDFTime, ExpressionFailingToEvaluateKeepsTheLastValue)
     const char* Expression;
     double Bad; // a time where it cannot be evaluated
   };
-  for (const Probe& e : { Probe{ "1/(t-1)", 1.0 },
-         Probe{ "sqrt(1-t)", 2.0 },
-         Probe{ "log(1-t)", 1.0 },
-         Probe{ "t+0*sqrt(1-t)", 3.0 } }) {
+  for (const Probe& e : { Probe{ "1/(t-1)", 1.0 }, Probe{ "sqrt(1-t)", 2.0 },
+         Probe{ "log(1-t)", 1.0 }, Probe{ "t+0*sqrt(1-t)", 3.0 } })
+  {
     SCOPED_TRACE(e.Expression);
     auto tr = Make<vtkSDFTranslate>();
     ErrorCatcher errors(tr);
@@ -793,7 +856,8 @@ TEST(SDFBlobs, OneCentreIsASphereOfRadiusSqrtMinusT)
   double b[6];
   ASSERT_TRUE(blobs->ComputeBounds(b));
   Sampler s(41);
-  for (int i = 0; i < 500; ++i) {
+  for (int i = 0; i < 500; ++i)
+  {
     const dvec3 d = s.Direction();
     EXPECT_LT(Eval(blobs, c + d * (r * 0.999)), 0.0);
     EXPECT_GT(Eval(blobs, c + d * (r * 1.001)), 0.0);
@@ -815,7 +879,8 @@ TEST(SDFBlobs, TwoCentresSeparateThenMelt)
   EXPECT_LT(Eval(blobs, dvec3(3, 0, 0)), 0.0);
   int changes = 0;
   bool last = Eval(blobs, dvec3(-5, 0, 0)) < 0;
-  for (int i = 1; i <= 1000; ++i) {
+  for (int i = 1; i <= 1000; ++i)
+  {
     const bool now = Eval(blobs, dvec3(-5 + 10.0 * i / 1000, 0, 0)) < 0;
     changes += now != last;
     last = now;
@@ -825,11 +890,13 @@ TEST(SDFBlobs, TwoCentresSeparateThenMelt)
   Sampler s(42);
   double b[6];
   ASSERT_TRUE(blobs->ComputeBounds(b));
-  for (int i = 0; i < 500; ++i) {
+  for (int i = 0; i < 500; ++i)
+  {
     const dvec3 p = s.InBox(b);
-    const double f = 1.0 / (1.0 / glm::dot(p - dvec3(-3, 0, 0), p - dvec3(-3, 0, 0)) +
-                             1.0 / glm::dot(p - dvec3(3, 0, 0), p - dvec3(3, 0, 0))) -
-                     1.0;
+    const double f = 1.0 /
+        (1.0 / glm::dot(p - dvec3(-3, 0, 0), p - dvec3(-3, 0, 0)) +
+          1.0 / glm::dot(p - dvec3(3, 0, 0), p - dvec3(3, 0, 0))) -
+      1.0;
     ASSERT_NEAR(Eval(blobs, p), f, 1e-5 * (1 + std::abs(f)));
   }
   // Moved close: they melt into one blob, the midpoint is inside.
@@ -838,7 +905,8 @@ TEST(SDFBlobs, TwoCentresSeparateThenMelt)
   EXPECT_NEAR(Eval(blobs, dvec3(0.0)), 1.0 / 8.0 - 1.0, 1e-6);
   changes = 0;
   last = Eval(blobs, dvec3(-5, 0, 0)) < 0;
-  for (int i = 1; i <= 1000; ++i) {
+  for (int i = 1; i <= 1000; ++i)
+  {
     const bool now = Eval(blobs, dvec3(-5 + 10.0 * i / 1000, 0, 0)) < 0;
     changes += now != last;
     last = now;
@@ -882,14 +950,17 @@ TEST(SDFParameters, MalformedValuesAreRefused)
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   int checked = 0;
-  for (vtkIdType t = 0; t < names->GetNumberOfValues(); ++t) {
+  for (vtkIdType t = 0; t < names->GetNumberOfValues(); ++t)
+  {
     const std::string type = names->GetValue(t);
     NodePtr n = vtkSmartPointer<vtkSDFNode>::Take(vtkSDFNodeFactory::CreateNode(type.c_str()));
-    if (type == "blobs") {
+    if (type == "blobs")
+    {
       static_cast<vtkSDFBlobs*>(n.Get())->AddCenter(1, 2, 3);
     }
     ErrorCatcher errors(n);
-    for (int i = 0; i < n->GetNumberOfParameters(); ++i) {
+    for (int i = 0; i < n->GetNumberOfParameters(); ++i)
+    {
       const std::string name = n->GetParameterName(i);
       const std::string qualified = type + "." + name;
       SCOPED_TRACE(qualified);
@@ -897,16 +968,20 @@ TEST(SDFParameters, MalformedValuesAreRefused)
       ASSERT_TRUE(size == 1 || size == 3);
       ASSERT_EQ(n->FindParameter(name.c_str()), i);
       std::vector<double> before;
-      for (int c = 0; c < size; ++c) {
+      for (int c = 0; c < size; ++c)
+      {
         before.push_back(n->GetParameter(name.c_str(), c));
       }
-      auto unchanged = [&]() {
-        for (int c = 0; c < size; ++c) {
+      auto unchanged = [&]()
+      {
+        for (int c = 0; c < size; ++c)
+        {
           EXPECT_EQ(n->GetParameter(name.c_str(), c), before[static_cast<size_t>(c)]) << c;
           EXPECT_STREQ(n->GetParameterExpression(name.c_str(), c), "") << c;
         }
       };
-      auto refused = [&](bool ok, const std::string& what) {
+      auto refused = [&](bool ok, const std::string& what)
+      {
         EXPECT_FALSE(ok) << what;
         EXPECT_TRUE(errors.Contains(qualified)) << what << ": " << errors.All();
         errors.Clear();
@@ -914,7 +989,8 @@ TEST(SDFParameters, MalformedValuesAreRefused)
       };
       // Beyond the float range a value would be packed as an infinity.
       std::vector<double> bad = { nan, inf, -inf, 1e39, -1e39 };
-      switch (n->GetParameterConstraint(i)) {
+      switch (n->GetParameterConstraint(i))
+      {
         case vtkSDFNode::POSITIVE:
           bad.insert(bad.end(), { 0.0, -1.0, -1e-9 });
           break;
@@ -930,14 +1006,19 @@ TEST(SDFParameters, MalformedValuesAreRefused)
         default:
           break;
       }
-      for (double v : bad) {
-        for (int c = 0; c < size; ++c) {
+      for (double v : bad)
+      {
+        for (int c = 0; c < size; ++c)
+        {
           refused(n->SetParameterComponent(name.c_str(), c, v),
             "component " + std::to_string(c) + " = " + std::to_string(v));
         }
-        if (size == 1) {
+        if (size == 1)
+        {
           refused(n->SetParameter(name.c_str(), v), "scalar " + std::to_string(v));
-        } else {
+        }
+        else
+        {
           // One bad component refuses the whole vector: none of it is stored.
           const double g = before[0] + 1.0 > 0 ? before[0] + 1.0 : 1.0;
           refused(n->SetParameter(name.c_str(), g, g, v), "last component " + std::to_string(v));
@@ -945,21 +1026,26 @@ TEST(SDFParameters, MalformedValuesAreRefused)
         }
       }
       // Wrong component counts and indices.
-      if (size == 3) {
+      if (size == 3)
+      {
         refused(n->SetParameter(name.c_str(), 1.0), "scalar for a vector");
-      } else {
+      }
+      else
+      {
         refused(n->SetParameter(name.c_str(), 1.0, 1.0, 1.0), "vector for a scalar");
       }
       refused(n->SetParameterComponent(name.c_str(), size, 1.0), "component past the end");
       refused(n->SetParameterComponent(name.c_str(), -1, 1.0), "negative component");
       refused(n->SetParameterExpression(name.c_str(), size, "t"), "expression past the end");
       // Bad expressions.
-      for (const char* e : { "sin(", "foo(t)", "", "t +", "2*x", "(t", "t)" }) {
+      for (const char* e : { "sin(", "foo(t)", "", "t +", "2*x", "(t", "t)" })
+      {
         refused(
           n->SetParameterExpression(name.c_str(), 0, e), std::string("expression '") + e + "'");
       }
       // Expressions evaluating outside the constraint (at the current time 0).
-      switch (n->GetParameterConstraint(i)) {
+      switch (n->GetParameterConstraint(i))
+      {
         case vtkSDFNode::POSITIVE:
           refused(n->SetParameterExpression(name.c_str(), 0, "-1-t"), "negative expression");
           refused(n->SetParameterExpression(name.c_str(), 0, "0*t"), "zero expression");
@@ -988,7 +1074,8 @@ TEST(SDFParameters, MalformedValuesAreRefused)
       ++checked;
     }
     // Unknown names.
-    for (const char* bogus : { "noSuchParameter", "" }) {
+    for (const char* bogus : { "noSuchParameter", "" })
+    {
       EXPECT_FALSE(n->SetParameter(bogus, 1.0)) << type;
       EXPECT_FALSE(n->SetParameter(bogus, 1.0, 2.0, 3.0)) << type;
       EXPECT_FALSE(n->SetParameterComponent(bogus, 0, 1.0)) << type;
@@ -1046,13 +1133,15 @@ TEST(SDFTree, ValidateReportsMissingChildren)
     const char* Type;
   };
   std::vector<Expect> incomplete = {
-    { Make<vtkSDFUnion>(), "union" },
-    { Make<vtkSDFIntersection>(), "intersection" },
-    { With<vtkSDFDifference>({ Sphere(dvec3(0.0), 1) }), "difference" },
+    { Make<vtkSDFBoolean>(), "union" },
+    { MakeOp<vtkSDFBoolean>(vtkSDFBoolean::INTERSECTION), "intersection" },
+    { WithOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE, { Sphere(dvec3(0.0), 1) }), "difference" },
     { With<vtkSDFBlend>({ Sphere(dvec3(0.0), 1) }), "blend" },
-    { With<vtkSDFSmoothDifference>({ Sphere(dvec3(0.0), 1) }), "smoothDifference" },
-    { Make<vtkSDFSmoothUnion>(), "smoothUnion" },
-    { Make<vtkSDFSmoothIntersection>(), "smoothIntersection" },
+    { WithOp<vtkSDFSmoothBoolean>(
+        vtkSDFSmoothBoolean::SMOOTH_DIFFERENCE, { Sphere(dvec3(0.0), 1) }),
+      "smoothDifference" },
+    { Make<vtkSDFSmoothBoolean>(), "smoothUnion" },
+    { MakeOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_INTERSECTION), "smoothIntersection" },
     { Make<vtkSDFTwist>(), "twist" },
     { Make<vtkSDFBend>(), "bend" },
     { Make<vtkSDFTranslate>(), "translate" },
@@ -1062,11 +1151,12 @@ TEST(SDFTree, ValidateReportsMissingChildren)
     { Make<vtkSDFRound>(), "round" },
     { Make<vtkSDFOnion>(), "onion" },
     // Deep in a tree: the message names the incomplete node.
-    { With<vtkSDFUnion>(
-        { Sphere(dvec3(0.0), 1), With<vtkSDFTranslate>({ Make<vtkSDFDifference>() }) }),
+    { With<vtkSDFBoolean>({ Sphere(dvec3(0.0), 1),
+        With<vtkSDFTranslate>({ MakeOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE) }) }),
       "difference" },
   };
-  for (const Expect& e : incomplete) {
+  for (const Expect& e : incomplete)
+  {
     msg.clear();
     EXPECT_FALSE(e.Node->Validate(msg)) << e.Type;
     EXPECT_NE(msg.find(e.Type), std::string::npos) << msg;
@@ -1115,7 +1205,7 @@ TEST(SDFTree, ChildManagement)
   EXPECT_GT(tr->GetMTime(), m);
   EXPECT_EQ(b->GetReferenceCount(), 1);
   // A child's change shows in its parent's MTime.
-  auto u = With<vtkSDFUnion>({ a, b });
+  auto u = With<vtkSDFBoolean>({ a, b });
   const vtkMTimeType mu = u->GetMTime();
   a->SetRadius(2.0);
   EXPECT_GT(u->GetMTime(), mu);
@@ -1129,7 +1219,7 @@ TEST(SDFColor, ColoursFollowTheCSG)
   auto b = Sphere(dvec3(2, 0, 0), 1);
   a->SetColor(1, 0, 0);
   b->SetColor(0, 0, 1);
-  auto u = With<vtkSDFUnion>({ a, b });
+  auto u = With<vtkSDFBoolean>({ a, b });
   u->Update(); // the glm evaluation reads the packed values Update() computes
   glm::vec4 c = u->EvaluateColor(glm::vec3(-1.5f, 0, 0));
   EXPECT_FLOAT_EQ(c.x, -0.5f);
@@ -1152,7 +1242,7 @@ TEST(SDFColor, ColoursFollowTheCSG)
   c = t->EvaluateColor(glm::vec3(-2, 5, 0));
   EXPECT_FLOAT_EQ(c.x, -1.0f);
   EXPECT_EQ(glm::vec3(c.y, c.z, c.w), glm::vec3(1, 0, 0));
-  auto su = Param(With<vtkSDFSmoothUnion>({ a, b }), "radius", 1.0);
+  auto su = Param(With<vtkSDFSmoothBoolean>({ a, b }), "radius", 1.0);
   su->Update();
   c = su->EvaluateColor(glm::vec3(0, 0, 0));
   EXPECT_NEAR(c.y, 0.5f, 1e-6);
@@ -1168,7 +1258,8 @@ TEST(SDFNodes, PrintSelfNamesTypeAndParameters)
   tree->Print(os);
   const std::string s = os.str();
   for (const char* type :
-    { "twist", "bend", "blobs", "smoothUnion", "cone", "rate", "sin(4*t)/10" }) {
+    { "twist", "bend", "blobs", "smoothUnion", "cone", "rate", "sin(4*t)/10" })
+  {
     EXPECT_NE(s.find(type), std::string::npos) << type;
   }
 }

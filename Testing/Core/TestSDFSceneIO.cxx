@@ -153,6 +153,8 @@ const std::map<std::string, std::string>& Examples()
     { "difference",
       R"J({"type": "difference", "children": [{"type": "box"}, {"type": "sphere", "radius": 1.2}]})J" },
     { "ellipsoid", R"J({"type": "ellipsoid", "radii": [2, 1, 0.5]})J" },
+    { "hexPrism",
+      R"J({"type": "hexPrism", "center": [0, 1, 0], "radius": 0.5, "halfHeight": 1})J" },
     { "intersection",
       R"J({"type": "intersection", "children": [{"type": "sphere"}, {"type": "box"}]})J" },
     { "nonUniformScale",
@@ -207,11 +209,15 @@ void ExpectSameValues(vtkSDFNode* a, vtkSDFNode* b, const std::string& what)
 TEST(SDFSceneIO, EveryNodeTypeHasAnExample)
 {
   const std::vector<std::string> types = NodeTypes();
-  EXPECT_GE(Examples().size(), 26u);
+  EXPECT_EQ(Examples().size(), types.size());
   for (const auto& example : Examples())
   {
     EXPECT_NE(std::find(types.begin(), types.end(), example.first), types.end())
       << "the factory does not know " << example.first;
+  }
+  for (const auto& type : types)
+  {
+    EXPECT_EQ(Examples().count(type), 1u) << type << " has no example";
   }
 }
 

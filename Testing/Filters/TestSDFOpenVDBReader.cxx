@@ -11,12 +11,12 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSDFGrid.h"
 #include "vtkSDFOpenVDBReader.h"
 #include "vtkSDFOpenVDBWriter.h"
 #include "vtkSDFSphere.h"
-#include "vtkSDFUnion.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
@@ -504,7 +504,7 @@ TEST(SDFGrid, EmitsATexturedFunction)
   a->SetImage(im);
   vtkNew<vtkSDFGrid> b;
   b->SetImage(LinearImage(0.0, 1.0, 0.0, -2.0));
-  vtkNew<vtkSDFUnion> u;
+  vtkNew<vtkSDFBoolean> u;
   u->AddChild(a);
   u->AddChild(b);
   u->AddChild(a); // the same grid twice shares one texture

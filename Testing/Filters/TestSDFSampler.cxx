@@ -10,10 +10,10 @@
 #include "vtkImageDataStreamer.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFFieldData.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFSampler.h"
-#include "vtkSDFUnion.h"
 #include "vtkSampleFunction.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -355,7 +355,7 @@ TEST(SDFSampler, BadInputsAreErrors)
   sampler->SetSDF(plane);
   sampler->UseSDFBoundsOn();
   expectError("unbounded");
-  vtkNew<vtkSDFUnion> empty;
+  vtkNew<vtkSDFBoolean> empty;
   sampler->SetSDF(empty);
   expectError("incomplete");
 

@@ -65,7 +65,7 @@ vtkSmartPointer<vtkSDFNode> SphereOnFloorScene()
   auto sphere = vtkSmartPointer<vtkSDFSphere>::New();
   sphere->SetCenter(0, 0.5, 0);
   sphere->SetRadius(0.5);
-  auto u = vtkSmartPointer<vtkSDFUnion>::New();
+  auto u = vtkSmartPointer<vtkSDFBoolean>::New();
   u->AddChild(FloorScene());
   u->AddChild(sphere);
   return u;
@@ -79,7 +79,8 @@ vtkSmartPointer<vtkSDFNode> RoomScene(double half)
   auto inner = vtkSmartPointer<vtkSDFBox>::New();
   inner->SetCenter(0, half, 0);
   inner->SetSize(half, half, half);
-  auto room = vtkSmartPointer<vtkSDFDifference>::New();
+  auto room = vtkSmartPointer<vtkSDFBoolean>::New();
+  room->SetOperationToDifference();
   room->AddChild(outer);
   room->AddChild(inner);
   return room;

@@ -20,13 +20,12 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include "vtkSDFBoolean.h"
 #include "vtkSDFBox.h"
-#include "vtkSDFDifference.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFParticleFilter.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFSphere.h"
-#include "vtkSDFUnion.h"
 
 #include <gtest/gtest.h>
 

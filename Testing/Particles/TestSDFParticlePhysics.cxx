@@ -36,7 +36,7 @@ TEST_P(BothPaths, NoPenetrationInConcaveCorners)
   auto sphere = vtkSmartPointer<vtkSDFSphere>::New();
   sphere->SetCenter(0, 0.5, 0);
   sphere->SetRadius(0.5);
-  auto scene = vtkSmartPointer<vtkSDFUnion>::New();
+  auto scene = vtkSmartPointer<vtkSDFBoolean>::New();
   scene->AddChild(room);
   scene->AddChild(sphere);
 

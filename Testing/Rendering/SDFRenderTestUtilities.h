@@ -29,15 +29,14 @@
 
 #include "vtkSDFBlend.h"
 #include "vtkSDFBlobs.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFBox.h"
-#include "vtkSDFDifference.h"
 #include "vtkSDFMapper.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFRoundedBox.h"
 #include "vtkSDFSphere.h"
 #include "vtkSDFTorus.h"
 #include "vtkSDFTwist.h"
-#include "vtkSDFUnion.h"
 
 #include <gtest/gtest.h>
 
@@ -347,7 +346,8 @@ inline vtkSmartPointer<vtkSDFNode> CSGScene()
   auto ball = vtkSmartPointer<vtkSDFSphere>::New();
   ball->SetCenter(0, 0, 0);
   ball->SetRadius(1.0);
-  auto diff = vtkSmartPointer<vtkSDFDifference>::New();
+  auto diff = vtkSmartPointer<vtkSDFBoolean>::New();
+  diff->SetOperationToDifference();
   diff->AddChild(box);
   diff->AddChild(ball);
   return diff;

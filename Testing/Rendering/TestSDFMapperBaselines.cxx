@@ -12,10 +12,10 @@
 // and another colouring mode.
 #include "SDFRenderTestUtilities.h"
 
+#include "vtkActorCollection.h"
 #include "vtkLight.h"
 #include "vtkLookupTable.h"
 #include "vtkPNGWriter.h"
-#include "vtkActorCollection.h"
 #include "vtkRendererCollection.h"
 #include "vtkSDFSphere.h"
 #include "vtkSDFTranslate.h"
@@ -103,7 +103,8 @@ vtkSmartPointer<vtkRenderWindow> NodesScene()
   ball->SetCenter(0, 0, 0);
   ball->SetRadius(0.9);
   ball->SetColor(0.2, 0.4, 1.0);
-  auto diff = vtkSmartPointer<vtkSDFDifference>::New();
+  auto diff = vtkSmartPointer<vtkSDFBoolean>::New();
+  diff->SetOperationToDifference();
   diff->AddChild(box);
   diff->AddChild(ball);
   auto torus = vtkSmartPointer<vtkSDFTorus>::New();
@@ -111,7 +112,7 @@ vtkSmartPointer<vtkRenderWindow> NodesScene()
   torus->SetMajorRadius(1.15);
   torus->SetMinorRadius(0.12);
   torus->SetColor(0.2, 0.85, 0.3);
-  auto scene = vtkSmartPointer<vtkSDFUnion>::New();
+  auto scene = vtkSmartPointer<vtkSDFBoolean>::New();
   scene->AddChild(diff);
   scene->AddChild(torus);
 
@@ -167,7 +168,7 @@ vtkSmartPointer<vtkRenderWindow> ShadowScene(bool shadows = true)
   torus->SetCenter(0.55, -0.3, -0.3);
   torus->SetMajorRadius(0.35);
   torus->SetMinorRadius(0.12);
-  auto scene = vtkSmartPointer<vtkSDFUnion>::New();
+  auto scene = vtkSmartPointer<vtkSDFBoolean>::New();
   scene->AddChild(slab);
   scene->AddChild(ball);
   scene->AddChild(torus);
@@ -238,7 +239,8 @@ TEST_F(SDFMapperBaseline, InlinedConstantsRenderTheSameAndFollowEdits)
   mapperOf(inlined)->InlineConstantsOn();
   uniforms->Render();
   inlined->Render();
-  EXPECT_NE(std::string(mapperOf(inlined)->GetSceneSource()).find("(0.449999988)"), std::string::npos)
+  EXPECT_NE(
+    std::string(mapperOf(inlined)->GetSceneSource()).find("(0.449999988)"), std::string::npos)
     << "the sphere's radius is not a literal";
   EXPECT_TRUE(MatchesBaseline(inlined, "SDFMapperShadows"));
   const RGBImage before = GrabRGB(inlined);

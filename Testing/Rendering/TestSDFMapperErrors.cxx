@@ -121,7 +121,7 @@ TEST_F(SDFMapperErrors, UnboundedSDFWithProxyBounds)
 TEST_F(SDFMapperErrors, InvalidTree)
 {
   const Frame f =
-    RenderWithBadMapper([](vtkSDFMapper* m) { m->SetSDF(vtkSmartPointer<vtkSDFUnion>::New()); });
+    RenderWithBadMapper([](vtkSDFMapper* m) { m->SetSDF(vtkSmartPointer<vtkSDFBoolean>::New()); });
   EXPECT_GE(f.Errors, 1u);
   EXPECT_NE(f.Messages.find("Invalid SDF"), std::string::npos) << f.Messages;
   EXPECT_TRUE(f.Image.IsBackground(f.Image.Width / 2, f.Image.Height / 2));
@@ -133,7 +133,7 @@ TEST_F(SDFMapperErrors, RecoversWhenTheTreeBecomesValid)
 {
   auto win = MakeWindow(120, 120);
   auto ren = AddRenderer(win);
-  auto tree = vtkSmartPointer<vtkSDFUnion>::New();
+  auto tree = vtkSmartPointer<vtkSDFBoolean>::New();
   vtkSDFMapper* mapper = nullptr;
   auto actor = SDFActor(tree, &mapper);
   FlatMaterial(actor->GetProperty(), 1.0, 1.0, 0.0);

@@ -1,0 +1,36 @@
+#include "vtkSDFBoolean.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSDFFoldDefinition.h"
+
+vtkStandardNewMacro(vtkSDFBoolean);
+
+namespace
+{
+using namespace sdftrace::glsl;
+using sdftrace::SharedFold;
+
+// In the order of vtkSDFBoolean::Operations.
+const vtkSDFFoldNode::Operator Operators[] = {
+  { "union", "sdfUnion", vtkSDFFoldNode::UNION_BOUNDS, 1, -1 },
+  { "intersection", "sdfIntersection", vtkSDFFoldNode::INTERSECTION_BOUNDS, 1, -1 },
+  { "difference", "sdfDifference", vtkSDFFoldNode::FIRST_CHILD_BOUNDS, 2, 2 },
+};
+using BooleanOperators = sdftrace::FoldOperators<SharedFold<&sdfUnion, &sdfUnionC>,
+  SharedFold<&sdfIntersection, &sdfIntersectionC>, SharedFold<&sdfDifference, &sdfDifferenceC>>;
+}
+
+vtkSDFFoldDefinitionMacro(vtkSDFBoolean, BooleanOperators)
+
+  //------------------------------------------------------------------------------
+  const vtkSDFFoldNode::Operator* vtkSDFBoolean::GetOperators(int& count) const
+{
+  count = static_cast<int>(sizeof(Operators) / sizeof(Operators[0]));
+  return Operators;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFBoolean::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

@@ -1,0 +1,70 @@
+/**
+ * @class   vtkSDFSmoothBoolean
+ * @brief   Smooth union, intersection or difference of the children with blend radius
+ *          `radius` (a bound), one class with an operation enum.
+ *
+ * Operations, with their JSON types and shared operators (Shaders/sdf/sdfOperators.glsl):
+ *   - SMOOTH_UNION (`smoothUnion`, sdfSmoothUnion: polynomial smooth minimum; one or more
+ *     children; the surface may bulge by radius / 4 per fold beyond the children's boxes)
+ *   - SMOOTH_INTERSECTION (`smoothIntersection`, sdfSmoothIntersection; one or more)
+ *   - SMOOTH_DIFFERENCE (`smoothDifference`, sdfSmoothDifference; exactly two children)
+ *
+ * Parameter `radius` (positive, default 0.5). Each operator's gradient is a convex
+ * combination of the children's, so the Lipschitz constant is the largest of theirs.
+ * JSON: `{"type": "smoothUnion", "radius": 0.5, "children": [{"type": "sphere"}, {"type":
+ * "box", "center": [1, 0, 0]}]}`
+ */
+#ifndef vtkSDFSmoothBoolean_h
+#define vtkSDFSmoothBoolean_h
+
+#include "SDFTraceCoreModule.h" // export macro
+#include "vtkSDFFoldNode.h"
+
+class SDFTRACECORE_EXPORT vtkSDFSmoothBoolean : public vtkSDFFoldNode
+{
+public:
+  static vtkSDFSmoothBoolean* New();
+  vtkTypeMacro(vtkSDFSmoothBoolean, vtkSDFFoldNode);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Operations
+  {
+    SMOOTH_UNION = 0,
+    SMOOTH_INTERSECTION = 1,
+    SMOOTH_DIFFERENCE = 2
+  };
+
+  ///@{
+  /** The operation (default SMOOTH_UNION). */
+  void SetOperationToUnion() { this->SetOperation(SMOOTH_UNION); }
+  void SetOperationToIntersection() { this->SetOperation(SMOOTH_INTERSECTION); }
+  void SetOperationToDifference() { this->SetOperation(SMOOTH_DIFFERENCE); }
+  ///@}
+
+  ///@{
+  /** Typed access to the `radius` parameter. */
+  void SetRadius(double v) { this->SetParameter("radius", v); }
+  double GetRadius() { return this->GetParameter("radius"); }
+  ///@}
+
+#ifndef __VTK_WRAP__
+  float Evaluate(const glm::vec3& p) const override;
+#endif
+
+protected:
+  vtkSDFSmoothBoolean();
+  ~vtkSDFSmoothBoolean() override = default;
+
+  double GetBoundsPadding() override;
+#ifndef __VTK_WRAP__
+  const Operator* GetOperators(int& count) const override;
+  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
+  void CombineBatch(float* a, const float* b, int n) const override;
+#endif
+
+private:
+  vtkSDFSmoothBoolean(const vtkSDFSmoothBoolean&) = delete;
+  void operator=(const vtkSDFSmoothBoolean&) = delete;
+};
+
+#endif
