@@ -13,6 +13,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <iterator>
+#include <vector>
+
 vtkStandardNewMacro(vtkSDFPrimitiveSource);
 
 //------------------------------------------------------------------------------
@@ -48,11 +51,22 @@ vtkSDFNode* vtkSDFPrimitiveSource::CreateNode(std::string& error)
     { "radius1", &this->Radius1, 1 }, { "radius2", &this->Radius2, 1 },
     { "pointA", this->PointA, 3 }, { "pointB", this->PointB, 3 }, { "radii", this->Radii, 3 },
     { "normal", this->Normal, 3 }, { "offset", &this->Offset, 1 } };
-  for (const Value& v : values)
+  std::vector<Value> all(std::begin(values), std::end(values));
+  for (const auto& p : this->Parameters)
+  {
+    all.push_back({ p.first.c_str(), p.second.first.data(), p.second.second });
+  }
+  for (const Value& v : all)
   {
     const int i = node->FindParameter(v.Name);
-    if (i < 0)
+    if (i < 0 || node->GetParameterSize(i) != v.Size)
     {
+      if (i >= 0 || this->Parameters.count(v.Name))
+      {
+        error = this->NodeType + " has no " + std::to_string(v.Size) + "-component parameter \"" +
+          v.Name + "\"";
+        return nullptr;
+      }
       continue;
     }
     const bool ok = v.Size == 3 ? node->SetParameter(v.Name, v.V[0], v.V[1], v.V[2])
@@ -71,6 +85,41 @@ vtkSDFNode* vtkSDFPrimitiveSource::CreateNode(std::string& error)
   node->RemoveObserver(quiet);
   node->Register(nullptr);
   return node;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFPrimitiveSource::StoreParameter(
+  const char* name, const std::array<double, 3>& v, int size)
+{
+  if (!name)
+  {
+    return;
+  }
+  auto& entry = this->Parameters[name];
+  if (entry.first != v || entry.second != size)
+  {
+    entry = { v, size };
+    this->Modified();
+  }
+}
+
+void vtkSDFPrimitiveSource::SetParameter(const char* name, double v)
+{
+  this->StoreParameter(name, { v, 0.0, 0.0 }, 1);
+}
+
+void vtkSDFPrimitiveSource::SetParameter(const char* name, double x, double y, double z)
+{
+  this->StoreParameter(name, { x, y, z }, 3);
+}
+
+void vtkSDFPrimitiveSource::ClearParameters()
+{
+  if (!this->Parameters.empty())
+  {
+    this->Parameters.clear();
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -140,6 +189,15 @@ void vtkSDFPrimitiveSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent;
   vec("Color", this->Color);
   os << indent << "UseColor: " << this->UseColor << "\n";
+  for (const auto& p : this->Parameters)
+  {
+    os << indent << "Parameter " << p.first << ":";
+    for (int c = 0; c < p.second.second; ++c)
+    {
+      os << " " << p.second.first[static_cast<size_t>(c)];
+    }
+    os << "\n";
+  }
   os << indent << "ProxyBounds: " << this->ProxyBounds[0] << ", " << this->ProxyBounds[1] << ", "
      << this->ProxyBounds[2] << ", " << this->ProxyBounds[3] << ", " << this->ProxyBounds[4] << ", "
      << this->ProxyBounds[5] << "\n";

@@ -29,6 +29,8 @@
 #include "SDFTraceFiltersModule.h" // export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <array>  // std::array
+#include <map>    // std::map
 #include <string> // std::string
 
 class vtkSDFNode;
@@ -74,6 +76,18 @@ public:
   vtkGetVector3Macro(Normal, double);
   vtkSetMacro(Offset, double);
   vtkGetMacro(Offset, double);
+  ///@}
+
+  ///@{
+  /**
+   * Any parameter of the primitive by its JSON name, one or three components (what the
+   * generated ParaView proxies call, so a new primitive needs no setter here). A value
+   * set this way takes precedence over the named properties above.
+   */
+  void SetParameter(const char* name, double v);
+  void SetParameter(const char* name, double x, double y, double z);
+  /** Forgets the values set with SetParameter(). */
+  void ClearParameters();
   ///@}
 
   ///@{
@@ -123,8 +137,12 @@ protected:
   double Color[3] = { 0.8, 0.8, 0.8 };
   bool UseColor = false;
   double ProxyBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
+  // Values given by SetParameter(): the components and how many there are.
+  std::map<std::string, std::pair<std::array<double, 3>, int>> Parameters;
 
 private:
+  void StoreParameter(const char* name, const std::array<double, 3>& v, int size);
+
   vtkSDFPrimitiveSource(const vtkSDFPrimitiveSource&) = delete;
   void operator=(const vtkSDFPrimitiveSource&) = delete;
 };

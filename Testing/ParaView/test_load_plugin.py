@@ -14,9 +14,24 @@ args = T.parse_args()
 T.load_plugin(args.plugin)
 
 for name in ("SDFScene", "SDFSphere", "SDFBox", "SDFRoundedBox", "SDFTorus", "SDFCapsule",
-             "SDFCappedCylinder", "SDFInfiniteCylinder", "SDFCone", "SDFEllipsoid", "SDFPlane",
+             "SDFCappedCylinder", "SDFCylinder", "SDFHexPrism", "SDFCone", "SDFEllipsoid", "SDFPlane",
              "SDFCombine", "SDFTransform"):
     T.check(hasattr(simple, name), "paraview.simple has no %s after LoadPlugin" % name)
+
+# The primitives' sources are generated from their declarations: a primitive's
+# parameters are its properties, and the base proxy adds the colour.
+hexagon = simple.SDFHexPrism(Center=[1, 0, 0], Radius=0.5, HalfHeight=2.0)
+for prop in ("Center", "Radius", "HalfHeight", "ProxyBounds", "UseColor", "NodeColor"):
+    T.check(prop in hexagon.ListProperties(), "SDF Hex Prism has no property " + prop)
+hexagon.UpdatePipeline()
+hexagon_data = servermanager.Fetch(hexagon)
+hexagon_text = hexagon_data.GetFieldData().GetAbstractArray("SDF").GetValue(0)
+T.check('"hexPrism"' in hexagon_text and '"radius": 0.5' in hexagon_text
+        and '"halfHeight": 2' in hexagon_text, "hexPrism SDF: " + hexagon_text)
+# The box of the prism: corners on +-X at 2 r / sqrt(3), flat sides at +-r in Z.
+expected = (1 - 0.5773503, 1 + 0.5773503, -2, 2, -0.5, 0.5)
+T.check(all(abs(a - b) < 1e-5 for a, b in zip(hexagon_data.GetBounds(), expected)),
+        "hexPrism bounds: %s" % (hexagon_data.GetBounds(),))
 
 scene = simple.SDFScene(FileName=args.scene)
 for prop in ("FileName", "SceneText", "AnimationTimeRange", "NumberOfTimeSteps",

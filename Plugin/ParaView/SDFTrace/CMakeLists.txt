@@ -3,7 +3,19 @@
 # SDFTrace::Particles (SDF Particles), and the
 # server-manager XML that makes them proxies. XML documentation is off: it needs Qt's
 # help tools. The OpenVDB proxies are in their own file, used when OpenVDB is found.
-set(_sdftrace_xml SDFSources.xml SDFFilters.xml SDFParticles.xml SDFRepresentation.xml)
+# The primitives' source proxies are generated from their declarations (vtkSDFPrimitive)
+# by sdftrace_primitive_proxies, so a new primitive needs no XML.
+add_executable(sdftrace_primitive_proxies sdftrace_primitive_proxies.cxx)
+target_link_libraries(sdftrace_primitive_proxies PRIVATE SDFTrace::Core)
+set(_sdftrace_primitives_xml "${CMAKE_CURRENT_BINARY_DIR}/SDFPrimitives.xml")
+add_custom_command(
+  OUTPUT "${_sdftrace_primitives_xml}"
+  COMMAND sdftrace_primitive_proxies "${_sdftrace_primitives_xml}"
+  DEPENDS sdftrace_primitive_proxies
+  COMMENT "Generating the primitives' ParaView proxies")
+add_custom_target(sdftrace_primitive_proxies_xml DEPENDS "${_sdftrace_primitives_xml}")
+set(_sdftrace_xml SDFSources.xml "${_sdftrace_primitives_xml}" SDFFilters.xml SDFParticles.xml
+  SDFRepresentation.xml)
 if (SDFTRACE_HAVE_OPENVDB)
   list(APPEND _sdftrace_xml SDFOpenVDB.xml)
 endif ()
