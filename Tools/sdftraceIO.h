@@ -1,9 +1,8 @@
-// sdftraceIO.h -- what every sdftrace sub-command needs to read its options and write its
-// outputs: number and switch parsing that refuses trailing text and non-finite values, a
-// counter of the VTK errors of the objects a command drives (so that any of them exits
-// non-zero), and writes through a temporary file beside the target that is renamed into
-// place (a failed or interrupted write never leaves a half-written output). Header-only
-// so that the tests that compile a command's source file need nothing more.
+// sdftraceIO.h -- what every sdftrace sub-command needs to write its outputs: a counter
+// of the VTK errors of the objects a command drives (so that any of them exits non-zero),
+// writes through a temporary file beside the target that is renamed into place (a failed
+// or interrupted write never leaves a half-written output), and a clock for the timings
+// the commands print. (Options are read by sdftraceOptionParser.h.)
 #ifndef sdftraceIO_h
 #define sdftraceIO_h
 
@@ -14,6 +13,7 @@
 #include "vtkNew.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,47 +28,12 @@
 
 namespace sdftrace_cli
 {
-/** A finite number, the whole of s. */
-inline bool ParseNumber(const char* s, double& v)
+/** A steady clock in milliseconds, for the timings the commands report. */
+inline double NowMs()
 {
-  char* end = nullptr;
-  v = std::strtod(s, &end);
-  return end && end != s && *end == '\0' && std::isfinite(v);
-}
-
-/** A whole number in [lo, hi], the whole of s. */
-inline bool ParseInteger(const char* s, long long lo, long long hi, long long& v)
-{
-  double d;
-  if (!ParseNumber(s, d) || d != std::floor(d) || d < double(lo) || d > double(hi))
-  {
-    return false;
-  }
-  v = static_cast<long long>(d);
-  return true;
-}
-
-inline bool ParseInt(const char* s, int lo, int hi, int& v)
-{
-  long long w;
-  if (!ParseInteger(s, lo, hi, w))
-  {
-    return false;
-  }
-  v = static_cast<int>(w);
-  return true;
-}
-
-/** "on" or "off". */
-inline bool ParseSwitch(const char* s, bool& v)
-{
-  const std::string m = s;
-  if (m != "on" && m != "off")
-  {
-    return false;
-  }
-  v = m == "on";
-  return true;
+  return std::chrono::duration<double, std::milli>(
+    std::chrono::steady_clock::now().time_since_epoch())
+    .count();
 }
 
 /** Prints the VTK errors of the objects it watches (prefixed) and counts them. */

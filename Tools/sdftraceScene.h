@@ -1,6 +1,5 @@
 // sdftraceScene.h -- the scene every sdftrace sub-command starts from: the file given
-// on the command line, or the embedded default when none is. Header-only so that the
-// tests that compile a command's source file need nothing more.
+// on the command line, or the embedded default when none is.
 #ifndef sdftraceScene_h
 #define sdftraceScene_h
 

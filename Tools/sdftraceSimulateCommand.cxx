@@ -1,12 +1,6 @@
 // sdftraceSimulateCommand.cxx -- the `simulate` sub-command of the sdftrace tool: balls
 // dropped onto a scene (seed items 13-15), as a .pvd time series and PNG frames.
 //
-//   sdftrace simulate [SCENE.json] [--count N] [--steps S] [--out-dir DIR] [--dt DT]
-//                     [--substeps K] [--radius R | --radius RMIN RMAX] [--restitution E]
-//                     [--friction MU] [--damping C] [--seed N]
-//                     [--emitter X0 X1 Y0 Y1 Z0 Z1] [--gpu on|off] [--ground on|off]
-//                     [--frames on|off] [--frame-every F] [--size W H]
-//
 // Without SCENE.json it uses the embedded default scene. The balls (vtkSDFParticleFilter)
 // start in a box above the SDF's bounds (or --emitter) and fall onto the SDF; with
 // --ground on (the default) the scene's plane props are collision half-spaces too, so the
@@ -16,9 +10,11 @@
 // frame_<step>.png every F steps: the scene as `sdftrace render` draws it
 // (vtkSDFSceneBuilder) plus the balls as sphere impostors (vtkOpenGLSphereMapper), both
 // depth-tested in one renderer. Files are written to a temporary name and renamed;
-// every error exits non-zero with a message.
+// every error exits non-zero with a message. `sdftrace simulate --help` lists the
+// options.
 #include "sdftraceCommands.h"
 #include "sdftraceIO.h"
+#include "sdftraceOptionParser.h"
 #include "sdftraceScene.h"
 
 #include "vtkActor.h"
@@ -51,6 +47,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -62,20 +59,76 @@ namespace
 {
 using namespace sdftrace_cli;
 
-int Usage(const char* message = nullptr)
+struct SimulateOptions
 {
-  if (message)
+  std::string Scene;
+  std::string OutDir = "sdftrace-simulation";
+  long long Count = 1000;
+  long long Steps = 100;
+  long long SubSteps = 4;
+  long long Seed = 1;
+  long long FrameEvery = 1;
+  double Dt = 1.0 / 60.0;
+  std::vector<double> Radius; // empty: from the scene's size
+  double Restitution = 0.5;
+  double Friction = 0.3;
+  double Damping = 0.0;
+  std::vector<double> Emitter; // empty: above the scene
+  bool GPU = true;
+  bool Ground = true;
+  bool Frames = true;
+  int Size[2] = { 0, 0 };
+};
+
+bool ParseSimulateOptions(int argc, char** argv, SimulateOptions& o, int& status)
+{
+  OptionParser p("simulate",
+    "Drops balls onto the scene's SDF (vtkSDFParticleFilter) and writes DIR/particles_<step>.vtp "
+    "for steps 0..S, DIR/particles.pvd listing them with their times, and "
+    "DIR/frame_<step>.png: the scene as `sdftrace render` draws it, with the balls.");
+  p.Positional("SCENE.json", &o.Scene, "the scene (default: the embedded default scene)");
+  p.Integer("--count", "N", &o.Count, "number of balls (default 1000)").Range(1, 2147483648.0);
+  p.Integer("--steps", "S", &o.Steps, "time steps simulated (default 100)").Range(0, 1000000);
+  p.String("--out-dir", "DIR", &o.OutDir, "where the files go (default sdftrace-simulation)")
+    .NonEmpty();
+  p.Number("--dt", "DT", &o.Dt, "time step in seconds (default 1/60)").Positive();
+  p.Integer("--substeps", "K", &o.SubSteps, "collision sub-steps per step (default 4)")
+    .Range(1, 1000);
+  p.Numbers("--radius", "R [RMAX]", { 1, 2 }, &o.Radius,
+     "ball radius, or radii drawn in [R, RMAX] (default: 0.3% to 0.5% of the scene's diagonal)")
+    .Positive();
+  p.Number("--restitution", "E", &o.Restitution, "bounce: normal velocity kept (default 0.5)")
+    .Range(0.0, 1.0);
+  p.Number("--friction", "MU", &o.Friction, "Coulomb friction coefficient (default 0.3)")
+    .AtLeast(0.0);
+  p.Number("--damping", "C", &o.Damping, "velocity damping per second (default 0)").AtLeast(0.0);
+  p.Integer("--seed", "N", &o.Seed, "random seed of the start positions and radii (default 1)")
+    .Range(0, 2147483647);
+  p.Numbers("--emitter", "X0 X1 Y0 Y1 Z0 Z1", { 6 }, &o.Emitter,
+    "the box the balls start in (default: above the SDF's bounds)");
+  p.Switch("--gpu", &o.GPU, "simulate on the GPU (default on)");
+  p.Switch("--ground", &o.Ground, "the scene's plane props collide too (default on)");
+  p.Switch("--frames", &o.Frames, "write PNG frames (default on)");
+  p.Integer("--frame-every", "F", &o.FrameEvery, "a frame every F steps (default 1)")
+    .Range(1, 1000000);
+  p.Integers("--size", "W H", 2, o.Size, "frame size in pixels (default: the scene's)")
+    .Range(1, 16384);
+  if (!p.Parse(argc, argv, status))
   {
-    std::cerr << "sdftrace simulate: " << message << "\n";
+    return false;
   }
-  std::cerr
-    << "usage: sdftrace simulate [SCENE.json] [--count N] [--steps S] [--out-dir DIR]\n"
-       "                         [--dt DT] [--substeps K] [--radius R | --radius RMIN RMAX]\n"
-       "                         [--restitution E] [--friction MU] [--damping C] [--seed N]\n"
-       "                         [--emitter X0 X1 Y0 Y1 Z0 Z1] [--gpu on|off]\n"
-       "                         [--ground on|off] [--frames on|off] [--frame-every F]\n"
-       "                         [--size W H]\n";
-  return 2;
+  if (o.Radius.size() == 2 && !(o.Radius[1] >= o.Radius[0]))
+  {
+    status = p.Fail("--radius RMIN RMAX needs 0 < RMIN <= RMAX");
+    return false;
+  }
+  const std::vector<double>& e = o.Emitter;
+  if (!e.empty() && (e[0] > e[1] || e[2] > e[3] || e[4] > e[5]))
+  {
+    status = p.Fail("--emitter needs X0 <= X1, Y0 <= Y1, Z0 <= Z1");
+    return false;
+  }
+  return true;
 }
 
 std::string Numbered(const std::string& dir, const char* stem, int k, const char* ext)
@@ -84,287 +137,173 @@ std::string Numbered(const std::string& dir, const char* stem, int k, const char
   s << stem << "_" << std::setw(6) << std::setfill('0') << k << ext;
   return (std::filesystem::path(dir) / s.str()).string();
 }
+
+// What the balls collide with: the SDF, and with ground the plane props as half-spaces
+// (planes receives how many).
+vtkSmartPointer<vtkSDFNode> BuildCollider(vtkSDFScene* scene, bool ground, int& planes)
+{
+  vtkSDFNode* sdf = scene->GetSDF();
+  planes = 0;
+  if (!ground)
+  {
+    return sdf;
+  }
+  auto both = vtkSmartPointer<vtkSDFBoolean>::New();
+  both->AddChild(sdf);
+  for (int i = 0; i < scene->GetNumberOfProps(); ++i)
+  {
+    if (scene->GetPropType(i) != vtkSDFScene::PLANE_PROP)
+    {
+      continue;
+    }
+    double c[3], n[3];
+    scene->GetPropCenter(i, c);
+    scene->GetPropNormal(i, n);
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(len > 0.0))
+    {
+      continue;
+    }
+    auto plane = vtkSmartPointer<vtkSDFPlane>::New();
+    plane->SetNormal(n[0] / len, n[1] / len, n[2] / len);
+    plane->SetOffset((c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) / len);
+    both->AddChild(plane);
+    ++planes;
+  }
+  if (planes == 0)
+  {
+    return sdf;
+  }
+  return both;
 }
 
-int SimulateCommand(int argc, char** argv)
+// Defaults from the scene's size: radii 0.3% to 0.5% of its diagonal, an emitter above it.
+void DefaultsFromBounds(vtkSDFNode* sdf, SimulateOptions& o)
 {
-  std::string scenePath;
-  std::string outDir = "sdftrace-simulation";
-  long long count = 1000;
-  long long steps = 100;
-  long long substeps = 4;
-  long long seed = 1;
-  long long frameEvery = 1;
-  double dt = 1.0 / 60.0;
-  double radius[2] = { -1.0, -1.0 };
-  double restitution = 0.5;
-  double friction = 0.3;
-  double damping = 0.0;
-  std::vector<double> emitter;
-  bool gpu = true;
-  bool ground = true;
-  bool frames = true;
-  int size[2] = { 0, 0 };
-  for (int i = 0; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto need = [&](int n) { return i + n < argc; };
-    double v;
-    if (a == "--help" || a == "-h")
-    {
-      Usage();
-      return 0;
-    }
-    else if (a == "--count" && need(1))
-    {
-      if (!ParseInteger(argv[++i], 1, 1LL << 31, count))
-      {
-        return Usage("--count needs an integer in [1, 2^31]");
-      }
-    }
-    else if (a == "--steps" && need(1))
-    {
-      if (!ParseInteger(argv[++i], 0, 1000000, steps))
-      {
-        return Usage("--steps needs an integer in [0, 1000000]");
-      }
-    }
-    else if (a == "--substeps" && need(1))
-    {
-      if (!ParseInteger(argv[++i], 1, 1000, substeps))
-      {
-        return Usage("--substeps needs an integer in [1, 1000]");
-      }
-    }
-    else if (a == "--seed" && need(1))
-    {
-      if (!ParseInteger(argv[++i], 0, 2147483647, seed))
-      {
-        return Usage("--seed needs an integer in [0, 2^31)");
-      }
-    }
-    else if (a == "--frame-every" && need(1))
-    {
-      if (!ParseInteger(argv[++i], 1, 1000000, frameEvery))
-      {
-        return Usage("--frame-every needs a positive integer");
-      }
-    }
-    else if (a == "--dt" && need(1))
-    {
-      if (!ParseNumber(argv[++i], dt) || !(dt > 0.0))
-      {
-        return Usage("--dt needs a positive number");
-      }
-    }
-    else if (a == "--radius" && need(1))
-    {
-      if (!ParseNumber(argv[++i], radius[0]) || !(radius[0] > 0.0))
-      {
-        return Usage("--radius needs positive numbers");
-      }
-      radius[1] = radius[0];
-      if (need(1) && ParseNumber(argv[i + 1], v))
-      {
-        radius[1] = v;
-        ++i;
-        if (!(radius[1] >= radius[0]))
-        {
-          return Usage("--radius RMIN RMAX needs 0 < RMIN <= RMAX");
-        }
-      }
-    }
-    else if ((a == "--restitution" || a == "--friction" || a == "--damping") && need(1))
-    {
-      if (!ParseNumber(argv[++i], v) || v < 0.0 || (a == "--restitution" && v > 1.0))
-      {
-        return Usage(
-          (a + (a == "--restitution" ? " needs a number in [0, 1]" : " needs a number >= 0"))
-            .c_str());
-      }
-      (a == "--restitution" ? restitution : a == "--friction" ? friction : damping) = v;
-    }
-    else if (a == "--emitter" && need(6))
-    {
-      for (int k = 1; k <= 6; ++k)
-      {
-        if (!ParseNumber(argv[i + k], v))
-        {
-          return Usage("--emitter needs 6 numbers");
-        }
-        emitter.push_back(v);
-      }
-      i += 6;
-      if (emitter[0] > emitter[1] || emitter[2] > emitter[3] || emitter[4] > emitter[5])
-      {
-        return Usage("--emitter needs X0 <= X1, Y0 <= Y1, Z0 <= Z1");
-      }
-    }
-    else if ((a == "--gpu" || a == "--ground" || a == "--frames") && need(1))
-    {
-      if (!ParseSwitch(argv[++i], a == "--gpu" ? gpu : a == "--ground" ? ground : frames))
-      {
-        return Usage((a + " is on or off").c_str());
-      }
-    }
-    else if (a == "--size" && need(2))
-    {
-      double w, h;
-      if (!ParseNumber(argv[i + 1], w) || !ParseNumber(argv[i + 2], h) || !(w >= 1) || !(h >= 1) ||
-        !(w <= 16384) || !(h <= 16384))
-      {
-        return Usage("--size needs two integers in [1, 16384]");
-      }
-      size[0] = static_cast<int>(w);
-      size[1] = static_cast<int>(h);
-      i += 2;
-    }
-    else if (a == "--out-dir" && need(1))
-    {
-      outDir = argv[++i];
-    }
-    else if (!a.empty() && a[0] != '-' && scenePath.empty())
-    {
-      scenePath = a;
-    }
-    else
-    {
-      return Usage(("unknown or incomplete option '" + a + "'").c_str());
-    }
-  }
-
-  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(scenePath);
-  if (!scene)
-  {
-    return 1;
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec || !std::filesystem::is_directory(outDir))
-  {
-    std::cerr << "sdftrace: cannot create the output directory '" << outDir
-              << "': " << (ec ? ec.message() : "not a directory") << "\n";
-    return 1;
-  }
-
-  // What the balls collide with: the SDF, and the plane props as half-spaces.
-  vtkSDFNode* sdf = scene->GetSDF();
-  const double sceneTime = scene->GetTime();
-  sdf->SetTime(sceneTime);
   double b[6];
   const bool bounded = sdf->ComputeBounds(b);
-  vtkSmartPointer<vtkSDFNode> collider = sdf;
-  int planes = 0;
-  if (ground)
-  {
-    auto both = vtkSmartPointer<vtkSDFBoolean>::New();
-    both->AddChild(sdf);
-    for (int i = 0; i < scene->GetNumberOfProps(); ++i)
-    {
-      if (scene->GetPropType(i) != vtkSDFScene::PLANE_PROP)
-      {
-        continue;
-      }
-      double c[3], n[3];
-      scene->GetPropCenter(i, c);
-      scene->GetPropNormal(i, n);
-      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      if (!(len > 0.0))
-      {
-        continue;
-      }
-      auto plane = vtkSmartPointer<vtkSDFPlane>::New();
-      plane->SetNormal(n[0] / len, n[1] / len, n[2] / len);
-      plane->SetOffset((c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) / len);
-      both->AddChild(plane);
-      ++planes;
-    }
-    if (planes > 0)
-    {
-      collider = both;
-    }
-  }
-
-  // Defaults from the scene's size: radii 0.4% of its diagonal, an emitter above it.
   double diag = 2.0;
   if (bounded)
   {
     diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
       (b[5] - b[4]) * (b[5] - b[4]));
   }
-  if (radius[0] < 0.0)
+  if (o.Radius.empty())
   {
-    radius[0] = 0.003 * diag;
-    radius[1] = 0.005 * diag;
+    o.Radius = { 0.003 * diag, 0.005 * diag };
   }
-  if (emitter.empty())
+  else if (o.Radius.size() == 1)
+  {
+    o.Radius.push_back(o.Radius[0]);
+  }
+  if (o.Emitter.empty())
   {
     if (bounded)
     {
       const double h = b[3] - b[2];
-      emitter = { b[0], b[1], b[3] + 0.05 * h, b[3] + 0.35 * h, b[4], b[5] };
+      o.Emitter = { b[0], b[1], b[3] + 0.05 * h, b[3] + 0.35 * h, b[4], b[5] };
     }
     else
     {
-      emitter = { -1.0, 1.0, 1.0, 2.0, -1.0, 1.0 };
+      o.Emitter = { -1.0, 1.0, 1.0, 2.0, -1.0, 1.0 };
     }
   }
+}
 
-  ErrorCounter errors;
-  vtkNew<vtkSDFParticleFilter> filter;
-  errors.Watch(filter);
+void ConfigureFilter(
+  vtkSDFParticleFilter* filter, vtkSDFNode* collider, const SimulateOptions& o, double sceneTime)
+{
   filter->SetSDF(collider);
-  filter->SetUseGPU(gpu);
-  filter->SetNumberOfParticles(static_cast<vtkIdType>(count));
-  filter->SetEmitterBounds(emitter.data());
-  filter->SetRadiusRange(radius);
-  filter->SetRandomSeed(static_cast<int>(seed));
-  filter->SetTimeStep(dt);
-  filter->SetSubSteps(static_cast<int>(substeps));
-  filter->SetNumberOfTimeSteps(static_cast<int>(steps));
-  filter->SetRestitution(restitution);
-  filter->SetFriction(friction);
-  filter->SetDamping(damping);
+  filter->SetUseGPU(o.GPU);
+  filter->SetNumberOfParticles(static_cast<vtkIdType>(o.Count));
+  filter->SetEmitterBounds(o.Emitter.data());
+  filter->SetRadiusRange(o.Radius.data());
+  filter->SetRandomSeed(static_cast<int>(o.Seed));
+  filter->SetTimeStep(o.Dt);
+  filter->SetSubSteps(static_cast<int>(o.SubSteps));
+  filter->SetNumberOfTimeSteps(static_cast<int>(o.Steps));
+  filter->SetRestitution(o.Restitution);
+  filter->SetFriction(o.Friction);
+  filter->SetDamping(o.Damping);
   filter->SetSDFTimeOffset(sceneTime);
   filter->SetCheckpointInterval(0); // only forward: no checkpoints needed
+}
 
-  // One window for rendering and for the GPU simulation: one OpenGL context.
-  vtkNew<vtkRenderer> ren;
-  vtkNew<vtkRenderWindow> win;
-  win->SetOffScreenRendering(1);
-  win->AddRenderer(ren);
-  vtkNew<vtkSDFSceneBuilder> builder;
-  vtkNew<vtkActor> balls;
-  vtkNew<vtkOpenGLSphereMapper> ballMapper;
-  if (frames)
+// The window of the frames: the scene as `sdftrace render` builds it, and the balls. One
+// window also for the GPU simulation: one OpenGL context.
+class FrameWriter
+{
+public:
+  bool Setup(vtkSDFScene* scene, vtkSDFParticleFilter* filter, const SimulateOptions& o,
+    ErrorCounter& errors)
   {
-    builder->SetScene(scene);
-    errors.Watch(builder);
-    errors.Watch(builder->GetSDFMapper());
-    if (!builder->Build(ren))
+    this->Win->SetOffScreenRendering(1);
+    this->Win->AddRenderer(this->Ren);
+    this->Builder->SetScene(scene);
+    errors.Watch(this->Builder);
+    errors.Watch(this->Builder->GetSDFMapper());
+    if (!this->Builder->Build(this->Ren))
     {
-      return 1;
+      return false;
     }
+    int size[2] = { o.Size[0], o.Size[1] };
     if (size[0] == 0)
     {
       scene->GetSize(size);
     }
-    win->SetSize(size[0], size[1]);
-    ballMapper->SetInputConnection(filter->GetOutputPort());
-    ballMapper->SetScaleArray("Radius");
-    ballMapper->ScalarVisibilityOff();
-    errors.Watch(ballMapper);
-    balls->SetMapper(ballMapper);
-    balls->GetProperty()->SetColor(0.85, 0.88, 0.95);
-    balls->GetProperty()->SetSpecular(0.4);
-    balls->GetProperty()->SetSpecularPower(40.0);
-    ren->AddActor(balls);
-    if (gpu)
+    this->Win->SetSize(size[0], size[1]);
+    this->BallMapper->SetInputConnection(filter->GetOutputPort());
+    this->BallMapper->SetScaleArray("Radius");
+    this->BallMapper->ScalarVisibilityOff();
+    errors.Watch(this->BallMapper);
+    this->Balls->SetMapper(this->BallMapper);
+    this->Balls->GetProperty()->SetColor(0.85, 0.88, 0.95);
+    this->Balls->GetProperty()->SetSpecular(0.4);
+    this->Balls->GetProperty()->SetSpecularPower(40.0);
+    this->Ren->AddActor(this->Balls);
+    if (o.GPU)
     {
-      filter->SetRenderWindow(win);
+      filter->SetRenderWindow(this->Win);
     }
+    return true;
   }
 
+  /** The frame at scene time t to path. */
+  bool Write(double t, const std::string& path, ErrorCounter& errors)
+  {
+    this->Builder->SetTime(t);
+    this->Ren->ResetCameraClippingRange();
+    this->Win->Render();
+    if (errors.Count)
+    {
+      return false;
+    }
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Win);
+    grab->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputConnection(grab->GetOutputPort());
+    return WriteAtomically(png.Get(), path, errors);
+  }
+
+private:
+  vtkNew<vtkRenderer> Ren;
+  vtkNew<vtkRenderWindow> Win;
+  vtkNew<vtkSDFSceneBuilder> Builder;
+  vtkNew<vtkActor> Balls;
+  vtkNew<vtkOpenGLSphereMapper> BallMapper;
+};
+
+struct SeriesCounts
+{
+  int Steps = 0;
+  int Frames = 0;
+};
+
+// Steps 0..S: each step's .vtp, a frame every F steps, then the .pvd listing them.
+bool WriteSeries(vtkSDFParticleFilter* filter, FrameWriter* frames, const SimulateOptions& o,
+  double sceneTime, const std::string& pvdPath, ErrorCounter& errors, SeriesCounts& counts)
+{
   std::ostringstream pvd;
   pvd << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -373,57 +312,91 @@ int SimulateCommand(int argc, char** argv)
   vtkNew<vtkXMLPolyDataWriter> writer;
   // Inline base64 data: ParaView's 5.11 reader misparses some appended blocks.
   writer->SetDataModeToBinary();
-  int written = 0;
-  int pictures = 0;
-  for (int k = 0; k <= steps; ++k)
+  for (int k = 0; k <= o.Steps; ++k)
   {
-    const double t = k * dt;
+    const double t = k * o.Dt;
     if (!filter->UpdateTimeStep(t) || errors.Count)
     {
       std::cerr << "sdftrace: the simulation failed at step " << k << "\n";
-      return 1;
+      return false;
     }
     vtkNew<vtkPolyData> copy;
     copy->ShallowCopy(filter->GetOutput());
     writer->SetInputData(copy);
-    const std::string file = Numbered(outDir, "particles", k, ".vtp");
+    const std::string file = Numbered(o.OutDir, "particles", k, ".vtp");
     if (!WriteAtomically(writer.Get(), file, errors))
     {
-      return 1;
+      return false;
     }
     pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\""
         << std::filesystem::path(file).filename().string() << "\"/>\n";
-    ++written;
-    if (frames && k % frameEvery == 0)
+    ++counts.Steps;
+    if (frames && k % o.FrameEvery == 0)
     {
-      builder->SetTime(sceneTime + t);
-      ren->ResetCameraClippingRange();
-      win->Render();
-      if (errors.Count)
+      if (!frames->Write(sceneTime + t, Numbered(o.OutDir, "frame", k, ".png"), errors))
       {
-        return 1;
+        return false;
       }
-      vtkNew<vtkWindowToImageFilter> grab;
-      grab->SetInput(win);
-      grab->ReadFrontBufferOff();
-      vtkNew<vtkPNGWriter> png;
-      png->SetInputConnection(grab->GetOutputPort());
-      if (!WriteAtomically(png.Get(), Numbered(outDir, "frame", k, ".png"), errors))
-      {
-        return 1;
-      }
-      ++pictures;
+      ++counts.Frames;
     }
   }
   pvd << "  </Collection>\n</VTKFile>\n";
-  const std::string pvdPath = (std::filesystem::path(outDir) / "particles.pvd").string();
-  if (!WriteTextAtomically(pvd.str(), pvdPath))
+  return WriteTextAtomically(pvd.str(), pvdPath);
+}
+}
+
+//------------------------------------------------------------------------------
+int SimulateCommand(int argc, char** argv)
+{
+  SimulateOptions o;
+  int status;
+  if (!ParseSimulateOptions(argc, argv, o, status))
+  {
+    return status;
+  }
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
+  if (!scene)
   {
     return 1;
   }
-  std::cout << "sdftrace: simulated " << filter->GetNumberOfBalls() << " balls for " << steps
-            << " steps of " << dt << " s on the " << (gpu ? "GPU" : "CPU") << " (" << planes
+  std::error_code ec;
+  std::filesystem::create_directories(o.OutDir, ec);
+  if (ec || !std::filesystem::is_directory(o.OutDir))
+  {
+    std::cerr << "sdftrace: cannot create the output directory '" << o.OutDir
+              << "': " << (ec ? ec.message() : "not a directory") << "\n";
+    return 1;
+  }
+
+  vtkSDFNode* sdf = scene->GetSDF();
+  const double sceneTime = scene->GetTime();
+  sdf->SetTime(sceneTime);
+  int planes = 0;
+  vtkSmartPointer<vtkSDFNode> collider = BuildCollider(scene, o.Ground, planes);
+  DefaultsFromBounds(sdf, o);
+
+  ErrorCounter errors;
+  vtkNew<vtkSDFParticleFilter> filter;
+  errors.Watch(filter);
+  ConfigureFilter(filter, collider, o, sceneTime);
+  std::unique_ptr<FrameWriter> frames;
+  if (o.Frames)
+  {
+    frames.reset(new FrameWriter);
+    if (!frames->Setup(scene, filter, o, errors))
+    {
+      return 1;
+    }
+  }
+  const std::string pvdPath = (std::filesystem::path(o.OutDir) / "particles.pvd").string();
+  SeriesCounts counts;
+  if (!WriteSeries(filter, frames.get(), o, sceneTime, pvdPath, errors, counts))
+  {
+    return 1;
+  }
+  std::cout << "sdftrace: simulated " << filter->GetNumberOfBalls() << " balls for " << o.Steps
+            << " steps of " << o.Dt << " s on the " << (o.GPU ? "GPU" : "CPU") << " (" << planes
             << " ground plane" << (planes == 1 ? "" : "s") << "); wrote " << pvdPath << ", "
-            << written << " .vtp files and " << pictures << " frames\n";
+            << counts.Steps << " .vtp files and " << counts.Frames << " frames\n";
   return 0;
 }

@@ -1,18 +1,16 @@
 // sdftraceVdbCommands.cxx -- the OpenVDB sub-commands of the sdftrace tool.
 //
-//   sdftrace vdb [SCENE.json] --voxel-size h [--half-width 3] [--name NAME]
-//                [--compression none|zip|blosc] [--time T] --out f.vdb
-//   sdftrace vdb-import f.vdb [--grid NAME] --out f.vti
-//
 // `vdb` writes the scene's SDF (the embedded default scene without SCENE.json) as a
 // narrow-band level set (vtkSDFOpenVDBWriter); `vdb-import` converts a level-set grid
 // to a .vti image of distances (vtkSDFOpenVDBReader). Outputs are written to a
-// temporary name and renamed; every error exits non-zero with a message.
+// temporary name and renamed; every error exits non-zero with a message. `sdftrace vdb
+// --help` and `sdftrace vdb-import --help` list the options.
 //
 // Needs SDFTrace::Filters built with OpenVDB (SDFTRACE_HAVE_OPENVDB); without it both
 // commands say so and fail.
 #include "sdftraceCommands.h"
 #include "sdftraceIO.h"
+#include "sdftraceOptionParser.h"
 #include "sdftraceScene.h"
 
 #include "vtkCallbackCommand.h"
@@ -44,100 +42,71 @@ namespace
 {
 using namespace sdftrace_cli;
 
-int VdbUsage(const char* message)
+struct VdbOptions
 {
-  if (message)
-  {
-    std::cerr << "sdftrace: " << message << "\n";
-  }
-  std::cerr << "usage: sdftrace vdb [SCENE.json] --voxel-size h [--half-width 3] [--name NAME]\n"
-               "                    [--compression none|zip|blosc] [--time T] --out f.vdb\n"
-               "       sdftrace vdb-import f.vdb [--grid NAME] --out f.vti\n";
-  return 2;
+  std::string Scene;
+  std::string Out;
+  std::string Name = "sdf";
+  double VoxelSize = 0.0;
+  double HalfWidth = 3.0;
+  bool HaveTime = false;
+  double Time = 0.0;
+  bool HaveCompression = false;
+  int Compression = 0; // index in --compression's choices
+};
+
+bool ParseVdbOptions(int argc, char** argv, VdbOptions& o, int& status)
+{
+  OptionParser p("vdb",
+    "Writes the scene's SDF as an OpenVDB narrow-band level set (vtkSDFOpenVDBWriter): a "
+    "float grid of class level set, its voxels within the half width of the surface.");
+  p.Positional("SCENE.json", &o.Scene, "the scene (default: the embedded default scene)");
+  p.Number("--voxel-size", "H", &o.VoxelSize, "voxel edge length (scene units)")
+    .Positive()
+    .Required();
+  p.Number("--half-width", "W", &o.HalfWidth, "narrow-band half width in voxels (default 3)")
+    .Above(1.0);
+  p.String("--name", "NAME", &o.Name, "the grid's name (default sdf)").NonEmpty();
+  p.Choice("--compression", { "none", "zip", "blosc" }, &o.Compression,
+     "file compression (default: blosc when OpenVDB has it)")
+    .Seen(&o.HaveCompression);
+  p.Number("--time", "T", &o.Time, "scene time (default: the scene's)").Seen(&o.HaveTime);
+  p.String("--out", "f.vdb", &o.Out, "the file written").Required().NonEmpty();
+  return p.Parse(argc, argv, status);
 }
 
+struct VdbImportOptions
+{
+  std::string In;
+  std::string Out;
+  std::string Grid;
+};
+
+bool ParseVdbImportOptions(int argc, char** argv, VdbImportOptions& o, int& status)
+{
+  OptionParser p("vdb-import",
+    "Reads a level-set grid of a .vdb file (vtkSDFOpenVDBReader) into a VTK XML image: point "
+    "array Distance over the grid's active bounding box.");
+  p.Positional("f.vdb", &o.In, "the OpenVDB file").Required();
+  p.String("--grid", "NAME", &o.Grid, "the grid read (default: the first level set)");
+  p.String("--out", "f.vti", &o.Out, "the image written").Required().NonEmpty();
+  return p.Parse(argc, argv, status);
+}
 }
 
 //------------------------------------------------------------------------------
 int VdbCommand(int argc, char** argv)
 {
-  std::string scenePath;
-  std::string out;
-  std::string name = "sdf";
-  double voxelSize = 0.0;
-  double halfWidth = 3.0;
-  double time = 0.0;
-  bool haveTime = false;
-  int compression = -1; // the writer's default (blosc when available)
-  for (int i = 0; i < argc; ++i)
+  VdbOptions o;
+  int status;
+  if (!ParseVdbOptions(argc, argv, o, status))
   {
-    const std::string a = argv[i];
-    const bool hasValue = i + 1 < argc;
-    if (a == "--voxel-size" && hasValue)
-    {
-      if (!ParseNumber(argv[++i], voxelSize) || !(voxelSize > 0.0))
-      {
-        return VdbUsage("--voxel-size needs a positive number");
-      }
-    }
-    else if (a == "--half-width" && hasValue)
-    {
-      if (!ParseNumber(argv[++i], halfWidth) || !(halfWidth > 1.0))
-      {
-        return VdbUsage("--half-width needs a number of voxels above 1");
-      }
-    }
-    else if (a == "--name" && hasValue)
-    {
-      name = argv[++i];
-      if (name.empty())
-      {
-        return VdbUsage("--name needs a non-empty grid name");
-      }
-    }
-    else if (a == "--compression" && hasValue)
-    {
-      const std::string c = argv[++i];
-      compression = c == "none" ? vtkSDFOpenVDBWriter::NONE
-        : c == "zip"            ? vtkSDFOpenVDBWriter::ZIP
-        : c == "blosc"          ? vtkSDFOpenVDBWriter::BLOSC
-                                : -2;
-      if (compression == -2)
-      {
-        return VdbUsage("--compression is none, zip or blosc");
-      }
-    }
-    else if (a == "--time" && hasValue)
-    {
-      if (!ParseNumber(argv[++i], time))
-      {
-        return VdbUsage("--time needs a number");
-      }
-      haveTime = true;
-    }
-    else if (a == "--out" && hasValue)
-    {
-      out = argv[++i];
-    }
-    else if (!a.empty() && a[0] != '-' && scenePath.empty())
-    {
-      scenePath = a;
-    }
-    else
-    {
-      return VdbUsage(("unknown or incomplete option '" + a + "'").c_str());
-    }
+    return status;
   }
-  if (!(voxelSize > 0.0))
-  {
-    return VdbUsage("vdb needs --voxel-size");
-  }
-  if (out.empty())
-  {
-    return VdbUsage("vdb needs --out f.vdb");
-  }
+  static const int compressions[] = { vtkSDFOpenVDBWriter::NONE, vtkSDFOpenVDBWriter::ZIP,
+    vtkSDFOpenVDBWriter::BLOSC };
 
-  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(scenePath);
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
   if (!scene)
   {
     return 1;
@@ -148,22 +117,22 @@ int VdbCommand(int argc, char** argv)
   errors.Watch(writer);
   errors.Watch(scene->GetSDF());
   writer->SetSDF(scene->GetSDF());
-  writer->SetTime(haveTime ? time : scene->GetTime());
-  writer->SetVoxelSize(voxelSize);
-  writer->SetHalfWidth(halfWidth);
-  writer->SetGridName(name.c_str());
-  if (compression >= 0)
+  writer->SetTime(o.HaveTime ? o.Time : scene->GetTime());
+  writer->SetVoxelSize(o.VoxelSize);
+  writer->SetHalfWidth(o.HalfWidth);
+  writer->SetGridName(o.Name.c_str());
+  if (o.HaveCompression)
   {
-    writer->SetCompression(compression);
+    writer->SetCompression(compressions[o.Compression]);
   }
-  writer->SetFileName(out.c_str());
+  writer->SetFileName(o.Out.c_str());
   if (!writer->Write() || errors.Count)
   {
     return 1;
   }
-  std::cout << "sdftrace: wrote " << out << " (grid '" << name << "', "
+  std::cout << "sdftrace: wrote " << o.Out << " (grid '" << o.Name << "', "
             << writer->GetActiveVoxelCount() << " active voxels in " << writer->GetLeafCount()
-            << " leaves, voxel size " << voxelSize << ", built in " << writer->GetBuildTime()
+            << " leaves, voxel size " << o.VoxelSize << ", built in " << writer->GetBuildTime()
             << " s)\n";
   return 0;
 }
@@ -171,60 +140,33 @@ int VdbCommand(int argc, char** argv)
 //------------------------------------------------------------------------------
 int VdbImportCommand(int argc, char** argv)
 {
-  std::string in;
-  std::string out;
-  std::string grid;
-  for (int i = 0; i < argc; ++i)
+  VdbImportOptions o;
+  int status;
+  if (!ParseVdbImportOptions(argc, argv, o, status))
   {
-    const std::string a = argv[i];
-    const bool hasValue = i + 1 < argc;
-    if (a == "--grid" && hasValue)
-    {
-      grid = argv[++i];
-    }
-    else if (a == "--out" && hasValue)
-    {
-      out = argv[++i];
-    }
-    else if (!a.empty() && a[0] != '-' && in.empty())
-    {
-      in = a;
-    }
-    else
-    {
-      return VdbUsage(("unknown or incomplete option '" + a + "'").c_str());
-    }
+    return status;
   }
-  if (in.empty())
-  {
-    return VdbUsage("vdb-import needs a .vdb file");
-  }
-  if (out.empty())
-  {
-    return VdbUsage("vdb-import needs --out f.vti");
-  }
-
   ErrorCounter errors;
   vtkNew<vtkSDFOpenVDBReader> reader;
   errors.Watch(reader);
   // The pipeline's own "returned failure" message would only repeat the reader's.
   vtkNew<vtkCallbackCommand> quiet;
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
-  reader->SetFileName(in.c_str());
-  reader->SetGridName(grid.c_str());
+  reader->SetFileName(o.In.c_str());
+  reader->SetGridName(o.Grid.c_str());
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (errors.Count || !image || image->GetNumberOfPoints() == 0)
   {
     if (!errors.Count)
     {
-      std::cerr << "sdftrace: " << in << ": nothing read\n";
+      std::cerr << "sdftrace: " << o.In << ": nothing read\n";
     }
     return 1;
   }
 
   // Through a temporary file beside the target and a rename, as for every output.
-  const std::string temp = out + ".tmp" + std::to_string(static_cast<long>(getpid()));
+  const std::string temp = o.Out + ".tmp" + std::to_string(static_cast<long>(getpid()));
   vtkNew<vtkXMLImageDataWriter> writer;
   errors.Watch(writer);
   writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
@@ -233,15 +175,15 @@ int VdbImportCommand(int argc, char** argv)
   // Inline base64 data: ParaView 5.11's reader misparses some appended blocks.
   writer->SetDataModeToBinary();
   const int ok = writer->Write();
-  if (!ok || errors.Count || std::rename(temp.c_str(), out.c_str()) != 0)
+  if (!ok || errors.Count || std::rename(temp.c_str(), o.Out.c_str()) != 0)
   {
     std::remove(temp.c_str());
-    std::cerr << "sdftrace: cannot write '" << out << "'\n";
+    std::cerr << "sdftrace: cannot write '" << o.Out << "'\n";
     return 1;
   }
   int dims[3];
   image->GetDimensions(dims);
-  std::cout << "sdftrace: wrote " << out << " (grid '" << reader->GetReadGridName() << "', "
+  std::cout << "sdftrace: wrote " << o.Out << " (grid '" << reader->GetReadGridName() << "', "
             << dims[0] << " x " << dims[1] << " x " << dims[2] << " points)\n";
   return 0;
 }

@@ -12,8 +12,8 @@ sdftrace_add_gtest(TestSDFMesher SOURCES TestSDFMesher.cxx
 include(OpenVDBTests.cmake OPTIONAL)
 include(SourcesTests.cmake OPTIONAL)
 
-# sdftrace's sample, mesh and compare commands (Tools/sdftraceSampleCommands.cxx), run by a
-# Python unittest, one CTest test per command.
+# sdftrace's sample, mesh and compare commands (Tools/sdftraceSampleCommands.cxx and
+# Tools/sdftraceCompareCommand.cxx), run by a Python unittest, one CTest test per command.
 set(_sdftrace_cli "$<TARGET_FILE:sdftrace>")
 # sample and mesh need no display; compare renders (under Xvfb, or skipped without one).
 foreach (_case sample mesh compare)

@@ -20,12 +20,12 @@ if (SDFTRACE_VDB_PRINT)
     "SDFTRACE_VDB_PRINT=\"${SDFTRACE_VDB_PRINT}\"")
 endif ()
 
-# The commands are called as functions, linked in from the tool's source.
-sdftrace_add_gtest(TestSDFOpenVDBCommands
-  SOURCES TestSDFOpenVDBCommands.cxx "${PROJECT_SOURCE_DIR}/Tools/sdftraceVdbCommands.cxx"
-  LIBRARIES ${_sdftrace_vdb_libs} VTK::IOXML LABELS filters)
-target_include_directories(TestSDFOpenVDBCommands PRIVATE "${PROJECT_SOURCE_DIR}/Tools")
-target_compile_definitions(TestSDFOpenVDBCommands PRIVATE SDFTRACE_HAVE_OPENVDB=1)
+# The commands are called as functions, from the tool's library of commands.
+get_property(_sdftrace_commands TARGET sdftrace_commands PROPERTY SDFTRACE_COMMANDS)
+if ("vdb" IN_LIST _sdftrace_commands)
+  sdftrace_add_gtest(TestSDFOpenVDBCommands SOURCES TestSDFOpenVDBCommands.cxx
+    LIBRARIES sdftrace_commands ${_sdftrace_vdb_libs} VTK::IOXML LABELS filters)
+endif ()
 
 sdftrace_add_gtest(TestSDFOpenVDBRender SOURCES TestSDFOpenVDBRender.cxx
   LIBRARIES ${_sdftrace_vdb_libs} SDFTrace::Rendering VTK::RenderingOpenGL2

@@ -27,13 +27,12 @@ foreach (_test
   endif ()
 endforeach ()
 
-# The simulate command, called as a function: its source is built into the test.
-if (EXISTS "${PROJECT_SOURCE_DIR}/Tools/sdftraceSimulateCommand.cxx")
+# The simulate command, called as a function, from the tool's library of commands.
+get_property(_sdftrace_commands TARGET sdftrace_commands PROPERTY SDFTRACE_COMMANDS)
+if ("simulate" IN_LIST _sdftrace_commands)
   sdftrace_add_gtest(TestSDFSimulateCommand
     SOURCES TestSDFSimulateCommand.cxx SDFParticleTestUtilities.cxx
-      "${PROJECT_SOURCE_DIR}/Tools/sdftraceSimulateCommand.cxx"
-    LIBRARIES ${_sdftrace_particle_libs} VTK::IOXML LABELS particles)
-  target_include_directories(TestSDFSimulateCommand PRIVATE "${PROJECT_SOURCE_DIR}/Tools")
+    LIBRARIES sdftrace_commands ${_sdftrace_particle_libs} VTK::IOXML LABELS particles)
   vtk_module_autoinit(TARGETS TestSDFSimulateCommand
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   if (X11_FOUND)

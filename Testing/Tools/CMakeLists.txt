@@ -4,3 +4,11 @@ add_test(NAME sdftrace.cli
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py"
     "$<TARGET_FILE:sdftrace>" "${SDFTRACE_TEST_OUTPUT_DIR}/cli" "${SDFTRACE_SCENES_DIR}")
 set_tests_properties(sdftrace.cli PROPERTIES LABELS "tools;rendering" TIMEOUT 300)
+
+# The option parser of every command (help, refused options); renders nothing, so it
+# needs no display. It is told which commands this build has.
+get_property(_sdftrace_commands TARGET sdftrace_commands PROPERTY SDFTRACE_COMMANDS)
+add_test(NAME sdftrace.cli.options
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_cli_options.py"
+    "$<TARGET_FILE:sdftrace>" "${SDFTRACE_TEST_OUTPUT_DIR}/cli-options" ${_sdftrace_commands})
+set_tests_properties(sdftrace.cli.options PROPERTIES LABELS "tools" TIMEOUT 120)

@@ -1,0 +1,205 @@
+// sdftraceRenderCommand.cxx -- the `render` sub-command of the sdftrace tool: a scene
+// rendered offscreen to PNG, and optionally its window depth buffer to a .vti image.
+//
+// Renders through VTK's own window factory, so a VTK built with OSMesa or EGL runs it
+// without an X server. Without a scene it renders the embedded default (the seed's
+// scene). `sdftrace render --help` lists the options.
+#include "sdftraceCommands.h"
+#include "sdftraceIO.h"
+#include "sdftraceOptionParser.h"
+#include "sdftraceScene.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSDFMapper.h"
+#include "vtkSDFScene.h"
+#include "vtkSDFSceneBuilder.h"
+#include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using namespace sdftrace_cli;
+
+struct RenderOptions
+{
+  std::string Scene;
+  std::string Out = "sdftrace.png";
+  std::string Depth;
+  int Size[2] = { 0, 0 };
+  std::vector<double> Camera;
+  bool Parallel = false;
+  bool HaveTime = false;
+  double Time = 0.0;
+  int Coloring = -1;
+  bool HaveShadows = false;
+  bool Shadows = false;
+  bool HaveAO = false;
+  bool AO = false;
+  int Steps = 0;
+};
+
+// false when the command is over (help printed, or a usage error): status says how.
+bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
+{
+  OptionParser p("render",
+    "Renders a scene offscreen to a PNG image (and its window depth to a .vti image), through "
+    "VTK's own window factory. Options given override the scene file's.");
+  p.Positional("SCENE.json", &o.Scene, "the scene (default: the embedded default scene)");
+  p.Integers("--size", "W H", 2, o.Size, "window size in pixels (default: the scene's)")
+    .Range(1, 16384);
+  p.Numbers("--camera", "PX PY PZ FX FY FZ [UX UY UZ]", { 6, 9 }, &o.Camera,
+    "camera position, focal point and optionally view-up");
+  p.Flag("--parallel", &o.Parallel, "parallel projection, framing what the perspective view shows");
+  p.Number("--time", "T", &o.Time, "scene time (animated parameters)").Seen(&o.HaveTime);
+  p.Choice("--coloring", { "solid", "nodes", "steps" }, &o.Coloring,
+    "surface colours, per-node colours or a heat map of the tracing steps");
+  p.Switch("--shadows", &o.Shadows, "soft shadows").Seen(&o.HaveShadows);
+  p.Switch("--ao", &o.AO, "ambient occlusion").Seen(&o.HaveAO);
+  p.Integer("--steps", "N", &o.Steps, "sphere-tracing step cap").Range(1, 100000);
+  p.String("--out", "image.png", &o.Out, "the PNG image (default: sdftrace.png)").NonEmpty();
+  p.String("--depth", "depth.vti", &o.Depth, "also the window depth buffer, values in [0, 1]");
+  return p.Parse(argc, argv, status);
+}
+
+void ApplyRenderOptions(vtkSDFScene* scene, const RenderOptions& o)
+{
+  if (o.HaveTime)
+  {
+    scene->SetTime(o.Time);
+  }
+  if (o.Coloring >= 0)
+  {
+    scene->SetColoringMode(o.Coloring);
+  }
+  if (o.HaveShadows)
+  {
+    scene->SetShadows(o.Shadows);
+  }
+  if (o.HaveAO)
+  {
+    scene->SetAmbientOcclusion(o.AO);
+  }
+  if (o.Steps > 0)
+  {
+    scene->SetMaxSteps(o.Steps);
+  }
+}
+
+void ApplyCamera(vtkCamera* cam, vtkSDFScene* scene, const RenderOptions& o)
+{
+  const std::vector<double>& c = o.Camera;
+  if (!c.empty())
+  {
+    cam->SetPosition(c[0], c[1], c[2]);
+    cam->SetFocalPoint(c[3], c[4], c[5]);
+    if (c.size() == 9)
+    {
+      cam->SetViewUp(c[6], c[7], c[8]);
+    }
+  }
+  if (o.Parallel)
+  {
+    cam->ParallelProjectionOn();
+    if (!scene->GetCameraParallelProjection())
+    {
+      // Frame the same region the perspective view showed at the focal distance.
+      cam->SetParallelScale(cam->GetDistance() * std::tan(cam->GetViewAngle() * M_PI / 360.0));
+    }
+  }
+}
+
+bool WriteDepth(
+  vtkRenderWindow* win, const int size[2], const std::string& path, ErrorCounter& errors)
+{
+  vtkNew<vtkFloatArray> z;
+  win->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, z);
+  z->SetName("Depth");
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(z);
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  // Inline base64 data: ParaView's 5.11 reader misparses some appended blocks.
+  writer->SetDataModeToBinary();
+  return WriteAtomically(writer.Get(), path, errors);
+}
+}
+
+//------------------------------------------------------------------------------
+int RenderCommand(int argc, char** argv)
+{
+  RenderOptions o;
+  int status;
+  if (!ParseRenderOptions(argc, argv, o, status))
+  {
+    return status;
+  }
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
+  if (!scene)
+  {
+    return 1;
+  }
+  ApplyRenderOptions(scene, o);
+
+  ErrorCounter errors;
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkRenderWindow> win;
+  win->SetOffScreenRendering(1);
+  win->AddRenderer(ren);
+  vtkNew<vtkSDFSceneBuilder> builder;
+  builder->SetScene(scene);
+  errors.Watch(builder);
+  errors.Watch(builder->GetSDFMapper());
+  if (!builder->Build(ren))
+  {
+    return 1;
+  }
+  // Nothing edits the scene here: its constants can be compiled into the shader.
+  builder->GetSDFMapper()->InlineConstantsOn();
+  int size[2] = { o.Size[0], o.Size[1] };
+  if (size[0] == 0)
+  {
+    scene->GetSize(size);
+  }
+  win->SetSize(size[0], size[1]);
+  ApplyCamera(ren->GetActiveCamera(), scene, o);
+  ren->ResetCameraClippingRange();
+  win->Render();
+  if (errors.Count)
+  {
+    return 1;
+  }
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(win);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  if (!WriteAtomically(png.Get(), o.Out, errors))
+  {
+    return 1;
+  }
+  std::cout << "sdftrace: wrote " << o.Out << " (" << size[0] << "x" << size[1] << ")\n";
+  if (!o.Depth.empty())
+  {
+    if (!WriteDepth(win, size, o.Depth, errors))
+    {
+      return 1;
+    }
+    std::cout << "sdftrace: wrote " << o.Depth << " (window depth in [0, 1])\n";
+  }
+  return 0;
+}
