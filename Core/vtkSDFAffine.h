@@ -5,7 +5,7 @@
  * This is how a vtkImplicitFunction's Transform (which maps world points into the
  * function's frame) carries over to an SDF. A rigid M keeps the distance exact; any other
  * M scales distances by at most its largest singular value, which multiplies the child's
- * Lipschitz constant (seed item 8).
+ * Lipschitz constant.
  *
  * One child. Parameters: `row0`, `row1`, `row2` (vec3, the rows of M, default identity),
  * `offset` (vec3). JSON: `{"type": "affine", "row0": [1, 0, 0], "row1": [0, 2, 0],
@@ -37,8 +37,7 @@ public:
   vtkSDFUnaryEvaluateMacro(vtkSDFAffine)
 #endif
 
-protected:
-  vtkSDFAffine();
+    protected : vtkSDFAffine();
   ~vtkSDFAffine() override = default;
 
 #ifndef __VTK_WRAP__

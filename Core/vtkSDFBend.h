@@ -6,7 +6,7 @@
  * The domain map q = R(-k x) (x, y) has a Jacobian of norm at most 1 + |k| rho, rho the
  * distance from the Z axis. rho is bounded over the region the child's bounds give, the
  * node is clamped to that region (sdfClampToRegion), and its value is a distance bound
- * with Lipschitz constant (1 + |k| rho_max) times the child's (seed item 8).
+ * with Lipschitz constant (1 + |k| rho_max) times the child's.
  *
  * One child. Parameter: `rate` (float, radians per unit length, default 0).
  * JSON: `{"type": "bend", "rate": 0.2, "child": {"type": "box", "size": [4, 0.5, 0.5]}}`
@@ -38,8 +38,7 @@ public:
   vtkSDFUnaryEvaluateMacro(vtkSDFBend)
 #endif
 
-protected:
-  vtkSDFBend();
+    protected : vtkSDFBend();
   ~vtkSDFBend() override = default;
 
 #ifndef __VTK_WRAP__

@@ -1,7 +1,7 @@
 /**
  * @class   vtkSDFBlend
- * @brief   Linear blend (1 - factor) * a + factor * b of two children, the seed's time-varying
- * box/torus morph (a bound).
+ * @brief   Linear blend (1 - factor) * a + factor * b of two children (a bound), e.g. the
+ * default scene's time-varying box/torus morph.
  *
  * Children: exactly two. Parameter `factor` (unit interval, default 0.5).
  * JSON: `{"type": "blend", "factor": "sin(t)*0.5+0.5", "children": [{"type": "roundedBox", "size":

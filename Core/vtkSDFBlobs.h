@@ -1,13 +1,13 @@
 /**
  * @class   vtkSDFBlobs
- * @brief   Field-generator blobs (metaballs) exactly as the seed defines them:
+ * @brief   Field-generator blobs (metaballs):
  *          F(p) = 1 / (sum_i 1 / |p - s_i|^2) + T.
  *
- * F is an implicit function, not a distance (seed item 2). With g = 1 / sum(...) one
+ * F is an implicit function, not a distance. With g = 1 / sum(...) one
  * has |grad g| <= 2 min_i |p - s_i|, so over a bounded region F is Lipschitz with
  * L = 2 max r_min; the surface lies within sqrt(n |T|) of the centres, the node is
- * clamped to that region (sdfClampToRegion) and F is traced as a bound with that L
- * (seed item 7). Two centres moved close together melt into one blob.
+ * clamped to that region (sdfClampToRegion) and F is traced as a bound with that L.
+ * Two centres moved close together melt into one blob.
  *
  * No children. Parameters: `threshold` T (float, must be negative; the surface of one
  * centre is the sphere of radius sqrt(-T)), and centres `center0`, `center1`, ...

@@ -1,6 +1,6 @@
 /**
  * @class   vtkSDFDefaultScene
- * @brief   The seed's sample scene (seed item 10), embedded in the library.
+ * @brief   The default sample scene, embedded in the library.
  *
  * Output: GetJSON() gives the scene file text, CreateScene() a new vtkSDFScene read from
  * it. The scene: the union of a sphere (r = 3) lifted 5 along Y and a twist about Y

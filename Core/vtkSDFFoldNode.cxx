@@ -176,9 +176,11 @@ bool vtkSDFFoldNode::ComputeChildBounds(double b[6])
     double cb[6];
     if (!c->ComputeBounds(cb))
     {
-      if (intersect)
+      // An unbounded child does not limit an intersection; a union's bounded part
+      // (ComputeFiniteBounds) is that of its bounded children.
+      if (intersect || vtkSDFNode::IsComputingFiniteBounds())
       {
-        continue; // an unbounded child does not limit an intersection
+        continue;
       }
       return false;
     }

@@ -1,7 +1,7 @@
 /**
  * @class   vtkSDFImplicitFunction
  * @brief   Makes any vtkImplicitFunction a distance bound: f / L with a user-given
- *          Lipschitz constant L, over a user-given region (seed item 7).
+ *          Lipschitz constant L, over a user-given region.
  *
  * The user promises |f(x) - f(y)| <= L |x - y| inside the region [RegionMin, RegionMax]
  * and that the surface lies inside it. The node evaluates f at the point clamped into

@@ -80,7 +80,7 @@ double vtkSDFNode::EvaluateFunction(double x[3])
 void vtkSDFNode::EvaluateGradient(double x[3], double g[3])
 {
   this->Update();
-  // Central differences (seed item 5) with a step relative to the node's size. The
+  // Central differences with a step relative to the node's size. The
   // evaluation is in float, whose rounding is relative to |x| and |f|: the step is at
   // least 1e-4 |x| (finer steps only difference rounding noise, ~ulp(x) / h) and grows
   // with |f| far from the surface, where no surface lies within |f| / L anyway. The
@@ -105,6 +105,27 @@ void vtkSDFNode::EvaluateGradient(double x[3], double g[3])
       ? (static_cast<double>(this->Evaluate(a)) - static_cast<double>(this->Evaluate(c))) / step
       : 0.0;
   }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+thread_local int FiniteBoundsDepth = 0;
+}
+
+bool vtkSDFNode::IsComputingFiniteBounds()
+{
+  return FiniteBoundsDepth > 0;
+}
+
+bool vtkSDFNode::ComputeFiniteBounds(double bounds[6])
+{
+  // Pack first: derived values (a twist's region) must see the true bounds, not these.
+  this->Update();
+  ++FiniteBoundsDepth;
+  const bool bounded = this->ComputeBounds(bounds);
+  --FiniteBoundsDepth;
+  return bounded;
 }
 
 //------------------------------------------------------------------------------

@@ -3,7 +3,7 @@
  * @brief   Base class of every node of an SDF scene tree.
  *
  * A node is a vtkImplicitFunction whose value is a signed distance, or a bound of it
- * whose Lipschitz constant GetLipschitz() reports (seed items 6-8). Each node also knows
+ * whose Lipschitz constant GetLipschitz() reports. Each node also knows
  * its bounding box, emits its GLSL through vtkSDFGLSLWriter and serializes to JSON
  * through vtkSDFSceneIO.
  *
@@ -76,6 +76,14 @@ public:
    * Returns false when the node is unbounded (e.g. a plane).
    */
   virtual bool ComputeBounds(double bounds[6]) = 0;
+
+  /**
+   * The box of the bounded part of the surface: ComputeBounds() with unions, smooth
+   * unions and blends leaving out their unbounded children (a ground plane beside
+   * objects gives the objects' box). False when no part is bounded (a plane alone).
+   * What a camera reset frames; the renderer traces the unbounded rest to the far plane.
+   */
+  bool ComputeFiniteBounds(double bounds[6]);
 
   ///@{
   /** Children (operators and transforms have them; primitives do not). */
@@ -217,6 +225,9 @@ protected:
 
   /** Whether any component of parameter i is an expression (of time). */
   bool IsParameterTimeDependent(int i) const;
+
+  /** True inside ComputeFiniteBounds() (on this thread): unions skip unbounded children. */
+  static bool IsComputingFiniteBounds();
 
   /**
    * True for nodes whose values follow data outside the tree (an image, a VTK implicit

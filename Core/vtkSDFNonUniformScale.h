@@ -1,7 +1,7 @@
 /**
  * @class   vtkSDFNonUniformScale
  * @brief   Scales its child by `factors` per axis. F(p / s) has gradient up to L / min(s);
- * multiplied by min(s) it is a bound with the child Lipschitz constant (seed item 8).
+ * multiplied by min(s) it is a bound with the child Lipschitz constant.
  *
  * One child. Parameters (numbers or time expressions, see vtkSDFNode):
  *   - `factors` (vec3, positive, default 1, 1, 1)
@@ -33,8 +33,7 @@ public:
   vtkSDFUnaryEvaluateMacro(vtkSDFNonUniformScale)
 #endif
 
-protected:
-  vtkSDFNonUniformScale();
+    protected : vtkSDFNonUniformScale();
   ~vtkSDFNonUniformScale() override = default;
 
 #ifndef __VTK_WRAP__

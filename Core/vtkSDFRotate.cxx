@@ -25,7 +25,7 @@ void vtkSDFRotate::ComputeDerivedValues(std::vector<float>& packed)
     vtkErrorMacro(<< "rotate.axis must not be zero");
     axis = glm::vec3(0.0f, 1.0f, 0.0f);
   }
-  // The domain is mapped by the inverse rotation (seed item 8).
+  // The domain is mapped by the inverse rotation.
   const float angle = glm::radians(packed[3]);
   sdftrace::PushMat3(packed, sdftrace::AxisAngle(axis, -angle));
 }

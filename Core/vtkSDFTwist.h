@@ -1,13 +1,13 @@
 /**
  * @class   vtkSDFTwist
  * @brief   Twists its child about an axis through the origin by `rate` radians per unit
- *          length along it (the seed's twist, rate = sin(4t)/10).
+ *          length along it (the default scene's twist has rate = sin(4t)/10).
  *
  * The twist is not an isometry: in cylindrical coordinates its Jacobian is a shear of
  * size s = |rate| * r, whose largest singular value (s + sqrt(s^2 + 4)) / 2 is the
  * Lipschitz constant of the domain map at radius r. r is bounded by the child's bounds,
  * and the node is clamped to that region (sdfClampToRegion), so the constant holds
- * everywhere and the value is a true distance bound (seed item 8).
+ * everywhere and the value is a true distance bound.
  *
  * One child. Parameters: `rate` (float, radians per unit length, default 0),
  * `axis` (vec3, default [0, 1, 0]).
@@ -42,8 +42,7 @@ public:
   vtkSDFUnaryEvaluateMacro(vtkSDFTwist)
 #endif
 
-protected:
-  vtkSDFTwist();
+    protected : vtkSDFTwist();
   ~vtkSDFTwist() override = default;
 
 #ifndef __VTK_WRAP__

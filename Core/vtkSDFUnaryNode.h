@@ -3,7 +3,7 @@
  * @brief   Base of nodes with one child: a domain map, then a map of the distance.
  *
  * value(p) = MapDistance(child(MapPoint(p)), p). Transforms and deformations map the
- * point (the inverse transform applied to the domain, seed item 8); rounding, onion and
+ * point (the inverse transform applied to the domain); rounding, onion and
  * scale map the distance. Subclasses give both maps twice, in C++ and as GLSL, from the
  * same shared functions of Shaders/sdf.
  */
@@ -18,11 +18,11 @@
  * they inline: a unary node then costs one virtual call (its child's) instead of three.
  * The same arithmetic as vtkSDFUnaryNode::Evaluate, so the same values.
  */
-#define vtkSDFUnaryEvaluateMacro(thisClass)                                                       \
-  float Evaluate(const glm::vec3& p) const override                                              \
-  {                                                                                              \
-    return this->thisClass::MapDistance(                                                         \
-      this->Children[0]->Evaluate(this->thisClass::MapPoint(p)), p);                             \
+#define vtkSDFUnaryEvaluateMacro(thisClass)                                                        \
+  float Evaluate(const glm::vec3& p) const override                                                \
+  {                                                                                                \
+    return this->thisClass::MapDistance(                                                           \
+      this->Children[0]->Evaluate(this->thisClass::MapPoint(p)), p);                               \
   }
 
 class SDFTRACECORE_EXPORT vtkSDFUnaryNode : public vtkSDFNode

@@ -2,7 +2,7 @@
  * @class   vtkSDFFieldData
  * @brief   Reads and writes an SDF node tree carried in a data object's field data.
  *
- * In a pipeline an SDF travels as data (docs: DESIGN.md, "How data flows"): a small
+ * In a pipeline an SDF travels as data (see also Filters/README.md): a small
  * vtkPolyData, the box around the SDF, whose field data holds
  * - "SDF": a vtkStringArray with one value, the node tree as JSON (vtkSDFSceneIO),
  * - "SDFTime": a vtkDoubleArray with one value, the time of the expressions,

@@ -1,7 +1,7 @@
 /**
  * @class   vtkSDFParticleFilter
  * @brief   Balls falling, bouncing and resting against an SDF scene, one vtkPolyData per
- *          time step (seed items 13-15), on the GPU or on the CPU.
+ *          time step, on the GPU or on the CPU.
  *
  * Each ball is a sphere (centre, radius, velocity) that collides with the SDF: contact
  * when the distance at its centre is below its radius, normal from the SDF gradient at
@@ -23,7 +23,7 @@
  *   the scene JSON as the string array "SDF" (as the SDF sources emit it).
  *
  * Output: a vtkPolyData with one point and one vertex cell per ball, point arrays
- * "Velocity" (3), "Radius" and "Id" (the seed's index, or the emitted ball's; emitted balls
+ * "Velocity" (3), "Radius" and "Id" (the seed point's index, or the emitted ball's; emitted balls
  * are numbered along a Z-order curve through the emitter, so that balls near in memory are
  * near in space and their SDF evaluations take the same branches). The output
  * advertises NumberOfTimeSteps + 1 time steps 0, TimeStep, 2 TimeStep, ... (TIME_STEPS), so VTK and

@@ -1,6 +1,6 @@
 /**
  * @class   vtkSDFParticleGPUSimulator
- * @brief   GPU ball simulation (seed item 14): two sets of two RGBA32F textures, one ball
+ * @brief   GPU ball simulation: two sets of two RGBA32F textures, one ball
  *          per texel, advanced by a full-screen fragment pass that reads one set and
  *          writes the other through a framebuffer object (ping-pong).
  *

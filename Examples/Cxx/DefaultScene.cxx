@@ -1,4 +1,4 @@
-// DefaultScene -- the embedded default scene (the seed's) sphere-traced beside an extra
+// DefaultScene -- the embedded default scene sphere-traced beside an extra
 // VTK mesh, written to a PNG. Usage: DefaultScene [out.png] [time]
 #include "vtkActor.h"
 #include "vtkNew.h"

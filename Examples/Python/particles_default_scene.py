@@ -1,4 +1,4 @@
-"""Balls dropped into the seed's default scene (seed items 13-15): simulated on the GPU by
+"""Balls dropped into the default scene: simulated on the GPU by
 vtkSDFParticleFilter in the window that renders them, drawn as sphere impostors next to the
 sphere-traced scene, one PNG every second of simulated time.
 

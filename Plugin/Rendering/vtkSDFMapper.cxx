@@ -39,6 +39,15 @@
 
 vtkStandardNewMacro(vtkSDFMapper);
 
+namespace
+{
+double BoxDiagonal(const double b[6])
+{
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
+}
+
 //------------------------------------------------------------------------------
 vtkSDFMapper::vtkSDFMapper()
 {
@@ -129,21 +138,31 @@ vtkSDFNode* vtkSDFMapper::GetEffectiveSDF()
 //------------------------------------------------------------------------------
 bool vtkSDFMapper::ComputeSceneBounds(double b[6])
 {
+  this->Unbounded = false;
   vtkSDFNode* sdf = this->GetEffectiveSDF();
   if (!sdf)
   {
     return false;
   }
   sdf->SetTime(this->EffectiveTime);
+  const bool userBox = this->ProxyBounds[0] <= this->ProxyBounds[1];
   if (!sdf->ComputeBounds(b))
   {
-    if (this->ProxyBounds[0] > this->ProxyBounds[1])
+    if (userBox)
     {
-      return false;
+      std::copy(this->ProxyBounds, this->ProxyBounds + 6, b);
+      return b[2] <= b[3] && b[4] <= b[5];
     }
-    std::copy(this->ProxyBounds, this->ProxyBounds + 6, b);
+    // Traced to the far plane through a proxy covering the view (UpdateViewProxy); the
+    // bounded part, if any, is what the camera frames.
+    this->Unbounded = true;
+    if (!sdf->ComputeFiniteBounds(b))
+    {
+      vtkMath::UninitializeBounds(b);
+    }
+    return true;
   }
-  else if (this->ProxyBounds[0] <= this->ProxyBounds[1])
+  if (userBox)
   {
     // A user box also limits a bounded SDF (e.g. to cut a large scene).
     for (int i = 0; i < 3; ++i)
@@ -168,8 +187,14 @@ double* vtkSDFMapper::GetBounds()
   {
     vtkMath::UninitializeBounds(this->Bounds);
     // VTK's culler drops a prop without bounds before RenderPiece could say why nothing
-    // is drawn: PrepareScene reports the cause (no SDF, invalid tree, unbounded) here.
+    // is drawn: PrepareScene reports the cause (no SDF, invalid tree, empty) here.
     this->PrepareScene();
+  }
+  else if (this->Unbounded && !vtkMath::AreBoundsInitialized(this->Bounds))
+  {
+    // Nothing bounded to frame (a plane alone): no bounds, which VTK's camera reset
+    // skips and its culler never culls.
+    return nullptr;
   }
   return this->Bounds;
 }
@@ -203,13 +228,13 @@ bool vtkSDFMapper::PrepareScene()
   vtkSDFNode* sdf = this->GetEffectiveSDF();
   if (!sdf)
   {
-    vtkErrorMacro(<< "No SDF to render: call SetSDF() or connect an input with an SDF field");
+    this->ReportError("No SDF to render: call SetSDF() or connect an input with an SDF field");
     return false;
   }
   std::string msg;
   if (!sdf->Validate(msg) || (this->ColorSDF && !this->ColorSDF->Validate(msg)))
   {
-    vtkErrorMacro(<< "Invalid SDF: " << msg);
+    this->ReportError("Invalid SDF: " + msg);
     return false;
   }
   if (this->ColorSDF)
@@ -219,31 +244,42 @@ bool vtkSDFMapper::PrepareScene()
   double b[6];
   if (!this->ComputeSceneBounds(b))
   {
-    vtkErrorMacro(<< "The SDF is unbounded or empty: set ProxyBounds to the region to trace");
+    this->ReportError("The SDF is empty (its bounds are empty, or ProxyBounds leaves nothing "
+                      "of it): nothing to trace");
     return false;
   }
   this->LastLipschitz = sdf->GetLipschitz();
   if (!(this->LastLipschitz > 0.0) || !std::isfinite(this->LastLipschitz))
   {
-    vtkErrorMacro(<< "Invalid Lipschitz constant " << this->LastLipschitz);
+    this->ReportError("Invalid Lipschitz constant " + std::to_string(this->LastLipschitz));
     return false;
   }
+  this->ReportedError.clear();
+  if (this->Unbounded)
+  {
+    // The proxy and the box follow the camera (UpdateViewProxy); the scale of the shading
+    // offsets is the bounded part's, or the view's when nothing is bounded.
+    this->SceneScale = vtkMath::AreBoundsInitialized(b) ? BoxDiagonal(b) : 0.0;
+    return true;
+  }
+  this->SceneScale = BoxDiagonal(b);
   // Pad so surfaces touching the bounds are not cut by the proxy box.
-  double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  double diag = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   double pad = 1e-3 * diag + 1e-6;
   for (int i = 0; i < 3; ++i)
   {
     b[2 * i] -= pad;
     b[2 * i + 1] += pad;
   }
-  bool same = true;
+  bool same = !this->ViewProxy;
   for (int i = 0; i < 6; ++i)
   {
     same = same && b[i] == this->SceneBounds[i];
   }
   if (!same || !this->Proxy->GetPoints())
   {
+    this->ViewProxy = false;
     std::copy(b, b + 6, this->SceneBounds);
     vtkNew<vtkPoints> pts;
     for (int i = 0; i < 8; ++i)
@@ -251,9 +287,8 @@ bool vtkSDFMapper::PrepareScene()
       pts->InsertNextPoint(b[(i & 1) ? 1 : 0], b[(i & 2) ? 3 : 2], b[(i & 4) ? 5 : 4]);
     }
     // Twelve triangles, counter-clockwise seen from outside.
-    const vtkIdType tris[12][3] = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 },
-      { 0, 1, 5 }, { 0, 5, 4 }, { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 },
-      { 1, 7, 5 } };
+    const vtkIdType tris[12][3] = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 }, { 0, 1, 5 },
+      { 0, 5, 4 }, { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 }, { 1, 7, 5 } };
     vtkNew<vtkCellArray> polys;
     for (const auto& t : tris)
     {
@@ -264,6 +299,82 @@ bool vtkSDFMapper::PrepareScene()
     this->Proxy->SetPolys(polys);
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::ReportError(const std::string& message)
+{
+  // GetBounds() and every frame ask again: a state that stays wrong is said once.
+  if (message != this->ReportedError)
+  {
+    this->ReportedError = message;
+    vtkErrorMacro(<< message);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::UpdateViewProxy(vtkRenderer* ren, vtkActor* actor)
+{
+  // Normalized device coordinates back to model coordinates: the view's frustum in the
+  // SDF's frame. A quad just before the far plane covers every pixel; the tracer clips
+  // each ray to the near and far planes and to the frustum's box.
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> dcmc;
+  vtkMatrix4x4::Invert(
+    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0), dcmc);
+  if (!actor->GetIsIdentity())
+  {
+    vtkNew<vtkMatrix4x4> wcmc;
+    vtkMatrix4x4::Invert(actor->GetMatrix(), wcmc);
+    vtkMatrix4x4::Multiply4x4(wcmc, dcmc, dcmc);
+  }
+  auto toModel = [&](double x, double y, double z, double out[3])
+  {
+    double p[4] = { x, y, z, 1.0 };
+    dcmc->MultiplyPoint(p, p);
+    for (int i = 0; i < 3; ++i)
+    {
+      out[i] = p[i] / p[3];
+    }
+  };
+  double box[6];
+  vtkMath::UninitializeBounds(box);
+  vtkNew<vtkPoints> quad;
+  for (int i = 0; i < 8; ++i)
+  {
+    const double x = (i & 1) ? 1.0 : -1.0;
+    const double y = (i & 2) ? 1.0 : -1.0;
+    double p[3];
+    toModel(x, y, (i & 4) ? 1.0 : -1.0, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      box[2 * a] = std::min(box[2 * a], p[a]);
+      box[2 * a + 1] = std::max(box[2 * a + 1], p[a]);
+    }
+    if (i < 4)
+    {
+      toModel(x, y, 0.9999, p);
+      quad->InsertNextPoint(p);
+    }
+  }
+  if (vtkMath::AreBoundsInitialized(box) && box[0] <= box[1])
+  {
+    std::copy(box, box + 6, this->SceneBounds);
+  }
+  if (this->SceneScale <= 0.0)
+  {
+    this->SceneScale = cam->GetDistance();
+  }
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType tris[2][3] = { { 0, 1, 3 }, { 0, 3, 2 } };
+  for (const auto& t : tris)
+  {
+    polys->InsertNextCell(3, t);
+  }
+  this->Proxy->Initialize();
+  this->Proxy->SetPoints(quad);
+  this->Proxy->SetPolys(polys);
+  this->ViewProxy = true;
 }
 
 //------------------------------------------------------------------------------
@@ -298,6 +409,10 @@ void vtkSDFMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
   {
     return;
   }
+  if (this->Unbounded)
+  {
+    this->UpdateViewProxy(ren, actor);
+  }
   // The superclass registers our graphics resources with the window and draws; the
   // geometry it draws is always the proxy box (RenderPieceStart).
   this->Superclass::RenderPiece(ren, actor);
@@ -317,7 +432,15 @@ void vtkSDFMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
   // the camera is inside the box.
   vtkOpenGLState* ostate = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
   vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
-  ostate->vtkglEnable(GL_CULL_FACE);
+  if (this->ViewProxy)
+  {
+    // The view proxy is one quad near the far plane, seen from either side.
+    ostate->vtkglDisable(GL_CULL_FACE);
+  }
+  else
+  {
+    ostate->vtkglEnable(GL_CULL_FACE);
+  }
   ostate->vtkglCullFace(GL_FRONT);
   this->Superclass::RenderPieceDraw(ren, actor);
   ostate->vtkglCullFace(GL_BACK);
@@ -442,8 +565,7 @@ void vtkSDFMapper::ReplaceShaderValues(
     }
     const std::string toLight = positional ? "-vertLightDirectionVC" : "-lightDirectionVC" + n;
     const std::string dist = positional
-      ? "(lightPositional" + n + " != 0 ? length(lightPositionVC" + n +
-        " - vertexVC.xyz) : 1e30)"
+      ? "(lightPositional" + n + " != 0 ? length(lightPositionVC" + n + " - vertexVC.xyz) : 1e30)"
       : "1e30";
     vtkShaderProgram::Substitute(FS, diffuse,
       "sdfShadowFactor = sdfShadowVC(sdfHitMC, sdfNormalMCv, sdfEpsMC, " + toLight + ", " + dist +
@@ -508,6 +630,7 @@ void vtkSDFMapper::SetCameraShaderParameters(
   program->SetUniformf("sdfPixelConst", static_cast<float>(pixelConst * this->PixelTolerance));
   program->SetUniformf("sdfPixelSlope", static_cast<float>(pixelSlope * this->PixelTolerance));
   program->SetUniformf("sdfNear", static_cast<float>(cam->GetClippingRange()[0]));
+  program->SetUniformf("sdfFar", static_cast<float>(cam->GetClippingRange()[1]));
 }
 
 //------------------------------------------------------------------------------
@@ -534,9 +657,11 @@ void vtkSDFMapper::SetMapperShaderParameters(
   program->SetUniformi("sdfShadowSteps", 64);
   program->SetUniformf("sdfShadowSoftness", static_cast<float>(this->ShadowSoftness));
   program->SetUniformi("sdfAmbientOcclusion", this->AmbientOcclusion ? 1 : 0);
-  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
-  program->SetUniformf("sdfAOScale", static_cast<float>(this->AmbientOcclusionScale * diag));
+  // Offsets and the occlusion reach follow the scene's size: the bounded part's when the
+  // box is the view's.
+  const double scale = this->SceneScale > 0.0 ? this->SceneScale : BoxDiagonal(b);
+  program->SetUniformf("sdfSceneScale", static_cast<float>(scale));
+  program->SetUniformf("sdfAOScale", static_cast<float>(this->AmbientOcclusionScale * scale));
   int mode = this->ColoringMode;
   if (mode == DISTANCE && !this->ColorSDF)
   {

@@ -43,10 +43,10 @@ public:
   /** How the surface is coloured. */
   enum ColoringModes
   {
-    SOLID = 0,    ///< the actor's vtkProperty colour
-    NODES = 1,    ///< per-node colours following the CSG
-    STEPS = 2,    ///< sphere-tracing steps per pixel through the lookup table
-    DISTANCE = 3  ///< the ColorSDF's value at the hit through the lookup table
+    SOLID = 0,   ///< the actor's vtkProperty colour
+    NODES = 1,   ///< per-node colours following the CSG
+    STEPS = 2,   ///< sphere-tracing steps per pixel through the lookup table
+    DISTANCE = 3 ///< the ColorSDF's value at the hit through the lookup table
   };
 
   ///@{
@@ -119,12 +119,21 @@ public:
   ///@}
 
   ///@{
-  /** Box drawn for an unbounded SDF (e.g. a plane); empty by default. */
+  /**
+   * Box to trace an unbounded SDF in (e.g. a plane), and a limit of a bounded one; empty
+   * by default. Without it an unbounded SDF is traced to the far clipping plane through
+   * a proxy that covers the view, and GetBounds() reports its bounded part (see
+   * vtkSDFNode::ComputeFiniteBounds), or no bounds when nothing of it is bounded.
+   */
   vtkSetVector6Macro(ProxyBounds, double);
   vtkGetVector6Macro(ProxyBounds, double);
   ///@}
 
-  /** The SDF's bounds (model coordinates), so VTK's clipping range is right. */
+  /**
+   * The SDF's bounds (model coordinates), so VTK's clipping range is right; for an
+   * unbounded SDF its bounded part (camera resets frame it; VTK's frustum culler may then
+   * drop the actor when that part is out of view), or nullptr when no part is bounded.
+   */
   double* GetBounds() override;
   void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
 
@@ -170,6 +179,10 @@ protected:
   /** Resolves the SDF and time, updates the proxy box; false (with an error) if none. */
   bool PrepareScene();
   bool ComputeSceneBounds(double bounds[6]);
+  /** Reports an error unless it is the one reported last (cleared by a good frame). */
+  void ReportError(const std::string& message);
+  /** For an unbounded SDF: the proxy quad and the box from the camera's frustum. */
+  void UpdateViewProxy(vtkRenderer* ren, vtkActor* actor);
   bool CheckOpenGL(vtkRenderer* ren);
   /**
    * What the shader is built for: the trees' structure keys, and with InlineConstants the
@@ -199,6 +212,13 @@ protected:
   double SceneBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   double LastLipschitz = 1.0;
   bool InlineConstants = false;
+  // The SDF is unbounded and no ProxyBounds is given: traced through the view's proxy.
+  bool Unbounded = false;
+  // The proxy is the view's quad (UpdateViewProxy) rather than the scene's box.
+  bool ViewProxy = false;
+  // Length that scales the shading offsets: the diagonal of the (bounded part's) box.
+  double SceneScale = 0.0;
+  std::string ReportedError;
 
   vtkPolyData* Proxy = nullptr;
   vtkSDFGLSLWriter* Writer = nullptr;

@@ -1,5 +1,5 @@
 // sdfParticlePassFS.glsl -- SDFTrace particle step: the fragment shader of one ping-pong
-// pass (seed item 14).
+// pass.
 //
 // Drawn by vtkSDFParticleGPUSimulator as a full-screen quad (vtkOpenGLQuadHelper) into a
 // framebuffer object whose two colour attachments are the "write" set of textures; one

@@ -1,5 +1,5 @@
 // sdfParticleStep.glsl -- SDFTrace ball dynamics against an SDF: one time step of one ball
-// (seed items 13 and 14).
+// (gravity, collision detection and response).
 //
 // One source, two compilers: included by the GPU pass (sdfParticlePassFS.glsl, one ball per
 // fragment) and, inside a namespace with `using namespace glm;`, by the CPU reference
@@ -73,8 +73,8 @@ float sdfParticleDistance(vec3 p, float invLipschitz)
 
 // The gradient of sdfMap at p times 2 e, from the four corners p + e c_i of a
 // tetrahedron, c_i = (1, -1, -1), (-1, -1, 1), (-1, 1, -1), (1, 1, 1): sum(f_i c_i) is
-// 4 e times the gradient. Seed item 5 takes six samples (central differences); normals
-// were half of all the evaluations of a ball in contact, and four do: exact for a linear
+// 4 e times the gradient. Central differences would take six samples, and normals are a
+// large share of the evaluations of a ball in contact; four suffice: exact for a linear
 // field, off by e times the Hessian's off-diagonal terms otherwise (under half a degree
 // for e = 0.1 r on the default scene's curvatures). An includer that evaluates the four
 // points faster together (the CPU reference, as one batch) defines

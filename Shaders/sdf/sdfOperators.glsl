@@ -54,7 +54,7 @@ vec4 sdfSmoothDifferenceC(vec4 a, vec4 b, float k)
   return vec4(sdfSmoothDifference(a.x, b.x, k), c.x, c.y, c.z);
 }
 
-// Linear blend of two distances with factor t (seed item 10: box/torus morph).
+// Linear blend of two distances with factor t (the default scene's box/torus morph).
 float sdfBlend(float a, float b, float t) { return mix(a, b, t); }
 vec4 sdfBlendC(vec4 a, vec4 b, float t) { return mix(a, b, t); }
 

@@ -21,8 +21,7 @@ float sdfBox(vec3 p, vec3 b)
   return length(max(q, vec3(0.0f))) + min(max(q.x, max(q.y, q.z)), 0.0f);
 }
 
-// Box with half sizes b grown by a rounding radius r (outer half sizes b + r), the
-// seed's distanceRoundedBox(p, float4(b, r)).
+// Box with half sizes b grown by a rounding radius r (outer half sizes b + r).
 float sdfRoundedBox(vec3 p, vec3 b, float r)
 {
   return sdfBox(p, b) - r;
@@ -85,7 +84,7 @@ float sdfEllipsoid(vec3 p, vec3 r)
   return max((length(p / r) - 1.0f) * min(r.x, min(r.y, r.z)), sdfBox(p, r));
 }
 
-// Field-generator term of one blob centre (seed item 2): 1/|p - s|^2.
+// Field-generator term of one blob centre: 1/|p - s|^2.
 float sdfBlobTerm(vec3 p, vec3 s)
 {
   vec3 d = p - s;

@@ -5,7 +5,7 @@
   // diffuseColor from VTK's colour code. Outputs: normalVCVSOutput for VTK's lights,
   // colours replaced in per-node, step-count and distance colouring modes, and
   // sdfNormalMC for shadows and ambient occlusion.
-  vec3 sdfNormalMCv = sdfNormalMC(sdfHitMC, max(sdfEpsMC, 1e-6 * length(sdfBoxMax - sdfBoxMin)));
+  vec3 sdfNormalMCv = sdfNormalMC(sdfHitMC, max(sdfEpsMC, 1e-6 * sdfSceneScale));
   vec3 normalVCVSOutput = normalize((vec4(sdfNormalMCv, 0.0) * sdfVCMC).xyz);
   if (sdfColorMode == 1)
   {

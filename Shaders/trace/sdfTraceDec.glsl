@@ -19,6 +19,8 @@ uniform int sdfMaxSteps;
 uniform float sdfPixelConst;   // epsilon (VC) = sdfPixelConst + t * sdfPixelSlope
 uniform float sdfPixelSlope;
 uniform float sdfNear;         // near clipping distance (VC)
+uniform float sdfFar;          // far clipping distance (VC)
+uniform float sdfSceneScale;   // the scene's size: diagonal of its (bounded part's) box
 uniform int sdfShadows;
 uniform int sdfShadowSteps;    // step cap of a shadow ray
 uniform float sdfShadowSoftness;
@@ -55,7 +57,7 @@ vec3 sdfNormalMC(vec3 p, float h)
     vec3(k.x, k.x, k.x) * sdfMap(p + vec3(k.x, k.x, k.x) * h));
 }
 
-// Soft shadow toward a light (seed item 9): the smallest ratio of clearance to distance
+// Soft shadow toward a light: the smallest ratio of clearance to distance
 // along the shadow ray, in model coordinates.
 float sdfSoftShadow(vec3 o, vec3 d, float tmin, float tmax)
 {
@@ -74,7 +76,7 @@ float sdfSoftShadow(vec3 o, vec3 d, float tmin, float tmax)
   return clamp(res, 0.0, 1.0);
 }
 
-// Ambient occlusion from five distance samples along the normal (seed item 9).
+// Ambient occlusion from five distance samples along the normal.
 float sdfOcclusion(vec3 p, vec3 n)
 {
   float occ = 0.0;
@@ -117,5 +119,5 @@ float sdfShadowVC(vec3 hitMC, vec3 normalMC, float epsMC, vec3 toLightVC, float 
   {
     return 1.0;
   }
-  return sdfSoftShadow(o, dir, max(2.0 * epsMC, 1e-4 * length(sdfBoxMax - sdfBoxMin)), tmax);
+  return sdfSoftShadow(o, dir, max(2.0 * epsMC, 1e-4 * sdfSceneScale), tmax);
 }

@@ -15,8 +15,11 @@
   float sdfMCPerVC = length(sdfRayDir4);
   vec3 sdfRayDirMC = sdfRayDir4 / sdfMCPerVC;
   vec2 sdfBox = sdfBoxInterval(sdfRayOriginMC, sdfRayDirMC);
-  // Start at the near plane or the box, whichever is farther: the camera may be inside.
+  // Start at the near plane or the box, whichever is farther: the camera may be inside;
+  // stop at the far plane or the box, whichever is nearer.
   float sdfT = max(sdfBox.x, sdfNear / max(-sdfRayDirVC.z, 1e-6) * sdfMCPerVC);
+  float sdfTStart = sdfT;
+  sdfBox.y = min(sdfBox.y, sdfFar / max(-sdfRayDirVC.z, 1e-6) * sdfMCPerVC);
   if (sdfT > sdfBox.y)
   {
     discard;
@@ -46,11 +49,27 @@
   {
     discard;
   }
-  // Refinement: a few more steps converge onto the surface from either side.
+  // Refinement toward the zero crossing. Where the value falls along the ray, the secant
+  // over one tolerance predicts the crossing: exactly for a flat face, however grazing
+  // the ray, where plain sphere steps would crawl by d * sin(angle). The prediction is
+  // kept only if it at least halves the value; a ray that brushes a silhouette (no
+  // crossing near) takes the plain sphere step instead.
+  float sdfA = sdfEval(sdfRayOriginMC + sdfT * sdfRayDirMC);
   for (int sdfR = 0; sdfR < 3; ++sdfR)
   {
-    sdfT += sdfEval(sdfRayOriginMC + sdfT * sdfRayDirMC);
+    float sdfFall = (sdfA - sdfEval(sdfRayOriginMC + (sdfT + sdfEpsMC) * sdfRayDirMC)) / sdfEpsMC;
+    float sdfTC = sdfT + (sdfFall > 1.0 / 64.0 ? sdfA / sdfFall : sdfA);
+    float sdfC = sdfEval(sdfRayOriginMC + sdfTC * sdfRayDirMC);
+    if (sdfFall > 1.0 / 64.0 && !(abs(sdfC) < 0.5 * abs(sdfA)))
+    {
+      sdfTC = sdfT + sdfA;
+      sdfC = sdfEval(sdfRayOriginMC + sdfTC * sdfRayDirMC);
+    }
+    sdfT = sdfTC;
+    sdfA = sdfC;
   }
+  // A ray that starts inside the solid (the near plane cuts it) hits where it starts.
+  sdfT = max(sdfT, sdfTStart);
   vec3 sdfHitMC = sdfRayOriginMC + sdfT * sdfRayDirMC;
   vertexVC = sdfMCVC * vec4(sdfHitMC, 1.0);
   vec4 sdfPosDC = sdfVCDC * vertexVC;

@@ -505,7 +505,8 @@ vtkSmartPointer<T> Expr(vtkSmartPointer<T> n, const char* name, int c, const cha
   return n;
 }
 
-/** The seed's scene (item 10): sphere, twisted rounded box, time-varying blend, by min. */
+/** The default scene's parts (sphere, twisted rounded box, time-varying blend) by min, the
+ * blend beside the twist rather than inside it as in Examples/scenes/default.json. */
 inline NodePtr SeedScene()
 {
   auto lifted = With<vtkSDFTranslate>({ Sphere(dvec3(0.0), 3.0) });

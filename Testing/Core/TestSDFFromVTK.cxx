@@ -144,7 +144,7 @@ TEST(FromVTK, BooleanTreesAndTransforms)
 
 #include "vtkSDFImplicitFunction.h"
 
-// Seed item 7: a quadric that is not a distance, divided by its Lipschitz constant over
+// A quadric that is not a distance, divided by its Lipschitz constant over
 // a region, is a distance bound (never more than the true distance) with its zero set.
 TEST(ImplicitFunction, QuadricBecomesDistanceBound)
 {

@@ -395,7 +395,7 @@ TEST(SDFGLSL, EmittedSourceCompiles)
   every->GetChild(0)->SetColor(0.9, 0.1, 0.1);
   every->GetChild(2)->GetChild(0)->SetColor(0.1, 0.9, 0.1);
   EXPECT_EQ(Validate(validator, Emit(every), "every_node_coloured", log), 0) << log;
-  // The seed's scene (each validator run costs ~0.2 s: the tree above covers every type).
+  // SeedScene() (each validator run costs ~0.2 s: the tree above covers every type).
   EXPECT_EQ(Validate(validator, Emit(SeedScene()), "seed", log), 0) << log;
   // Negative control: a type error in otherwise valid source.
   const std::string broken = Emit(Sphere(dvec3(0.0), 1)) + "float broken(vec3 p) { return p; }\n";

@@ -224,7 +224,7 @@ TEST(SDFLipschitz, ReportedConstants)
 }
 
 //------------------------------------------------------------------------------
-// The constant follows the time: the seed's twist rate sin(4t)/10 changes it, and the
+// The constant follows the time: the default scene's twist rate sin(4t)/10 changes it, and the
 // empirical check holds at each time.
 TEST(SDFLipschitz, TimeDependentTwist)
 {

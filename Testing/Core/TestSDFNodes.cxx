@@ -862,7 +862,7 @@ TEST(SDFBlobs, OneCentreIsASphereOfRadiusSqrtMinusT)
     EXPECT_LT(Eval(blobs, c + d * (r * 0.999)), 0.0);
     EXPECT_GT(Eval(blobs, c + d * (r * 1.001)), 0.0);
     EXPECT_NEAR(Eval(blobs, c + d * r), 0.0, 1e-5);
-    // Inside its region the value is the seed's field exactly: |p - s|^2 + T.
+    // Inside its region the value is the field F itself: |p - s|^2 + T.
     const dvec3 p = s.InBox(b);
     EXPECT_NEAR(Eval(blobs, p), glm::dot(p - c, p - c) + T, 1e-5);
   }
@@ -886,7 +886,7 @@ TEST(SDFBlobs, TwoCentresSeparateThenMelt)
     last = now;
   }
   EXPECT_EQ(changes, 4); // in, out, in, out along the line through both centres
-  // The seed's formula between them.
+  // F = 1 / (sum_i 1 / |p - s_i|^2) + T between them.
   Sampler s(42);
   double b[6];
   ASSERT_TRUE(blobs->ComputeBounds(b));

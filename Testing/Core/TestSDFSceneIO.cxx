@@ -1,5 +1,5 @@
 // Tests of the JSON scene format: vtkSDFSceneIO (node trees), vtkSDFScene (whole scenes)
-// and vtkSDFDefaultScene (the embedded seed scene). Expected values are worked out by
+// and vtkSDFDefaultScene (the embedded default scene). Expected values are worked out by
 // hand from the closed-form distances where they are simple.
 #include "vtkLogger.h"
 #include "vtkObjectFactory.h"
@@ -920,7 +920,7 @@ TEST(SDFDefaultScene, ParsesAndMatchesTheSeed)
   EXPECT_EQ(
     vtkSDFDefaultScene::GetJSON(), ReadText(fs::path(SDFTRACE_SCENES_DIR) / "default.json"));
 
-  // The tree of seed item 10.
+  // The tree: a lifted sphere, and a twist of a column joined with a box/torus blend.
   ASSERT_EQ(sdf->GetNumberOfChildren(), 2);
   vtkSDFNode* lifted = sdf->GetChild(0);
   vtkSDFNode* twist = sdf->GetChild(1);
@@ -963,7 +963,7 @@ TEST(SDFDefaultScene, ParsesAndMatchesTheSeed)
   const double a10 = std::sin(2.0);
   EXPECT_NEAR(Eval(sdf, 3.5 * std::cos(a10), 10, -3.5 * std::sin(a10)), 0.0, 1e-4);
   EXPECT_LT(Eval(sdf, 3.5 * std::cos(a10), 10, 3.5 * std::sin(a10)), -0.05);
-  // The blend is evaluated in the twisted coordinates too (seed item 10): at y = 2 the
+  // The blend is inside the twist, so it is evaluated in twisted coordinates: at y = 2 the
   // child point (9, 2, 0) has box 9 - 6.5 and torus sqrt(4^2 + 2^2) - 3.
   const double a2 = 2 * std::sin(2.0) / 10;
   const double blendValue = (1 - f) * 2.5 + f * (std::sqrt(20.0) - 3);

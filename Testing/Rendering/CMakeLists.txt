@@ -21,6 +21,7 @@ foreach (_test
     TestSDFMapperImage     # 2-5. against mesh spheres and closed-form intersections
     TestSDFMapperBaselines # 6. baseline images through vtkTesting
     TestSDFMapperErrors    # 7. bad state
+    TestSDFMapperUnbounded # planes and unions with them, without ProxyBounds
     TestSDFMapperColoring) # distance colouring, time, the scene through the input
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
     LIBRARIES ${_sdftrace_render_libs} LABELS rendering)

@@ -193,6 +193,7 @@ public:
           tExit = std::min(tExit, t1);
         }
         double t = std::max(tEnter, nearVCDist / std::max(-dVC[2], 1e-6) * mcPerVC);
+        const double tStart = t;
         if (t > tExit)
         {
           continue;
@@ -227,10 +228,24 @@ public:
         {
           continue;
         }
+        // The mapper's refinement: the secant over one tolerance where the value falls
+        // along the ray, kept if it at least halves the value, else a sphere step.
+        const double eps = (pixelConst + t / mcPerVC * pixelSlope) * mcPerVC;
+        double a = eval(t);
         for (int r = 0; r < options.RefinementSteps; ++r)
         {
-          t += eval(t);
+          const double fall = (a - eval(t + eps)) / eps;
+          double tc = t + (fall > 1.0 / 64.0 ? a / fall : a);
+          double c = eval(tc);
+          if (fall > 1.0 / 64.0 && !(std::abs(c) < 0.5 * std::abs(a)))
+          {
+            tc = t + a;
+            c = eval(tc);
+          }
+          t = tc;
+          a = c;
         }
+        t = std::max(t, tStart);
         double hitMC[4] = { oMC[0] + t * dMC[0], oMC[1] + t * dMC[1], oMC[2] + t * dMC[2], 1.0 };
         double hitWC[4];
         model->MultiplyPoint(hitMC, hitWC);

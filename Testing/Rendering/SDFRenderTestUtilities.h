@@ -366,7 +366,7 @@ inline vtkSmartPointer<vtkSDFNode> TwistScene(double rate = 1.2)
   return twist;
 }
 
-/** The seed's blend of a rounded box and a torus, half way. */
+/** A blend of a rounded box and a torus, half way (a smaller default-scene morph). */
 inline vtkSmartPointer<vtkSDFNode> BlendScene()
 {
   auto rb = vtkSmartPointer<vtkSDFRoundedBox>::New();

@@ -1,5 +1,6 @@
 // Bad state: a vtkSDFMapper with nothing it can trace reports a VTK error (caught by an
-// ErrorEvent observer on the mapper), draws nothing and lets the other actors render.
+// ErrorEvent observer on the mapper), draws nothing and lets the other actors render;
+// an unbounded SDF is not an error.
 #include "SDFRenderTestUtilities.h"
 
 #include "vtkSDFPlane.h"
@@ -83,6 +84,8 @@ TEST_F(SDFMapperErrors, NoSDF)
   ExpectOthersRendered(f);
 }
 
+// An unbounded SDF needs no ProxyBounds: the plane z = 0 is traced to the far plane, fills
+// the view without an error, and the spheres' front halves stand in front of it.
 TEST_F(SDFMapperErrors, UnboundedSDFWithoutProxyBounds)
 {
   const Frame f = RenderWithBadMapper(
@@ -93,9 +96,9 @@ TEST_F(SDFMapperErrors, UnboundedSDFWithoutProxyBounds)
       plane->SetOffset(0.0);
       m->SetSDF(plane);
     });
-  EXPECT_GE(f.Errors, 1u);
-  EXPECT_NE(f.Messages.find("unbounded"), std::string::npos) << f.Messages;
-  EXPECT_TRUE(f.Image.IsBackground(f.Image.Width / 2, f.Image.Height / 2));
+  EXPECT_EQ(f.Errors, 0u) << f.Messages;
+  EXPECT_EQ(int(ColourAt(f, 0.0)[0]), 255) << "the plane is missing";
+  EXPECT_EQ(int(f.Image.At(2, 2)[0]), 255) << "the plane does not reach the corner";
   ExpectOthersRendered(f);
 }
 
