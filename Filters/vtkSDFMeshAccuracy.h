@@ -27,7 +27,7 @@
  * accuracy->Update();
  * double worst = accuracy->GetMaxDistanceError();
  * @endcode
- * (Tools/sdftraceSampleCommands.cxx, `sdftrace compare`.)
+ * (Tools/sdftraceCompareCommand.cxx, `sdftrace compare`.)
  */
 #ifndef vtkSDFMeshAccuracy_h
 #define vtkSDFMeshAccuracy_h

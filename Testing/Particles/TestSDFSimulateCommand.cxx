@@ -1,6 +1,6 @@
-// `sdftrace simulate`, called as a function (Tools/sdftraceSimulateCommand.cxx is built
-// into this test): the .pvd series, its .vtp steps and PNG frames, the CPU path, and
-// non-zero exits with a message on bad arguments.
+// `sdftrace simulate`, called as a function from the sdftrace_commands library
+// (Tools/sdftraceSimulateCommand.cxx): the .pvd series, its .vtp steps and PNG frames,
+// the CPU path, and non-zero exits with a message on bad arguments.
 #include "SDFParticleTestUtilities.h"
 
 #include "sdftraceCommands.h"
