@@ -73,8 +73,10 @@ vtk_module_add_module(SDFTrace::Core
   CLASSES ${classes}
   SOURCES ${shader_sources} ${scene_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers} ${scene_headers})
+# GLM is public (vtkSDFNode.h takes glm vectors): consumers find it through
+# SDFTraceConfig.cmake. nlohmann/json is private, header only.
+vtk_module_link(SDFTrace::Core PUBLIC glm::glm)
 vtk_module_include(SDFTrace::Core
-  PUBLIC "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>"
   PRIVATE "${PROJECT_SOURCE_DIR}/Shaders/sdf" "${NLOHMANN_JSON_INCLUDE_DIR}")
 # Nothing in Core reads errno; without it sqrt is one instruction instead of a call for
 # negative arguments, in every distance formula. No distance depends on the sign of a zero

@@ -105,6 +105,16 @@ Json NumberJson(double v)
   return Json(v);
 }
 
+// Soft shadows alone stay the boolean they always were; with shadow maps, the mode's name.
+Json ShadowJson(bool soft, bool maps)
+{
+  if (!maps)
+  {
+    return Json(soft);
+  }
+  return Json(soft ? "both" : "map");
+}
+
 Json VectorJson(const double* v, int n)
 {
   Json a = Json::array();
@@ -297,6 +307,30 @@ private:
     }
     b = j.get<bool>();
     return true;
+  }
+
+  // "shadows": true / false (soft shadows on or off), or "off", "soft", "map", "both".
+  bool ShadowMode(const Json& j, const std::string& path, bool& soft, bool& maps)
+  {
+    if (j.is_boolean())
+    {
+      soft = j.get<bool>();
+      maps = false;
+      return true;
+    }
+    const char* const modes[] = { "off", "soft", "map", "both" };
+    for (int m = 0; j.is_string() && m < 4; ++m)
+    {
+      if (j.get<std::string>() == modes[m])
+      {
+        soft = (m & 1) != 0;
+        maps = m >= 2;
+        return true;
+      }
+    }
+    return this->Fail(path,
+      "expected true, false, \"off\", \"soft\", \"map\" or \"both\", got " +
+        (j.is_string() ? "\"" + j.get<std::string>().substr(0, 40) + "\"" : TypeName(j)));
   }
 
   bool Integer(const Json& j, const std::string& path, int& v, int minimum)
@@ -523,7 +557,7 @@ private:
   bool ReadRender(const Json& j, const std::string& path)
   {
     if (!this->Object(j, path,
-          { "size", "background", "shadows", "ambientOcclusion", "maxSteps", "lightKit" },
+          { "size", "background", "shadows", "ambientOcclusion", "maxSteps", "lightKit", "bounds" },
           "a render"))
     {
       return false;
@@ -533,7 +567,8 @@ private:
     s->GetSize(size);
     double background[3];
     s->GetBackground(background);
-    bool shadows = s->GetShadows(), occlusion = s->GetAmbientOcclusion(), kit = s->GetLightKit();
+    bool shadows = s->GetShadows(), maps = s->GetShadowMaps();
+    bool occlusion = s->GetAmbientOcclusion(), kit = s->GetLightKit();
     int steps = s->GetMaxSteps();
     if (j.contains("size"))
     {
@@ -554,7 +589,8 @@ private:
     }
     if ((j.contains("background") &&
           !this->Vector(j["background"], Member(path, "background"), background, 3, UnitNumber)) ||
-      (j.contains("shadows") && !this->Boolean(j["shadows"], Member(path, "shadows"), shadows)) ||
+      (j.contains("shadows") &&
+        !this->ShadowMode(j["shadows"], Member(path, "shadows"), shadows, maps)) ||
       (j.contains("ambientOcclusion") &&
         !this->Boolean(j["ambientOcclusion"], Member(path, "ambientOcclusion"), occlusion)) ||
       (j.contains("lightKit") && !this->Boolean(j["lightKit"], Member(path, "lightKit"), kit)) ||
@@ -564,7 +600,23 @@ private:
     }
     s->SetSize(size);
     s->SetBackground(background);
+    double bounds[6];
+    s->GetRenderBounds(bounds);
+    if (j.contains("bounds"))
+    {
+      if (!this->Vector(j["bounds"], Member(path, "bounds"), bounds, 6, AnyNumber))
+      {
+        return false;
+      }
+      if (!(bounds[0] < bounds[1] && bounds[2] < bounds[3] && bounds[4] < bounds[5]))
+      {
+        return this->Fail(Member(path, "bounds"),
+          "must be [xmin, xmax, ymin, ymax, zmin, zmax] with each min below its max");
+      }
+    }
+    s->SetRenderBounds(bounds);
     s->SetShadows(shadows);
+    s->SetShadowMaps(maps);
     s->SetAmbientOcclusion(occlusion);
     s->SetLightKit(kit);
     s->SetMaxSteps(steps);
@@ -846,9 +898,14 @@ std::string vtkSDFScene::WriteToString()
   coloring["scalarRange"] = VectorJson(this->ScalarRange, 2);
   root["coloring"] = coloring;
   root["render"] = { { "size", Json::array({ this->Size[0], this->Size[1] }) },
-    { "background", VectorJson(this->Background, 3) }, { "shadows", this->Shadows },
+    { "background", VectorJson(this->Background, 3) },
+    { "shadows", ShadowJson(this->Shadows, this->ShadowMaps) },
     { "ambientOcclusion", this->AmbientOcclusion }, { "maxSteps", this->MaxSteps },
     { "lightKit", this->LightKit } };
+  if (this->RenderBounds[0] <= this->RenderBounds[1])
+  {
+    root["render"]["bounds"] = VectorJson(this->RenderBounds, 6);
+  }
   if (!this->Internal->Props.empty())
   {
     Json props = Json::array();
@@ -973,6 +1030,8 @@ void vtkSDFScene::ShallowCopy(vtkSDFScene* other)
   std::copy(other->Size, other->Size + 2, this->Size);
   std::copy(other->Background, other->Background + 3, this->Background);
   this->Shadows = other->Shadows;
+  this->ShadowMaps = other->ShadowMaps;
+  std::copy(other->RenderBounds, other->RenderBounds + 6, this->RenderBounds);
   this->AmbientOcclusion = other->AmbientOcclusion;
   this->MaxSteps = other->MaxSteps;
   this->Internal->Lights = other->Internal->Lights;
@@ -1424,6 +1483,7 @@ void vtkSDFScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "Background: " << v3(this->Background) << "\n";
   os << indent << "Shadows: " << this->Shadows << "\n";
+  os << indent << "ShadowMaps: " << this->ShadowMaps << "\n";
   os << indent << "AmbientOcclusion: " << this->AmbientOcclusion << "\n";
   os << indent << "MaxSteps: " << this->MaxSteps << "\n";
   os << indent << "Props: " << this->Internal->Props.size() << "\n";

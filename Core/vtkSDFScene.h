@@ -195,9 +195,24 @@ public:
   vtkGetVector2Macro(Size, int);
   vtkSetVector3Macro(Background, double);
   vtkGetVector3Macro(Background, double);
+  /** Soft shadows traced through the SDF (the SDF on itself): "shadows" true, soft, both. */
   vtkSetMacro(Shadows, bool);
   vtkGetMacro(Shadows, bool);
   vtkBooleanMacro(Shadows, bool);
+  /**
+   * Shadow maps (VTK's vtkShadowMapPass), across the SDF and the props: "shadows" map or
+   * both. Needs a scene light that is not a headlight.
+   */
+  vtkSetMacro(ShadowMaps, bool);
+  vtkGetMacro(ShadowMaps, bool);
+  vtkBooleanMacro(ShadowMaps, bool);
+  /**
+   * The box to trace ("render": {"bounds": [xmin, xmax, ymin, ymax, zmin, zmax]}), given
+   * to vtkSDFMapper::SetProxyBounds; empty (the default): the SDF's own bounds, or the
+   * view for an unbounded SDF.
+   */
+  vtkSetVector6Macro(RenderBounds, double);
+  vtkGetVector6Macro(RenderBounds, double);
   vtkSetMacro(AmbientOcclusion, bool);
   vtkGetMacro(AmbientOcclusion, bool);
   vtkBooleanMacro(AmbientOcclusion, bool);
@@ -275,6 +290,8 @@ protected:
   int Size[2] = { 800, 600 };
   double Background[3] = { 0.32, 0.34, 0.43 };
   bool Shadows = false;
+  bool ShadowMaps = false;
+  double RenderBounds[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   bool AmbientOcclusion = false;
   int MaxSteps = 256;
 

@@ -579,6 +579,19 @@ int OptionParser::Fail(const std::string& message) const
   return 2;
 }
 
+bool OptionParser::CheckBox(const std::string& option, const double box[6], int& status) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!(box[2 * k] < box[2 * k + 1]))
+    {
+      status = this->Fail(option + " are empty: each minimum must be below its maximum");
+      return false;
+    }
+  }
+  return true;
+}
+
 //------------------------------------------------------------------------------
 std::string OptionParser::Usage() const
 {

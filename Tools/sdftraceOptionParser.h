@@ -134,6 +134,12 @@ public:
   /** Prints "sdftrace: message" and where to find the usage; returns 2. */
   int Fail(const std::string& message) const;
 
+  /**
+   * The check a box option needs beyond its six numbers: each minimum below its maximum.
+   * False (status 2, after the message) when it is empty.
+   */
+  bool CheckBox(const std::string& option, const double box[6], int& status) const;
+
   void PrintHelp(std::ostream& os) const;
   /** "usage: sdftrace COMMAND ...", wrapped. */
   std::string Usage() const;

@@ -40,12 +40,13 @@ struct RenderOptions
   std::string Depth;
   int Size[2] = { 0, 0 };
   std::vector<double> Camera;
+  bool HaveBounds = false;
+  double Bounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
   bool Parallel = false;
   bool HaveTime = false;
   double Time = 0.0;
   int Coloring = -1;
-  bool HaveShadows = false;
-  bool Shadows = false;
+  int Shadows = -1; // off, on (soft), soft, map, both; -1: the scene's
   bool HaveAO = false;
   bool AO = false;
   int Steps = 0;
@@ -62,16 +63,21 @@ bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
     .Range(1, 16384);
   p.Numbers("--camera", "PX PY PZ FX FY FZ [UX UY UZ]", { 6, 9 }, &o.Camera,
     "camera position, focal point and optionally view-up");
+  p.Numbers("--bounds", "X0 X1 Y0 Y1 Z0 Z1", 6, o.Bounds,
+     "the box to trace (default: the SDF's bounds; for an unbounded SDF, the view)")
+    .Seen(&o.HaveBounds);
   p.Flag("--parallel", &o.Parallel, "parallel projection, framing what the perspective view shows");
   p.Number("--time", "T", &o.Time, "scene time (animated parameters)").Seen(&o.HaveTime);
   p.Choice("--coloring", { "solid", "nodes", "steps" }, &o.Coloring,
     "surface colours, per-node colours or a heat map of the tracing steps");
-  p.Switch("--shadows", &o.Shadows, "soft shadows").Seen(&o.HaveShadows);
+  p.Choice("--shadows", { "off", "on", "soft", "map", "both" }, &o.Shadows,
+    "soft shadows traced through the SDF (on = soft), VTK shadow maps across the SDF and "
+    "the props (map), or both");
   p.Switch("--ao", &o.AO, "ambient occlusion").Seen(&o.HaveAO);
   p.Integer("--steps", "N", &o.Steps, "sphere-tracing step cap").Range(1, 100000);
   p.String("--out", "image.png", &o.Out, "the PNG image (default: sdftrace.png)").NonEmpty();
   p.String("--depth", "depth.vti", &o.Depth, "also the window depth buffer, values in [0, 1]");
-  return p.Parse(argc, argv, status);
+  return p.Parse(argc, argv, status) && (!o.HaveBounds || p.CheckBox("--bounds", o.Bounds, status));
 }
 
 void ApplyRenderOptions(vtkSDFScene* scene, const RenderOptions& o)
@@ -84,9 +90,14 @@ void ApplyRenderOptions(vtkSDFScene* scene, const RenderOptions& o)
   {
     scene->SetColoringMode(o.Coloring);
   }
-  if (o.HaveShadows)
+  if (o.HaveBounds)
   {
-    scene->SetShadows(o.Shadows);
+    scene->SetRenderBounds(o.Bounds);
+  }
+  if (o.Shadows >= 0)
+  {
+    scene->SetShadows(o.Shadows == 1 || o.Shadows == 2 || o.Shadows == 4);
+    scene->SetShadowMaps(o.Shadows >= 3);
   }
   if (o.HaveAO)
   {

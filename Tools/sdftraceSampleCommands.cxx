@@ -77,15 +77,7 @@ void DeclareGridOptions(OptionParser& p, GridOptions& o)
 // The bounds' checks that the parser cannot make (one value against another).
 bool CheckGridOptions(const OptionParser& p, const GridOptions& o, int& status)
 {
-  for (int k = 0; o.HaveBounds && k < 3; ++k)
-  {
-    if (!(o.Bounds[2 * k] < o.Bounds[2 * k + 1]))
-    {
-      status = p.Fail("--bounds are empty: each minimum must be below its maximum");
-      return false;
-    }
-  }
-  return true;
+  return !o.HaveBounds || p.CheckBox("--bounds", o.Bounds, status);
 }
 
 // The scene of a `sample` or `mesh` command at its time, once its output is known to be

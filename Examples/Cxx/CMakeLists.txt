@@ -1,12 +1,47 @@
-# A program that uses SDFTrace through find_package, as any VTK application would:
-#   cmake -S Examples/Cxx -B build-example -DSDFTrace_DIR=<build>/lib/cmake/SDFTrace
+# Programs that use SDFTrace through find_package, as any VTK application would:
+#   cmake -S Examples/Cxx -B build-example -DSDFTrace_DIR=<build or prefix>/lib/cmake/SDFTrace
+#   cmake --build build-example && (cd build-example && ctest)
+# One program per component: DefaultScene (Rendering), MeshScene (Filters), DropBalls
+# (Particles). SDFTRACE_EXAMPLE_COMPONENTS picks them (all by default; ',' or ';' between).
+# VTK comes with SDFTrace: its package finds the VTK it was built with.
 cmake_minimum_required(VERSION 3.16)
 project(SDFTraceExamples C CXX)
 set(CMAKE_CXX_STANDARD 17)
 
-find_package(SDFTrace REQUIRED)
-find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 InteractionStyle FiltersSources IOImage)
+set(SDFTRACE_EXAMPLE_COMPONENTS "Rendering,Filters,Particles" CACHE STRING
+  "The SDFTrace components whose example programs are built")
+string(REPLACE "," ";" _components "${SDFTRACE_EXAMPLE_COMPONENTS}")
+find_package(SDFTrace REQUIRED COMPONENTS ${_components})
+# Only for what the programs use of VTK themselves.
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel FiltersSources IOImage InteractionStyle RenderingCore
+  RenderingOpenGL2)
 
-add_executable(DefaultScene DefaultScene.cxx)
-target_link_libraries(DefaultScene PRIVATE SDFTrace::Core SDFTrace::Rendering ${VTK_LIBRARIES})
-vtk_module_autoinit(TARGETS DefaultScene MODULES ${VTK_LIBRARIES})
+enable_testing()
+set(SDFTRACE_EXAMPLE_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}" CACHE PATH
+  "Where the examples' tests write their images")
+
+if ("Rendering" IN_LIST _components)
+  add_executable(DefaultScene DefaultScene.cxx)
+  target_link_libraries(DefaultScene PRIVATE SDFTrace::Rendering
+    VTK::FiltersSources VTK::IOImage VTK::InteractionStyle VTK::RenderingOpenGL2)
+  vtk_module_autoinit(TARGETS DefaultScene MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  add_test(NAME DefaultScene
+    COMMAND DefaultScene "${SDFTRACE_EXAMPLE_OUTPUT_DIR}/example-default.png" 0.5)
+  set_tests_properties(DefaultScene PROPERTIES
+    PASS_REGULAR_EXPRESSION "DefaultScene: wrote .*example-default.png")
+endif ()
+
+if ("Filters" IN_LIST _components)
+  add_executable(MeshScene MeshScene.cxx)
+  target_link_libraries(MeshScene PRIVATE SDFTrace::Filters VTK::CommonDataModel)
+  add_test(NAME MeshScene COMMAND MeshScene 32)
+  set_tests_properties(MeshScene PROPERTIES PASS_REGULAR_EXPRESSION "MeshScene: .* triangles")
+endif ()
+
+if ("Particles" IN_LIST _components)
+  add_executable(DropBalls DropBalls.cxx)
+  target_link_libraries(DropBalls PRIVATE SDFTrace::Particles VTK::CommonDataModel)
+  add_test(NAME DropBalls COMMAND DropBalls 300)
+  set_tests_properties(DropBalls PROPERTIES PASS_REGULAR_EXPRESSION "DropBalls: 300 balls")
+endif ()

@@ -1,4 +1,4 @@
-# The SDFTrace ParaView plugin (built when ParaView is found, SDFTRACE_HAVE_PARAVIEW).
+# The SDFTrace ParaView plugin (built with SDFTRACE_ENABLE_PARAVIEW).
 #
 # Two VTK modules are built here like the project's other modules:
 # - Representation/: SDFTrace::ParaView, the "SDF Surface" representation and its mapper;
@@ -8,12 +8,11 @@
 # wraps these modules and SDFTrace::Filters for ParaView's client-server layer, so the
 # XML proxies can create their classes.
 #
-# The module files are not named vtk.module so that the top-level scan of Plugin/
-# (vtk_module_find_modules) does not see modules that need ParaView.
+# The module files are not named vtk.module: they are not modules of the top-level scan.
+# The top-level CMakeLists.txt names them (sdftrace_paraview_module_files): the pipeline
+# module's file is the one without the particle filter when SDFTRACE_ENABLE_PARTICLES is OFF.
 vtk_module_scan(
-  MODULE_FILES
-    "${CMAKE_CURRENT_SOURCE_DIR}/Representation/sdftrace-paraview.module"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Pipeline/sdftrace-paraview-pipeline.module"
+  MODULE_FILES ${sdftrace_paraview_module_files}
   REQUEST_MODULES SDFTrace::ParaView SDFTrace::ParaViewPipeline
   PROVIDES_MODULES sdftrace_paraview_modules
   ENABLE_TESTS OFF)

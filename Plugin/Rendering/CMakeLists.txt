@@ -1,5 +1,6 @@
 set(classes
   vtkSDFMapper
+  vtkSDFPicker
   vtkSDFSceneBuilder)
 
 sdftrace_embed_shaders(shader FILES

@@ -8,12 +8,14 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
@@ -26,6 +28,7 @@
 #include "vtkSDFSceneIO.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
+#include "vtkShadowMapBakerPass.h"
 #include "vtkStringArray.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -41,6 +44,25 @@ vtkStandardNewMacro(vtkSDFMapper);
 
 namespace
 {
+/** True while vtkShadowMapBakerPass renders the actor into a light's shadow map. */
+bool IsBakingShadowMap(vtkActor* actor)
+{
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (!keys || !keys->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    return false;
+  }
+  const int n = keys->Length(vtkOpenGLRenderPass::RenderPasses());
+  for (int i = 0; i < n; ++i)
+  {
+    if (vtkShadowMapBakerPass::SafeDownCast(keys->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 double BoxDiagonal(const double b[6])
 {
   return std::sqrt(
@@ -576,6 +598,13 @@ void vtkSDFMapper::ReplaceShaderValues(
   vtkShaderProgram::Substitute(FS, "//SDF::AO::Impl",
     "if (sdfAmbientOcclusion != 0) { gl_FragData[0].rgb *= sdfOcclusion(sdfHitMC, "
     "sdfNormalMCv); }");
+  // vtkShadowMapBakerPass stores the light-space depth of gl_FragCoord, which is the
+  // proxy box's fragment: give it the traced hit's instead (its window depth, and its clip
+  // w, the eye depth of a perspective light), so the SDF casts its true shadow.
+  vtkShaderProgram::Substitute(
+    FS, "float ldepth =  gl_FragCoord.z;", "float ldepth = sdfFragDepth;");
+  vtkShaderProgram::Substitute(
+    FS, "ldepth =  (1.0/gl_FragCoord.w - nearZ)", "ldepth =  (sdfPosDC.w - nearZ)");
   shaders[vtkShader::Fragment]->SetSource(FS);
 }
 
@@ -653,10 +682,12 @@ void vtkSDFMapper::SetMapperShaderParameters(
   program->SetUniform3f("sdfBoxMax", hi);
   program->SetUniformf("sdfInvLipschitz", static_cast<float>(1.0 / this->LastLipschitz));
   program->SetUniformi("sdfMaxSteps", this->MaximumSteps);
-  program->SetUniformi("sdfShadows", this->Shadows ? 1 : 0);
+  // A shadow-map bake only needs the hit's depth: no soft shadows, no occlusion.
+  const bool baking = IsBakingShadowMap(actor);
+  program->SetUniformi("sdfShadows", this->Shadows && !baking ? 1 : 0);
   program->SetUniformi("sdfShadowSteps", 64);
   program->SetUniformf("sdfShadowSoftness", static_cast<float>(this->ShadowSoftness));
-  program->SetUniformi("sdfAmbientOcclusion", this->AmbientOcclusion ? 1 : 0);
+  program->SetUniformi("sdfAmbientOcclusion", this->AmbientOcclusion && !baking ? 1 : 0);
   // Offsets and the occlusion reach follow the scene's size: the bounded part's when the
   // box is the view's.
   const double scale = this->SceneScale > 0.0 ? this->SceneScale : BoxDiagonal(b);

@@ -2,6 +2,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCameraPass.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
 #include "vtkLight.h"
@@ -16,10 +17,14 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataReader.h"
 #include "vtkProperty.h"
+#include "vtkRenderPassCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSDFMapper.h"
 #include "vtkSDFScene.h"
 #include "vtkSTLReader.h"
+#include "vtkSequencePass.h"
+#include "vtkShadowMapBakerPass.h"
+#include "vtkShadowMapPass.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
@@ -63,6 +68,7 @@ bool vtkSDFSceneBuilder::Build(vtkRenderer* ren)
   m->SetTime(s->GetTime());
   m->SetMaximumSteps(s->GetMaxSteps());
   m->SetShadows(s->GetShadows());
+  m->SetProxyBounds(s->GetRenderBounds());
   m->SetAmbientOcclusion(s->GetAmbientOcclusion());
   // The scene's colouring modes use the mapper's numbering.
   m->SetColoringMode(s->GetColoringMode());
@@ -86,9 +92,27 @@ bool vtkSDFSceneBuilder::Build(vtkRenderer* ren)
     return false;
   }
   this->AddLights(ren);
+  if (s->GetShadowMaps())
+  {
+    UseShadowMaps(ren);
+  }
   ren->SetBackground(s->GetBackground());
   this->SetCamera(ren);
   return true;
+}
+
+void vtkSDFSceneBuilder::UseShadowMaps(vtkRenderer* ren, int resolution)
+{
+  vtkNew<vtkShadowMapPass> shadows;
+  shadows->GetShadowMapBakerPass()->SetResolution(resolution);
+  vtkNew<vtkRenderPassCollection> passes;
+  passes->AddItem(shadows->GetShadowMapBakerPass());
+  passes->AddItem(shadows);
+  vtkNew<vtkSequencePass> sequence;
+  sequence->SetPasses(passes);
+  vtkNew<vtkCameraPass> camera;
+  camera->SetDelegatePass(sequence);
+  ren->SetPass(camera);
 }
 
 bool vtkSDFSceneBuilder::AddProps(vtkRenderer* ren)

@@ -40,6 +40,14 @@ public:
    */
   bool Build(vtkRenderer* ren);
 
+  /**
+   * Renders ren through VTK's shadow-map passes (vtkShadowMapBakerPass, then
+   * vtkShadowMapPass, inside a vtkCameraPass), so every light that is not a headlight
+   * casts the shadows of SDF actors and meshes on both. Build() calls it when the scene
+   * asks for shadow maps; any renderer may use it the same way.
+   */
+  static void UseShadowMaps(vtkRenderer* ren, int resolution = 1024);
+
   /** Sets the time of the SDF mapper (time-dependent parameters). */
   void SetTime(double t);
 

@@ -73,4 +73,5 @@
   vec3 sdfHitMC = sdfRayOriginMC + sdfT * sdfRayDirMC;
   vertexVC = sdfMCVC * vec4(sdfHitMC, 1.0);
   vec4 sdfPosDC = sdfVCDC * vertexVC;
-  gl_FragDepth = clamp(0.5 * (sdfPosDC.z / sdfPosDC.w) + 0.5, 0.0, 1.0);
+  float sdfFragDepth = clamp(0.5 * (sdfPosDC.z / sdfPosDC.w) + 0.5, 0.0, 1.0);
+  gl_FragDepth = sdfFragDepth;

@@ -5,5 +5,9 @@ target_link_libraries(sdftrace_benchmark PRIVATE
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::ImagingHybrid VTK::FiltersCore)
 vtk_module_autoinit(TARGETS sdftrace_benchmark MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
-include(FiltersBenchmark.cmake OPTIONAL)
-include(ParticlesBenchmark.cmake OPTIONAL)
+if (SDFTRACE_ENABLE_FILTERS)
+  include(FiltersBenchmark.cmake)
+endif ()
+if (SDFTRACE_ENABLE_PARTICLES)
+  include(ParticlesBenchmark.cmake)
+endif ()

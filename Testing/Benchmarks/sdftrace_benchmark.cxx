@@ -3,7 +3,10 @@
 //
 //   sdftrace_benchmark [--size N] [--frames F] [--grid G]
 //
-// Prints a Markdown table: ms per frame (mean over F frames after a warm-up), mean and
+// Rows: the scene's defaults (soft shadows, VTK shadow maps, ambient occlusion), the same
+// with the maps re-baked every frame, without maps, maps only, plain, plain with
+// InlineConstants. Prints a Markdown table: ms per frame (mean over F frames after a
+// warm-up), mean and
 // 99th-percentile sphere-tracing steps per pixel (read back from a STEPS render through
 // a grey ramp), and for the mesh its triangle count and build time. Not a test: numbers
 // depend on the machine; quote them as ratios with the machine named.
@@ -17,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRenderPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSDFDefaultScene.h"
@@ -90,13 +94,39 @@ int main(int argc, char** argv)
     return 1;
   }
   vtkCamera* cam = ren->GetActiveCamera();
+  // The scene's own settings: soft shadows, VTK's shadow maps, ambient occlusion. Nothing
+  // moves between frames, so the maps are baked once (in the warm-up) and then read.
   const double traceMs = TimeFrames(win, frames);
-  scene->SetShadows(false);
-  scene->SetAmbientOcclusion(false);
   vtkSDFMapper* mapper = builder->GetSDFMapper();
+  // A shadow map re-baked every frame, as in an animation: the SDF's time changes.
+  double bakedMs = 0.0;
+  {
+    const double t = mapper->GetTime();
+    mapper->SetTime(t + 1e-3);
+    win->Render();
+    const double t0 = Now();
+    for (int i = 0; i < frames; ++i)
+    {
+      mapper->SetTime(t + 1e-3 * (i + 2));
+      win->Render();
+    }
+    bakedMs = (Now() - t0) / frames;
+    mapper->SetTime(t);
+  }
+  // A pass dropped while the window lives must give its OpenGL resources back first.
+  ren->GetPass()->ReleaseGraphicsResources(win);
+  ren->SetPass(nullptr);
+  const double softMs = TimeFrames(win, frames);
+  scene->SetShadows(false);
+  scene->SetShadowMaps(false);
+  scene->SetAmbientOcclusion(false);
   mapper->SetShadows(false);
   mapper->SetAmbientOcclusion(false);
   const double plainMs = TimeFrames(win, frames);
+  vtkSDFSceneBuilder::UseShadowMaps(ren);
+  const double mapMs = TimeFrames(win, frames);
+  ren->GetPass()->ReleaseGraphicsResources(win);
+  ren->SetPass(nullptr);
   // The same with the scene's constants compiled into the shader (the first frame, which
   // rebuilds it, is TimeFrames' warm-up), then back to uniforms.
   mapper->InlineConstantsOn();
@@ -185,7 +215,17 @@ int main(int argc, char** argv)
               "build ms |\n",
     size, size);
   std::printf("|---|---|---|---|---|---|\n");
-  std::printf("| sphere tracing, shadows + AO | %.1f | %.1f | %.0f | - | - |\n", traceMs, mean, p99);
+  std::printf("| sphere tracing, scene defaults: soft shadows + shadow maps + AO | %.1f | %.1f | "
+              "%.0f | - | - |\n",
+    traceMs, mean, p99);
+  std::printf("| the same, shadow maps re-baked every frame (SDF time changes) | %.1f | %.1f | "
+              "%.0f | - | - |\n",
+    bakedMs, mean, p99);
+  std::printf(
+    "| sphere tracing, soft shadows + AO, no shadow maps | %.1f | %.1f | %.0f | - | - |\n", softMs,
+    mean, p99);
+  std::printf(
+    "| sphere tracing, shadow maps only | %.1f | %.1f | %.0f | - | - |\n", mapMs, mean, p99);
   std::printf("| sphere tracing, plain | %.1f | %.1f | %.0f | - | - |\n", plainMs, mean, p99);
   std::printf("| sphere tracing, plain, InlineConstants | %.1f | %.1f | %.0f | - | - |\n",
     inlinedMs, mean, p99);
@@ -193,5 +233,8 @@ int main(int argc, char** argv)
               "%lld | %.0f |\n",
     grid, meshMs, static_cast<long long>(triangles), meshBuildMs);
   std::printf("\nratio plain sphere tracing / mesh frame time: %.2f\n", plainMs / meshMs);
+  std::printf("ratio with shadow maps / without (plain, maps baked once): %.2f; re-baked every "
+              "frame / soft shadows only: %.2f\n",
+    mapMs / plainMs, bakedMs / softMs);
   return 0;
 }

@@ -4,7 +4,5 @@ sdftrace_add_gtest(TestSDFLipschitz SOURCES TestSDFLipschitz.cxx LIBRARIES SDFTr
 sdftrace_add_gtest(TestSDFGLSL SOURCES TestSDFGLSL.cxx LIBRARIES SDFTrace::Core LABELS core)
 
 # The scene IO tests live in their own file, maintained separately.
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/SceneIOTests.cmake")
-  include(SceneIOTests.cmake)
-endif ()
+include(SceneIOTests.cmake)
 sdftrace_add_gtest(TestSDFFromVTK SOURCES TestSDFFromVTK.cxx LIBRARIES SDFTrace::Core VTK::CommonTransforms LABELS core)

@@ -611,7 +611,11 @@ const BadInput BadScenes[] = {
   { R"J({"sdf": {"type": "sphere"}, "render": {"maxSteps": 0}})J",
     "/render/maxSteps: must be an integer >= 1, got 0" },
   { R"J({"sdf": {"type": "sphere"}, "render": {"shadows": "yes"}})J",
-    "/render/shadows: expected true or false, got a string" },
+    "/render/shadows: expected true, false, \"off\", \"soft\", \"map\" or \"both\", got \"yes\"" },
+  { R"J({"sdf": {"type": "sphere"}, "render": {"shadows": 1}})J",
+    "/render/shadows: expected true, false, \"off\", \"soft\", \"map\" or \"both\", got a number" },
+  { R"J({"sdf": {"type": "sphere"}, "render": {"bounds": [0, 1, 0, 1, 2, 1]}})J",
+    "/render/bounds: must be [xmin, xmax, ymin, ymax, zmin, zmax] with each min below its max" },
   { R"J({"sdf": {"type": "sphere"}, "render": {"background": [0, 0, -1]}})J",
     "/render/background/2: must be a number in [0, 1], got -1" },
   { R"J({"sdf": {"type": "sphere"}, "props": {}})J",
@@ -871,6 +875,36 @@ TEST(SDFScene, RoundTripEverySetting)
   EXPECT_EQ(back->GetSDF()->GetTime(), 2.0);
   EXPECT_EQ(back->GetColorSDF()->GetTime(), 2.0);
   EXPECT_NEAR(Eval(copy->GetSDF(), 0, 0, 0), -(2 + std::sin(2.0)), 1e-5);
+}
+
+// "shadows" takes the booleans it always did (soft shadows) and the modes with shadow
+// maps; "bounds" is the box to trace. Both survive writing and reading back.
+TEST(SDFScene, ShadowModesAndBoundsRoundTrip)
+{
+  struct Mode
+  {
+    const char* Text;
+    bool Soft;
+    bool Maps;
+  };
+  const Mode modes[] = { { "false", false, false }, { "true", true, false },
+    { "\"off\"", false, false }, { "\"soft\"", true, false }, { "\"map\"", false, true },
+    { "\"both\"", true, true } };
+  for (const Mode& m : modes)
+  {
+    vtkNew<vtkSDFScene> scene;
+    ASSERT_TRUE(scene->ReadFromString(std::string(R"J({"sdf": {"type": "plane"}, "render": )J") +
+      R"J({"bounds": [-1, 1, -2, 2, -3, 3], "shadows": )J" + m.Text + "}}"))
+      << m.Text;
+    EXPECT_EQ(scene->GetShadows(), m.Soft) << m.Text;
+    EXPECT_EQ(scene->GetShadowMaps(), m.Maps) << m.Text;
+    vtkNew<vtkSDFScene> again;
+    ASSERT_TRUE(again->ReadFromString(scene->WriteToString())) << scene->WriteToString();
+    EXPECT_EQ(again->GetShadows(), m.Soft) << m.Text;
+    EXPECT_EQ(again->GetShadowMaps(), m.Maps) << m.Text;
+    const double* b = again->GetRenderBounds();
+    EXPECT_TRUE(b[0] == -1 && b[1] == 1 && b[2] == -2 && b[3] == 2 && b[4] == -3 && b[5] == 3);
+  }
 }
 
 TEST(SDFScene, BuiltInCode)

@@ -8,9 +8,11 @@ sdftrace_add_gtest(TestSDFSampler SOURCES TestSDFSampler.cxx
 sdftrace_add_gtest(TestSDFMesher SOURCES TestSDFMesher.cxx
   LIBRARIES ${_filters_test_libraries} LABELS filters)
 
-# OpenVDB level-set tests, maintained in their own file.
-include(OpenVDBTests.cmake OPTIONAL)
-include(SourcesTests.cmake OPTIONAL)
+# OpenVDB level-set tests (with SDFTRACE_ENABLE_OPENVDB), maintained in their own file.
+if (SDFTRACE_ENABLE_OPENVDB)
+  include(OpenVDBTests.cmake)
+endif ()
+include(SourcesTests.cmake)
 
 # sdftrace's sample, mesh and compare commands (Tools/sdftraceSampleCommands.cxx and
 # Tools/sdftraceCompareCommand.cxx), run by a Python unittest, one CTest test per command.

@@ -3,7 +3,7 @@
 #   xvfb-run -a -s "-screen 0 1024x768x24" ctest -L paraview --output-on-failure
 # Baselines: Testing/Baselines/ParaView*.png; SDFTRACE_UPDATE_BASELINES=1 rewrites them,
 # a missing one fails.
-if (NOT SDFTRACE_HAVE_PARAVIEW)
+if (NOT SDFTRACE_ENABLE_PARAVIEW)
   return ()
 endif ()
 find_program(SDFTRACE_PVBATCH pvbatch)
@@ -95,12 +95,14 @@ add_test(NAME sdftrace.paraview.split.np1
     --reference-dir "${_pv_ref}" --write-reference --ranks 1)
 set_tests_properties(sdftrace.paraview.split.np1 PROPERTIES
   LABELS "paraview" TIMEOUT 300 FIXTURES_SETUP sdftrace_paraview_split_reference)
-add_test(NAME sdftrace.paraview.particles
-  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
-    "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
-    --reference-dir "${_pv_ref}" --write-reference --ranks 1)
-set_tests_properties(sdftrace.paraview.particles PROPERTIES
-  LABELS "paraview" TIMEOUT 300 FIXTURES_SETUP sdftrace_paraview_particles_reference)
+if (SDFTRACE_ENABLE_PARTICLES)
+  add_test(NAME sdftrace.paraview.particles
+    COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
+      --reference-dir "${_pv_ref}" --write-reference --ranks 1)
+  set_tests_properties(sdftrace.paraview.particles PROPERTIES
+    LABELS "paraview" TIMEOUT 300 FIXTURES_SETUP sdftrace_paraview_particles_reference)
+endif ()
 if (SDFTRACE_MPIEXEC)
   foreach (_np IN ITEMS 2 4)
     add_test(NAME sdftrace.paraview.split.np${_np}
@@ -112,21 +114,28 @@ if (SDFTRACE_MPIEXEC)
       LABELS "paraview;mpi" TIMEOUT 600 PROCESSORS 2
       FIXTURES_REQUIRED sdftrace_paraview_split_reference)
   endforeach ()
-  # The README's big-job script, small, on two ranks: a .pvti of two pieces and a .vdb.
+  # The README's big-job script, small, on two ranks: a .pvti of two pieces and a .vdb
+  # (with SDFTRACE_ENABLE_OPENVDB).
+  set(_pv_job_vdb_args)
+  if (SDFTRACE_ENABLE_OPENVDB)
+    set(_pv_job_vdb_args --voxel-size 0.05 --vdb "${_pv_dir}/mpi-job.vdb")
+  endif ()
   add_test(NAME sdftrace.paraview.mpi.job
     COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
       "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
       "${PROJECT_SOURCE_DIR}/Examples/ParaView/sdf_mpi_job.py" --plugin "$<TARGET_FILE:SDFTrace>"
       --scene "${_pv_scene}" --dims 24 24 24 --vti "${_pv_dir}/mpi-job.pvti"
-      --voxel-size 0.05 --vdb "${_pv_dir}/mpi-job.vdb" --check)
+      ${_pv_job_vdb_args} --check)
   set_tests_properties(sdftrace.paraview.mpi.job PROPERTIES
     LABELS "paraview;mpi" TIMEOUT 300 PROCESSORS 2 PASS_REGULAR_EXPRESSION "checked: 2 ranks")
-  add_test(NAME sdftrace.paraview.particles.np2
-    COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-      "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
-      --reference-dir "${_pv_ref}" --ranks 2)
-  set_tests_properties(sdftrace.paraview.particles.np2 PROPERTIES
-    LABELS "paraview;mpi" TIMEOUT 600 PROCESSORS 2
-    FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
+  if (SDFTRACE_ENABLE_PARTICLES)
+    add_test(NAME sdftrace.paraview.particles.np2
+      COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+        "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
+        --reference-dir "${_pv_ref}" --ranks 2)
+    set_tests_properties(sdftrace.paraview.particles.np2 PROPERTIES
+      LABELS "paraview;mpi" TIMEOUT 600 PROCESSORS 2
+      FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
+  endif ()
 endif ()

@@ -16,14 +16,12 @@ foreach (_test
     TestSDFParticleFilter
     TestSDFParticlePhysics
     TestSDFParticleRender)
-  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_test}.cxx")
-    sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFParticleTestUtilities.cxx
-      LIBRARIES ${_sdftrace_particle_libs} LABELS particles)
-    vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-    if (X11_FOUND)
-      target_link_libraries(${_test} PRIVATE X11::X11)
-      target_compile_definitions(${_test} PRIVATE SDFTRACE_TEST_HAVE_X11)
-    endif ()
+  sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFParticleTestUtilities.cxx
+    LIBRARIES ${_sdftrace_particle_libs} LABELS particles)
+  vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  if (X11_FOUND)
+    target_link_libraries(${_test} PRIVATE X11::X11)
+    target_compile_definitions(${_test} PRIVATE SDFTRACE_TEST_HAVE_X11)
   endif ()
 endforeach ()
 
@@ -43,7 +41,7 @@ endif ()
 
 # The Python example (Examples/Python/particles_default_scene.py), with the `sdftrace`
 # package from the build tree.
-if (TARGET SDFTrace::Python OR TARGET SDFTraceParticlesPython)
+if (SDFTRACE_ENABLE_PYTHON)
   add_test(NAME sdftrace.particles.python.example
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/particles_default_scene.py"
       "${SDFTRACE_TEST_OUTPUT_DIR}/particles-example")

@@ -13,6 +13,17 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401
 
 import sdftrace
 
+# The parts this build leaves out (SDFTRACE_ENABLE_*=OFF), set by Testing/CMakeLists.txt.
+DISABLED = set(filter(None, os.environ.get("SDFTRACE_DISABLED_PARTS", "").split(",")))
+
+
+def require(test, part, name):
+    """Skips the test in a build without `part`; fails where `part` is built, not wrapped."""
+    if part in DISABLED:
+        test.skipTest("built without " + part)
+    if not hasattr(sdftrace, name):
+        test.fail("the %s module is not wrapped" % part)
+
 
 class PythonTest(unittest.TestCase):
     def test_nodes(self):
@@ -79,8 +90,7 @@ class PythonTest(unittest.TestCase):
         self.assertIn("/sdf", bad.GetLastError())
 
     def test_filters(self):
-        if not hasattr(sdftrace, "vtkSDFSampler"):
-            self.fail("the Filters module is not wrapped")
+        require(self, "Filters", "vtkSDFSampler")
         sdf = sdftrace.vtkSDFSphere()
         sdf.SetRadius(1.0)
         sampler = sdftrace.vtkSDFSampler()
@@ -96,6 +106,7 @@ class PythonTest(unittest.TestCase):
     def test_pipeline_filters(self):
         """Every filter of the pipeline path, each result checked against the analytic
         SDF: sources, CSG, transforms, sampling, meshing and its error, level sets."""
+        require(self, "Filters", "vtkSDFPrimitiveSource")
         ball = sdftrace.vtkSDFPrimitiveSource()
         ball.SetNodeType("sphere")
         ball.SetRadius(1.0)
@@ -179,8 +190,7 @@ class PythonTest(unittest.TestCase):
         self.assertLess(worst, 1e-4)  # the grid's own points give its values back
 
     def test_particles(self):
-        if not hasattr(sdftrace, "vtkSDFParticleFilter"):
-            self.fail("the Particles module is not wrapped")
+        require(self, "Particles", "vtkSDFParticleFilter")
         floor = sdftrace.vtkSDFPlane()
         balls = sdftrace.vtkSDFParticleFilter()
         balls.SetSDF(floor)
@@ -201,8 +211,7 @@ class PythonTest(unittest.TestCase):
         self.assertLess(max(heights), 0.5)
 
     def test_openvdb(self):
-        if not hasattr(sdftrace, "vtkSDFOpenVDBWriter"):
-            self.skipTest("built without OpenVDB")
+        require(self, "OpenVDB", "vtkSDFOpenVDBWriter")
         import tempfile
         sphere = sdftrace.vtkSDFSphere()
         sphere.SetRadius(1.0)

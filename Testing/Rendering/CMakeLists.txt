@@ -22,7 +22,9 @@ foreach (_test
     TestSDFMapperBaselines # 6. baseline images through vtkTesting
     TestSDFMapperErrors    # 7. bad state
     TestSDFMapperUnbounded # planes and unions with them, without ProxyBounds
-    TestSDFMapperColoring) # distance colouring, time, the scene through the input
+    TestSDFMapperShadowMap # vtkShadowMapPass with SDF and mesh casters and receivers
+    TestSDFMapperColoring  # distance colouring, time, the scene through the input
+    TestSDFPicker)         # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
     LIBRARIES ${_sdftrace_render_libs} LABELS rendering)
   vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

@@ -11,4 +11,5 @@ get_property(_sdftrace_commands TARGET sdftrace_commands PROPERTY SDFTRACE_COMMA
 add_test(NAME sdftrace.cli.options
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_cli_options.py"
     "$<TARGET_FILE:sdftrace>" "${SDFTRACE_TEST_OUTPUT_DIR}/cli-options" ${_sdftrace_commands})
-set_tests_properties(sdftrace.cli.options PROPERTIES LABELS "tools" TIMEOUT 120)
+set_tests_properties(sdftrace.cli.options PROPERTIES LABELS "tools" TIMEOUT 120
+  ENVIRONMENT "SDFTRACE_DISABLED_PARTS=${SDFTRACE_DISABLED_PARTS_ENV}")

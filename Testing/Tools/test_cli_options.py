@@ -58,8 +58,12 @@ def setUpModule():
 
 class HelpTest(unittest.TestCase):
     def test_all_commands_built(self):
-        # The seven commands, unless this build lacks OpenVDB (vdb, vdb-import).
-        expected = set(OPTIONS) - ({"vdb", "vdb-import"} if "vdb" not in COMMANDS else set())
+        # The seven commands, less those of the parts this build leaves out
+        # (SDFTRACE_ENABLE_*=OFF: SDFTRACE_DISABLED_PARTS, set by Testing/CMakeLists.txt).
+        disabled = set(filter(None, os.environ.get("SDFTRACE_DISABLED_PARTS", "").split(",")))
+        parts = {"Filters": {"sample", "mesh", "compare", "vdb", "vdb-import"},
+                 "OpenVDB": {"vdb", "vdb-import"}, "Particles": {"simulate"}}
+        expected = set(OPTIONS).difference(*(parts.get(part, ()) for part in disabled))
         self.assertEqual(set(COMMANDS), expected)
 
     def test_no_command_lists_the_commands(self):
@@ -145,8 +149,9 @@ class BadOptionTest(unittest.TestCase):
 
     def test_negative_steps(self):
         for command in ("render", "simulate"):
-            with self.subTest(command=command):
-                self.refused(command, ["--steps", "-3"], "--steps", "'-3'", "out of range")
+            if command in COMMANDS:
+                with self.subTest(command=command):
+                    self.refused(command, ["--steps", "-3"], "--steps", "'-3'", "out of range")
 
     def test_non_numbers(self):
         cases = [("render", ["--time", "soon"], "--time", "not a number"),
@@ -155,7 +160,7 @@ class BadOptionTest(unittest.TestCase):
                  ("render", ["--camera", "0", "0", "5", "0", "0", "0", "0", "1"], "--camera",
                   "six or nine numbers", "8 given"),
                  ("render", ["--coloring", "rainbow"], "--coloring", "'rainbow'"),
-                 ("render", ["--shadows", "yes"], "--shadows", "on or off"),
+                 ("render", ["--shadows", "yes"], "--shadows", "'yes'"),
                  ("render", ["--steps", "12.5"], "--steps", "not an integer"),
                  ("render", ["one.json", "two.json"], "unexpected argument 'two.json'"),
                  ("simulate", ["--count", "0"], "--count", "out of range"),
@@ -173,6 +178,8 @@ class BadOptionTest(unittest.TestCase):
             cases += [("vdb", ["--compression", "lzma"], "--compression", "none, zip or blosc"),
                       ("vdb", ["--name", ""], "--name", "empty")]
         for command, args, *words in cases:
+            if command not in COMMANDS:
+                continue
             with self.subTest(command=command, args=args):
                 self.refused(command, args, *words)
 

@@ -7,8 +7,11 @@ set(classes
   vtkSDFMeshFilter
   vtkSDFParticlePipelineFilter
   vtkSDFSampleFilter)
-if (SDFTRACE_HAVE_OPENVDB)
+if (SDFTRACE_ENABLE_OPENVDB)
   list(APPEND classes vtkSDFOpenVDBFileWriter)
+endif ()
+if (NOT SDFTRACE_ENABLE_PARTICLES)
+  list(REMOVE_ITEM classes vtkSDFParticlePipelineFilter)
 endif ()
 vtk_module_add_module(SDFTrace::ParaViewPipeline
   CLASSES ${classes}

@@ -2,7 +2,9 @@
 # SDFTrace::ParaViewPipeline, SDFTrace::Filters (sources and filters) and
 # SDFTrace::Particles (SDF Particles), and the
 # server-manager XML that makes them proxies. XML documentation is off: it needs Qt's
-# help tools. The OpenVDB proxies are in their own file, used when OpenVDB is found.
+# help tools. The OpenVDB proxies are in their own file (SDFOpenVDB.xml, with
+# SDFTRACE_ENABLE_OPENVDB), and so is the particle proxy (SDFParticles.xml, with
+# SDFTRACE_ENABLE_PARTICLES).
 # The primitives' source proxies are generated from their declarations (vtkSDFPrimitive)
 # by sdftrace_primitive_proxies, so a new primitive needs no XML.
 add_executable(sdftrace_primitive_proxies sdftrace_primitive_proxies.cxx)
@@ -16,13 +18,19 @@ add_custom_command(
 add_custom_target(sdftrace_primitive_proxies_xml DEPENDS "${_sdftrace_primitives_xml}")
 set(_sdftrace_xml SDFSources.xml "${_sdftrace_primitives_xml}" SDFFilters.xml SDFParticles.xml
   SDFRepresentation.xml)
-if (SDFTRACE_HAVE_OPENVDB)
+set(_sdftrace_plugin_modules SDFTrace::ParaView SDFTrace::ParaViewPipeline SDFTrace::Filters)
+if (SDFTRACE_ENABLE_OPENVDB)
   list(APPEND _sdftrace_xml SDFOpenVDB.xml)
+endif ()
+if (SDFTRACE_ENABLE_PARTICLES)
+  list(APPEND _sdftrace_plugin_modules SDFTrace::Particles)
+else ()
+  list(REMOVE_ITEM _sdftrace_xml SDFParticles.xml)
 endif ()
 paraview_add_plugin(SDFTrace
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
-  MODULES SDFTrace::ParaView SDFTrace::ParaViewPipeline SDFTrace::Filters SDFTrace::Particles
+  MODULES ${_sdftrace_plugin_modules}
   SERVER_MANAGER_XML ${_sdftrace_xml}
   XML_DOCUMENTATION OFF)
