@@ -413,7 +413,10 @@ private:
     s->SetCameraViewUp(up);
     s->SetCameraViewAngle(angle);
     s->SetCameraParallelProjection(parallel);
-    s->SetCameraParallelScale(scale);
+    if (j.contains("parallelScale"))
+    {
+      s->SetCameraParallelScale(scale);
+    }
     return true;
   }
 
@@ -857,8 +860,11 @@ std::string vtkSDFScene::WriteToString()
       { "focalPoint", VectorJson(this->CameraFocalPoint, 3) },
       { "viewUp", VectorJson(this->CameraViewUp, 3) },
       { "viewAngle", NumberJson(this->CameraViewAngle) },
-      { "parallel", this->CameraParallelProjection },
-      { "parallelScale", NumberJson(this->CameraParallelScale) } };
+      { "parallel", this->CameraParallelProjection } };
+    if (this->HasCameraParallelScale || this->CameraParallelProjection)
+    {
+      root["camera"]["parallelScale"] = NumberJson(this->CameraParallelScale);
+    }
   }
   if (!this->Internal->Lights.empty())
   {
@@ -1018,6 +1024,7 @@ void vtkSDFScene::ShallowCopy(vtkSDFScene* other)
   this->CameraViewAngle = other->CameraViewAngle;
   this->CameraParallelProjection = other->CameraParallelProjection;
   this->CameraParallelScale = other->CameraParallelScale;
+  this->HasCameraParallelScale = other->HasCameraParallelScale;
   this->LightKit = other->LightKit;
   std::copy(other->MaterialColor, other->MaterialColor + 3, this->MaterialColor);
   this->Ambient = other->Ambient;
@@ -1438,6 +1445,17 @@ void vtkSDFScene::SetPropOpacity(int i, double v)
 
 #undef SDF_LIGHT_OR
 #undef SDF_PROP_OR
+
+//------------------------------------------------------------------------------
+void vtkSDFScene::SetCameraParallelScale(double scale)
+{
+  if (scale != this->CameraParallelScale || !this->HasCameraParallelScale)
+  {
+    this->CameraParallelScale = scale;
+    this->HasCameraParallelScale = true;
+    this->Modified();
+  }
+}
 
 //------------------------------------------------------------------------------
 void vtkSDFScene::PrintSelf(ostream& os, vtkIndent indent)

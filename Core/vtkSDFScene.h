@@ -122,8 +122,11 @@ public:
   vtkSetMacro(CameraParallelProjection, bool);
   vtkGetMacro(CameraParallelProjection, bool);
   vtkBooleanMacro(CameraParallelProjection, bool);
-  vtkSetMacro(CameraParallelScale, double);
+  /** The parallel scale; setting it (or reading "parallelScale") marks it as given. */
+  void SetCameraParallelScale(double scale);
   vtkGetMacro(CameraParallelScale, double);
+  /** Whether the scene gives the parallel scale (written only then, or for a parallel camera). */
+  vtkGetMacro(HasCameraParallelScale, bool);
   ///@}
 
   ///@{
@@ -274,6 +277,7 @@ protected:
   double CameraViewAngle = 30.0;
   bool CameraParallelProjection = false;
   double CameraParallelScale = 1.0;
+  bool HasCameraParallelScale = false;
 
   bool LightKit = false;
 

@@ -17,7 +17,8 @@ const std::vector<Command>& GetCommands()
     { "vdb-import", VdbImportCommand, "a .vdb level set to a .vti image" },
 #endif
 #ifdef SDFTRACE_HAVE_SIMULATE_COMMAND
-    { "simulate", SimulateCommand, "balls bouncing off the SDF (.pvd series and PNG frames)" },
+    { "simulate", SimulateCommand,
+      "balls bouncing off the SDF (.pvd series, PNG frames on request)" },
 #endif
   };
   return commands;

@@ -1,5 +1,7 @@
 // sdftraceRenderCommand.cxx -- the `render` sub-command of the sdftrace tool: a scene
-// rendered offscreen to PNG, and optionally its window depth buffer to a .vti image.
+// rendered offscreen to PNG, and optionally its depth to a .vti image: the window depth
+// buffer, the eye-space depth computed from it, and the camera that rendered it as field
+// data (the format: docs/scene-format.md, "Depth images").
 //
 // Renders through VTK's own window factory, so a VTK built with OSMesa or EGL runs it
 // without an X server. Without a scene it renders the embedded default (the seed's
@@ -10,8 +12,12 @@
 #include "sdftraceScene.h"
 
 #include "vtkCamera.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
@@ -24,8 +30,13 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataWriter.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -76,8 +87,24 @@ bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
   p.Switch("--ao", &o.AO, "ambient occlusion").Seen(&o.HaveAO);
   p.Integer("--steps", "N", &o.Steps, "sphere-tracing step cap").Range(1, 100000);
   p.String("--out", "image.png", &o.Out, "the PNG image (default: sdftrace.png)").NonEmpty();
-  p.String("--depth", "depth.vti", &o.Depth, "also the window depth buffer, values in [0, 1]");
-  return p.Parse(argc, argv, status) && (!o.HaveBounds || p.CheckBox("--bounds", o.Bounds, status));
+  p.String("--depth", "depth.vti", &o.Depth,
+     "also a .vti image of the window depth (\"Depth\", in [0, 1]), the eye-space depth "
+     "(\"EyeDepth\", NaN where nothing was hit) and the camera as field data")
+    .NonEmpty();
+  if (!p.Parse(argc, argv, status) || (o.HaveBounds && !p.CheckBox("--bounds", o.Bounds, status)))
+  {
+    return false;
+  }
+  std::string ext = std::filesystem::path(o.Depth).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!o.Depth.empty() && ext != ".vti")
+  {
+    // Float arrays and the camera beside them: only a VTK image file holds them all.
+    status = p.Fail("--depth writes a .vti image, not '" + o.Depth + "'");
+    return false;
+  }
+  return true;
 }
 
 void ApplyRenderOptions(vtkSDFScene* scene, const RenderOptions& o)
@@ -109,6 +136,7 @@ void ApplyRenderOptions(vtkSDFScene* scene, const RenderOptions& o)
   }
 }
 
+// The builder has set the scene's camera, its parallel scale included.
 void ApplyCamera(vtkCamera* cam, vtkSDFScene* scene, const RenderOptions& o)
 {
   const std::vector<double>& c = o.Camera;
@@ -124,7 +152,8 @@ void ApplyCamera(vtkCamera* cam, vtkSDFScene* scene, const RenderOptions& o)
   if (o.Parallel)
   {
     cam->ParallelProjectionOn();
-    if (!scene->GetCameraParallelProjection())
+    if (!scene->GetCameraParallelProjection() &&
+      !(scene->GetHasCamera() && scene->GetHasCameraParallelScale()))
     {
       // Frame the same region the perspective view showed at the focal distance.
       cam->SetParallelScale(cam->GetDistance() * std::tan(cam->GetViewAngle() * M_PI / 360.0));
@@ -132,8 +161,72 @@ void ApplyCamera(vtkCamera* cam, vtkSDFScene* scene, const RenderOptions& o)
   }
 }
 
-bool WriteDepth(
-  vtkRenderWindow* win, const int size[2], const std::string& path, ErrorCounter& errors)
+void AddFieldArray(vtkFieldData* fd, const char* name, const double* values, int n)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(n);
+  a->InsertNextTuple(values);
+  fd->AddArray(a);
+}
+
+void AddFieldArray(vtkFieldData* fd, const char* name, const int* values, int n)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(n);
+  a->InsertNextTypedTuple(values);
+  fd->AddArray(a);
+}
+
+// The camera that rendered the image, named as the scene file's camera keys.
+void AddCamera(vtkFieldData* fd, vtkCamera* cam, const int size[2])
+{
+  AddFieldArray(fd, "CameraPosition", cam->GetPosition(), 3);
+  AddFieldArray(fd, "CameraFocalPoint", cam->GetFocalPoint(), 3);
+  AddFieldArray(fd, "CameraViewUp", cam->GetViewUp(), 3);
+  const double angle = cam->GetViewAngle();
+  AddFieldArray(fd, "CameraViewAngle", &angle, 1);
+  const int parallel = cam->GetParallelProjection();
+  AddFieldArray(fd, "CameraParallelProjection", &parallel, 1);
+  const double scale = cam->GetParallelScale();
+  AddFieldArray(fd, "CameraParallelScale", &scale, 1);
+  AddFieldArray(fd, "CameraClippingRange", cam->GetClippingRange(), 2);
+  AddFieldArray(fd, "WindowSize", size, 2);
+}
+
+// Eye-space depth (-z in view coordinates: the distance from the eye along the view
+// direction) of each window depth, inverted through the camera's own projection matrix,
+// so perspective and parallel views, and the clipping range of the render, need no cases.
+// NaN where the depth is 1: nothing was drawn there.
+vtkSmartPointer<vtkFloatArray> EyeDepth(vtkFloatArray* depth, vtkCamera* cam, const int size[2])
+{
+  vtkMatrix4x4* p =
+    cam->GetProjectionTransformMatrix(static_cast<double>(size[0]) / size[1], -1.0, 1.0);
+  const double p22 = p->GetElement(2, 2), p23 = p->GetElement(2, 3);
+  const double p32 = p->GetElement(3, 2), p33 = p->GetElement(3, 3);
+  auto eye = vtkSmartPointer<vtkFloatArray>::New();
+  eye->SetName("EyeDepth");
+  eye->SetNumberOfTuples(depth->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < depth->GetNumberOfTuples(); ++i)
+  {
+    const double d = depth->GetValue(i);
+    if (d >= 1.0)
+    {
+      eye->SetValue(i, std::numeric_limits<float>::quiet_NaN());
+      continue;
+    }
+    // Window depth in [0, 1] to NDC z in [-1, 1]; then solve
+    // zNDC = (p22 z + p23) / (p32 z + p33) for the view-space z on the axis of the pixel.
+    const double zNDC = 2.0 * d - 1.0;
+    const double z = (p23 - zNDC * p33) / (zNDC * p32 - p22);
+    eye->SetValue(i, static_cast<float>(-z));
+  }
+  return eye;
+}
+
+bool WriteDepth(vtkRenderWindow* win, vtkCamera* cam, const int size[2], const std::string& path,
+  ErrorCounter& errors)
 {
   vtkNew<vtkFloatArray> z;
   win->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, z);
@@ -141,6 +234,8 @@ bool WriteDepth(
   vtkNew<vtkImageData> image;
   image->SetDimensions(size[0], size[1], 1);
   image->GetPointData()->SetScalars(z);
+  image->GetPointData()->AddArray(EyeDepth(z, cam, size));
+  AddCamera(image->GetFieldData(), cam, size);
   vtkNew<vtkXMLImageDataWriter> writer;
   writer->SetInputData(image);
   // Inline base64 data: ParaView's 5.11 reader misparses some appended blocks.
@@ -206,11 +301,11 @@ int RenderCommand(int argc, char** argv)
   std::cout << "sdftrace: wrote " << o.Out << " (" << size[0] << "x" << size[1] << ")\n";
   if (!o.Depth.empty())
   {
-    if (!WriteDepth(win, size, o.Depth, errors))
+    if (!WriteDepth(win, ren->GetActiveCamera(), size, o.Depth, errors))
     {
       return 1;
     }
-    std::cout << "sdftrace: wrote " << o.Depth << " (window depth in [0, 1])\n";
+    std::cout << "sdftrace: wrote " << o.Depth << " (window depth, eye depth and camera)\n";
   }
   return 0;
 }

@@ -28,7 +28,8 @@ inline vtkSmartPointer<vtkSDFScene> LoadSceneOrDefault(const std::string& path)
     scene->AddObserver(vtkCommand::ErrorEvent, quiet);
     if (!scene->ReadFromFile(path.c_str()))
     {
-      std::cerr << "sdftrace: " << path << ": " << scene->GetLastError() << "\n";
+      // vtkSDFScene::ReadFromFile's errors name the file already.
+      std::cerr << "sdftrace: " << scene->GetLastError() << "\n";
       return nullptr;
     }
   }

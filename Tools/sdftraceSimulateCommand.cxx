@@ -1,17 +1,19 @@
 // sdftraceSimulateCommand.cxx -- the `simulate` sub-command of the sdftrace tool: balls
-// dropped onto a scene (seed items 13-15), as a .pvd time series and PNG frames.
+// dropped onto a scene, as a .pvd time series and, when asked for, PNG frames.
 //
 // Without SCENE.json it uses the embedded default scene. The balls (vtkSDFParticleFilter)
 // start in a box above the SDF's bounds (or --emitter) and fall onto the SDF; with
 // --ground on (the default) the scene's plane props are collision half-spaces too, so the
 // balls land on the drawn ground. The SDF's time-dependent parameters follow the
-// simulation from the scene's own time. DIR receives particles_<step>.vtp for steps
-// 0..S (points, Velocity, Radius, Id), particles.pvd listing them with their times, and
-// frame_<step>.png every F steps: the scene as `sdftrace render` draws it
-// (vtkSDFSceneBuilder) plus the balls as sphere impostors (vtkOpenGLSphereMapper), both
-// depth-tested in one renderer. Files are written to a temporary name and renamed;
-// every error exits non-zero with a message. `sdftrace simulate --help` lists the
-// options.
+// simulation from the scene's own time T0. DIR receives particles_<step>.vtp for steps
+// 0..S (points, Velocity, Radius, Id), and particles.pvd listing them at the SDF's times
+// T0 + k DT, so the series lines up with the scene's SDF source in ParaView (which shows
+// the SDF at the scene's time); with --frames N also frame_<step>.png every N steps: the
+// scene as `sdftrace render` draws it (vtkSDFSceneBuilder) plus the balls as sphere
+// impostors (vtkOpenGLSphereMapper), both depth-tested in one renderer. Runs of more
+// than 100 steps report their progress on stderr. Files are written to a temporary name
+// and renamed; every error exits non-zero with a message. `sdftrace simulate --help`
+// lists the options.
 #include "sdftraceCommands.h"
 #include "sdftraceIO.h"
 #include "sdftraceOptionParser.h"
@@ -20,6 +22,7 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkOpenGLSphereMapper.h"
 #include "vtkPNGWriter.h"
@@ -67,7 +70,7 @@ struct SimulateOptions
   long long Steps = 100;
   long long SubSteps = 4;
   long long Seed = 1;
-  long long FrameEvery = 1;
+  long long FrameEvery = 0; // 0: no frames
   double Dt = 1.0 / 60.0;
   std::vector<double> Radius; // empty: from the scene's size
   double Restitution = 0.5;
@@ -76,7 +79,6 @@ struct SimulateOptions
   std::vector<double> Emitter; // empty: above the scene
   bool GPU = true;
   bool Ground = true;
-  bool Frames = true;
   int Size[2] = { 0, 0 };
 };
 
@@ -84,8 +86,9 @@ bool ParseSimulateOptions(int argc, char** argv, SimulateOptions& o, int& status
 {
   OptionParser p("simulate",
     "Drops balls onto the scene's SDF (vtkSDFParticleFilter) and writes DIR/particles_<step>.vtp "
-    "for steps 0..S, DIR/particles.pvd listing them with their times, and "
-    "DIR/frame_<step>.png: the scene as `sdftrace render` draws it, with the balls.");
+    "for steps 0..S and DIR/particles.pvd listing them at the SDF's times (the scene's time "
+    "plus k DT), and with --frames N every N-th step as DIR/frame_<step>.png: the scene as "
+    "`sdftrace render` draws it, with the balls.");
   p.Positional("SCENE.json", &o.Scene, "the scene (default: the embedded default scene)");
   p.Integer("--count", "N", &o.Count, "number of balls (default 1000)").Range(1, 2147483648.0);
   p.Integer("--steps", "S", &o.Steps, "time steps simulated (default 100)").Range(0, 1000000);
@@ -108,10 +111,10 @@ bool ParseSimulateOptions(int argc, char** argv, SimulateOptions& o, int& status
     "the box the balls start in (default: above the SDF's bounds)");
   p.Switch("--gpu", &o.GPU, "simulate on the GPU (default on)");
   p.Switch("--ground", &o.Ground, "the scene's plane props collide too (default on)");
-  p.Switch("--frames", &o.Frames, "write PNG frames (default on)");
-  p.Integer("--frame-every", "F", &o.FrameEvery, "a frame every F steps (default 1)")
-    .Range(1, 1000000);
-  p.Integers("--size", "W H", 2, o.Size, "frame size in pixels (default: the scene's)")
+  p.Integer("--frames", "N", &o.FrameEvery, "a PNG frame every N steps (default 0: none)")
+    .Range(0, 1000000);
+  p.Integers(
+     "--size", "W H", 2, o.Size, "frame size in pixels, with --frames (default: the scene's)")
     .Range(1, 16384);
   if (!p.Parse(argc, argv, status))
   {
@@ -300,7 +303,33 @@ struct SeriesCounts
   int Frames = 0;
 };
 
-// Steps 0..S: each step's .vtp, a frame every F steps, then the .pvd listing them.
+// One line on stderr at every tenth of a long run: minutes pass without output otherwise.
+class Progress
+{
+public:
+  explicit Progress(long long steps)
+    : Steps(steps)
+    , Start(NowMs())
+  {
+  }
+
+  void Step(long long k)
+  {
+    if (this->Steps <= 100 || k == 0 || k * 10 / this->Steps == (k - 1) * 10 / this->Steps)
+    {
+      return;
+    }
+    std::cerr << "sdftrace: simulate: step " << k << " of " << this->Steps << " ("
+              << k * 100 / this->Steps << "%), " << std::fixed << std::setprecision(1)
+              << (NowMs() - this->Start) / 1000.0 << " s" << std::defaultfloat << std::endl;
+  }
+
+private:
+  long long Steps;
+  double Start;
+};
+
+// Steps 0..S: each step's .vtp, a frame every N steps, then the .pvd listing them.
 bool WriteSeries(vtkSDFParticleFilter* filter, FrameWriter* frames, const SimulateOptions& o,
   double sceneTime, const std::string& pvdPath, ErrorCounter& errors, SeriesCounts& counts)
 {
@@ -312,9 +341,12 @@ bool WriteSeries(vtkSDFParticleFilter* filter, FrameWriter* frames, const Simula
   vtkNew<vtkXMLPolyDataWriter> writer;
   // Inline base64 data: ParaView's 5.11 reader misparses some appended blocks.
   writer->SetDataModeToBinary();
+  Progress progress(o.Steps);
   for (int k = 0; k <= o.Steps; ++k)
   {
+    // The filter's clock starts at 0; the SDF's (and the series') at the scene's time.
     const double t = k * o.Dt;
+    const double sdfTime = sceneTime + t;
     if (!filter->UpdateTimeStep(t) || errors.Count)
     {
       std::cerr << "sdftrace: the simulation failed at step " << k << "\n";
@@ -322,23 +354,26 @@ bool WriteSeries(vtkSDFParticleFilter* filter, FrameWriter* frames, const Simula
     }
     vtkNew<vtkPolyData> copy;
     copy->ShallowCopy(filter->GetOutput());
+    // The .vtp's own TimeValue, which readers of a single file show, agrees with the .pvd.
+    copy->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sdfTime);
     writer->SetInputData(copy);
     const std::string file = Numbered(o.OutDir, "particles", k, ".vtp");
     if (!WriteAtomically(writer.Get(), file, errors))
     {
       return false;
     }
-    pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\""
+    pvd << "    <DataSet timestep=\"" << sdfTime << "\" group=\"\" part=\"0\" file=\""
         << std::filesystem::path(file).filename().string() << "\"/>\n";
     ++counts.Steps;
     if (frames && k % o.FrameEvery == 0)
     {
-      if (!frames->Write(sceneTime + t, Numbered(o.OutDir, "frame", k, ".png"), errors))
+      if (!frames->Write(sdfTime, Numbered(o.OutDir, "frame", k, ".png"), errors))
       {
         return false;
       }
       ++counts.Frames;
     }
+    progress.Step(k);
   }
   pvd << "  </Collection>\n</VTKFile>\n";
   return WriteTextAtomically(pvd.str(), pvdPath);
@@ -380,7 +415,7 @@ int SimulateCommand(int argc, char** argv)
   errors.Watch(filter);
   ConfigureFilter(filter, collider, o, sceneTime);
   std::unique_ptr<FrameWriter> frames;
-  if (o.Frames)
+  if (o.FrameEvery > 0)
   {
     frames.reset(new FrameWriter);
     if (!frames->Setup(scene, filter, o, errors))

@@ -1,6 +1,7 @@
 set(classes
   vtkSDFMapper
   vtkSDFPicker
+  vtkSDFProxyGeometry
   vtkSDFSceneBuilder)
 
 sdftrace_embed_shaders(shader FILES

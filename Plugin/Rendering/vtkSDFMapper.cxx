@@ -2,7 +2,6 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -19,12 +18,12 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFProxyGeometry.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
@@ -303,22 +302,7 @@ bool vtkSDFMapper::PrepareScene()
   {
     this->ViewProxy = false;
     std::copy(b, b + 6, this->SceneBounds);
-    vtkNew<vtkPoints> pts;
-    for (int i = 0; i < 8; ++i)
-    {
-      pts->InsertNextPoint(b[(i & 1) ? 1 : 0], b[(i & 2) ? 3 : 2], b[(i & 4) ? 5 : 4]);
-    }
-    // Twelve triangles, counter-clockwise seen from outside.
-    const vtkIdType tris[12][3] = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 }, { 0, 1, 5 },
-      { 0, 5, 4 }, { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 }, { 1, 7, 5 } };
-    vtkNew<vtkCellArray> polys;
-    for (const auto& t : tris)
-    {
-      polys->InsertNextCell(3, t);
-    }
-    this->Proxy->Initialize();
-    this->Proxy->SetPoints(pts);
-    this->Proxy->SetPolys(polys);
+    vtkSDFProxyGeometry::MakeBox(b, this->Proxy);
   }
   return true;
 }
@@ -337,65 +321,16 @@ void vtkSDFMapper::ReportError(const std::string& message)
 //------------------------------------------------------------------------------
 void vtkSDFMapper::UpdateViewProxy(vtkRenderer* ren, vtkActor* actor)
 {
-  // Normalized device coordinates back to model coordinates: the view's frustum in the
-  // SDF's frame. A quad just before the far plane covers every pixel; the tracer clips
-  // each ray to the near and far planes and to the frustum's box.
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> dcmc;
-  vtkMatrix4x4::Invert(
-    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0), dcmc);
-  if (!actor->GetIsIdentity())
-  {
-    vtkNew<vtkMatrix4x4> wcmc;
-    vtkMatrix4x4::Invert(actor->GetMatrix(), wcmc);
-    vtkMatrix4x4::Multiply4x4(wcmc, dcmc, dcmc);
-  }
-  auto toModel = [&](double x, double y, double z, double out[3])
-  {
-    double p[4] = { x, y, z, 1.0 };
-    dcmc->MultiplyPoint(p, p);
-    for (int i = 0; i < 3; ++i)
-    {
-      out[i] = p[i] / p[3];
-    }
-  };
   double box[6];
-  vtkMath::UninitializeBounds(box);
-  vtkNew<vtkPoints> quad;
-  for (int i = 0; i < 8; ++i)
-  {
-    const double x = (i & 1) ? 1.0 : -1.0;
-    const double y = (i & 2) ? 1.0 : -1.0;
-    double p[3];
-    toModel(x, y, (i & 4) ? 1.0 : -1.0, p);
-    for (int a = 0; a < 3; ++a)
-    {
-      box[2 * a] = std::min(box[2 * a], p[a]);
-      box[2 * a + 1] = std::max(box[2 * a + 1], p[a]);
-    }
-    if (i < 4)
-    {
-      toModel(x, y, 0.9999, p);
-      quad->InsertNextPoint(p);
-    }
-  }
-  if (vtkMath::AreBoundsInitialized(box) && box[0] <= box[1])
+  vtkSDFProxyGeometry::MakeViewQuad(ren, actor, this->Proxy, box);
+  if (box[0] <= box[1] && box[2] <= box[3] && box[4] <= box[5])
   {
     std::copy(box, box + 6, this->SceneBounds);
   }
   if (this->SceneScale <= 0.0)
   {
-    this->SceneScale = cam->GetDistance();
+    this->SceneScale = ren->GetActiveCamera()->GetDistance();
   }
-  vtkNew<vtkCellArray> polys;
-  const vtkIdType tris[2][3] = { { 0, 1, 3 }, { 0, 3, 2 } };
-  for (const auto& t : tris)
-  {
-    polys->InsertNextCell(3, t);
-  }
-  this->Proxy->Initialize();
-  this->Proxy->SetPoints(quad);
-  this->Proxy->SetPolys(polys);
   this->ViewProxy = true;
 }
 

@@ -1,15 +1,21 @@
 // `sdftrace simulate`, called as a function from the sdftrace_commands library
-// (Tools/sdftraceSimulateCommand.cxx): the .pvd series, its .vtp steps and PNG frames,
-// the CPU path, and non-zero exits with a message on bad arguments.
+// (Tools/sdftraceSimulateCommand.cxx): the .pvd series at the SDF's times, its .vtp steps,
+// PNG frames only with --frames, the progress of long runs, the CPU path, and non-zero
+// exits with a message on bad arguments.
 #include "SDFParticleTestUtilities.h"
 
 #include "sdftraceCommands.h"
 
+#include "vtkFieldData.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using namespace sdfptest;
 
@@ -39,30 +45,73 @@ std::string ReadText(const std::string& path)
   s << f.rdbuf();
   return s.str();
 }
+
+// The timestep attributes of a .pvd, in file order.
+std::vector<double> PvdTimes(const std::string& pvd)
+{
+  std::vector<double> times;
+  const std::regex timestep("timestep=\"([^\"]*)\"");
+  for (std::sregex_iterator it(pvd.begin(), pvd.end(), timestep), end; it != end; ++it)
+  {
+    times.push_back(std::stod((*it)[1].str()));
+  }
+  return times;
 }
 
-TEST_F(GPUOnly, WritesSeriesAndFramesOfTheDefaultScene)
+std::vector<std::string> PNGs(const std::string& dir)
+{
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+  {
+    if (entry.path().extension() == ".png")
+    {
+      names.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A small scene whose own time is 1.25 (a sphere that grows with it).
+std::string TimedScene(const std::string& dir)
+{
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/timed.json";
+  std::ofstream(path) << R"({"sdf": {"type": "sphere", "radius": "1+0.1*t"}, "time": 1.25})";
+  return path;
+}
+}
+
+// The GPU cases, in a suite that `ctest -R Simulate` finds.
+class SimulateCommandGPU : public GPUOnly
+{
+};
+
+TEST_F(SimulateCommandGPU, WritesSeriesAndFramesOfTheDefaultScene)
 {
   const std::string dir = OutDir("simulate-default");
   ASSERT_EQ(0,
-    Simulate({ "--count", "300", "--steps", "6", "--frame-every", "3", "--size", "160", "120",
+    Simulate({ "--count", "300", "--steps", "6", "--frames", "3", "--size", "160", "120",
       "--out-dir", dir }));
   const std::string pvd = ReadText(dir + "/particles.pvd");
   EXPECT_NE(pvd.find("<VTKFile type=\"Collection\""), std::string::npos);
   EXPECT_NE(pvd.find("file=\"particles_000006.vtp\""), std::string::npos);
+  // The default scene's time is 0.5: the series starts there, as its SDF source does.
+  const std::vector<double> times = PvdTimes(pvd);
+  ASSERT_EQ(times.size(), 7u);
+  for (int k = 0; k <= 6; ++k)
+  {
+    EXPECT_NEAR(times[k], 0.5 + k / 60.0, 1e-12) << k;
+  }
   for (int k = 0; k <= 6; ++k)
   {
     char name[64];
     std::snprintf(name, sizeof(name), "/particles_%06d.vtp", k);
     EXPECT_TRUE(std::filesystem::exists(dir + name)) << name;
   }
-  for (int k : { 0, 3, 6 })
-  {
-    char name[64];
-    std::snprintf(name, sizeof(name), "/frame_%06d.png", k);
-    EXPECT_TRUE(std::filesystem::exists(dir + name)) << name;
-  }
-  EXPECT_FALSE(std::filesystem::exists(dir + "/frame_000001.png"));
+  // --frames 3: steps 0, 3 and 6, and no others.
+  EXPECT_EQ(PNGs(dir),
+    std::vector<std::string>({ "frame_000000.png", "frame_000003.png", "frame_000006.png" }));
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName((dir + "/particles_000006.vtp").c_str());
   reader->Update();
@@ -73,15 +122,67 @@ TEST_F(GPUOnly, WritesSeriesAndFramesOfTheDefaultScene)
   EXPECT_TRUE(pd->GetPointData()->GetArray("Id"));
 }
 
-TEST(SimulateCommand, CPUPathWithoutFrames)
+TEST(SimulateCommand, CPUPathWritesNoFramesUnlessAsked)
 {
   const std::string dir = OutDir("simulate-cpu");
   const std::string scene = std::string(SDFTRACE_SCENES_DIR) + "/csg.json";
   ASSERT_EQ(0,
-    Simulate({ scene, "--count", "200", "--steps", "4", "--gpu", "off", "--frames", "off",
-      "--radius", "0.02", "0.04", "--out-dir", dir }));
+    Simulate({ scene, "--count", "200", "--steps", "4", "--gpu", "off", "--radius", "0.02", "0.04",
+      "--out-dir", dir }));
   EXPECT_TRUE(std::filesystem::exists(dir + "/particles_000004.vtp"));
-  EXPECT_FALSE(std::filesystem::exists(dir + "/frame_000000.png"));
+  EXPECT_TRUE(PNGs(dir).empty());
+  // --frames 0 is the default said out loud.
+  const std::string zero = OutDir("simulate-cpu-frames0");
+  ASSERT_EQ(0,
+    Simulate({ scene, "--count", "50", "--steps", "2", "--gpu", "off", "--frames", "0", "--out-dir",
+      zero }));
+  EXPECT_TRUE(std::filesystem::exists(zero + "/particles_000002.vtp"));
+  EXPECT_TRUE(PNGs(zero).empty());
+}
+
+TEST(SimulateCommand, SeriesTimesAreTheSDFTimes)
+{
+  const std::string dir = OutDir("simulate-times");
+  const std::string scene = TimedScene(dir);
+  ::testing::internal::CaptureStderr();
+  const int rc = Simulate(
+    { scene, "--count", "50", "--steps", "5", "--dt", "0.1", "--gpu", "off", "--out-dir", dir });
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_EQ(0, rc) << err;
+  EXPECT_EQ(err.find("step"), std::string::npos) << "a short run reports no progress: " << err;
+  const std::vector<double> times = PvdTimes(ReadText(dir + "/particles.pvd"));
+  ASSERT_EQ(times.size(), 6u);
+  for (int k = 0; k <= 5; ++k)
+  {
+    EXPECT_NEAR(times[k], 1.25 + 0.1 * k, 1e-12) << k;
+    // Each .vtp says the same time as the .pvd (its TimeValue).
+    char name[64];
+    std::snprintf(name, sizeof(name), "/particles_%06d.vtp", k);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((dir + name).c_str());
+    reader->Update();
+    vtkDataArray* time = reader->GetOutput()->GetFieldData()->GetArray("TimeValue");
+    ASSERT_TRUE(time) << name;
+    EXPECT_NEAR(time->GetTuple1(0), 1.25 + 0.1 * k, 1e-12) << name;
+  }
+}
+
+TEST(SimulateCommand, LongRunsReportProgress)
+{
+  const std::string dir = OutDir("simulate-progress");
+  ::testing::internal::CaptureStderr();
+  const int rc = Simulate(
+    { TimedScene(dir), "--count", "20", "--steps", "120", "--gpu", "off", "--out-dir", dir });
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_EQ(0, rc) << err;
+  // Every tenth of the 120 steps: 12, 24, ..., 120.
+  for (int k = 12; k <= 120; k += 12)
+  {
+    const std::string line =
+      "step " + std::to_string(k) + " of 120 (" + std::to_string(k * 100 / 120) + "%)";
+    EXPECT_NE(err.find(line), std::string::npos) << line << " in\n" << err;
+  }
+  EXPECT_EQ(err.find("step 13 of"), std::string::npos) << err;
 }
 
 TEST(SimulateCommand, BadArgumentsFail)
@@ -93,6 +194,9 @@ TEST(SimulateCommand, BadArgumentsFail)
   EXPECT_NE(0, Simulate({ "--radius", "0", "--out-dir", dir }));
   EXPECT_NE(0, Simulate({ "--emitter", "1", "0", "0", "1", "0", "1", "--out-dir", dir }));
   EXPECT_NE(0, Simulate({ "--frobnicate" }));
+  EXPECT_NE(0, Simulate({ "--frames", "-1", "--out-dir", dir }));
+  EXPECT_NE(0, Simulate({ "--frames", "on", "--out-dir", dir })); // a count, not a switch
+  EXPECT_NE(0, Simulate({ "--frame-every", "2", "--out-dir", dir }));
   EXPECT_NE(0, Simulate({ "/no/such/scene.json", "--gpu", "off", "--out-dir", dir }));
   EXPECT_FALSE(std::filesystem::exists(dir + "/particles.pvd"));
 }

@@ -26,7 +26,7 @@ OPTIONS = {
     "vdb-import": ["--grid", "--out"],
     "simulate": ["--count", "--steps", "--out-dir", "--dt", "--substeps", "--radius",
                  "--restitution", "--friction", "--damping", "--seed", "--emitter", "--gpu",
-                 "--ground", "--frames", "--frame-every", "--size"],
+                 "--ground", "--frames", "--size"],
 }
 
 # What each command needs besides the option under test, so that only that option fails.
@@ -163,11 +163,19 @@ class BadOptionTest(unittest.TestCase):
                  ("render", ["--shadows", "yes"], "--shadows", "'yes'"),
                  ("render", ["--steps", "12.5"], "--steps", "not an integer"),
                  ("render", ["one.json", "two.json"], "unexpected argument 'two.json'"),
+                 # The depth image holds float arrays and field data: .vti only.
+                 ("render", ["--depth", "x.png"], "--depth", "'x.png'", ".vti"),
+                 ("render", ["--depth", "depth"], "--depth", "'depth'", ".vti"),
+                 ("render", ["--depth", ""], "--depth", "empty"),
                  ("simulate", ["--count", "0"], "--count", "out of range"),
                  ("simulate", ["--dt", "-1"], "--dt", "positive"),
                  ("simulate", ["--restitution", "2"], "--restitution", "[0, 1]"),
                  ("simulate", ["--radius", "0.2", "0.1"], "--radius"),
-                 ("simulate", ["--emitter", "1", "0", "0", "1", "0", "1"], "--emitter")]
+                 ("simulate", ["--emitter", "1", "0", "0", "1", "0", "1"], "--emitter"),
+                 # --frames N counts steps between frames; it is no longer an on/off switch.
+                 ("simulate", ["--frames", "-1"], "--frames", "out of range"),
+                 ("simulate", ["--frames", "on"], "--frames", "'on'"),
+                 ("simulate", ["--frame-every", "2"], "unknown option '--frame-every'")]
         if "sample" in COMMANDS:
             cases += [("sample", ["--dims", "4", "4.5", "4"], "--dims", "not an integer"),
                       ("sample", ["--spacing", "0.5", "--dims", "4", "4", "4"], "not both"),
