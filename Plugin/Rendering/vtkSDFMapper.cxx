@@ -198,12 +198,7 @@ bool vtkSDFMapper::ComputeSceneBounds(double b[6])
 //------------------------------------------------------------------------------
 double* vtkSDFMapper::GetBounds()
 {
-  vtkPolyData* input = this->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
-  if (!this->SDF && input && input != this->Proxy)
-  {
-    this->GetInputAlgorithm()->Update();
-  }
-  this->EffectiveTime = this->Time;
+  this->ResolveInputAndTime();
   if (!this->ComputeSceneBounds(this->Bounds))
   {
     vtkMath::UninitializeBounds(this->Bounds);
@@ -221,7 +216,7 @@ double* vtkSDFMapper::GetBounds()
 }
 
 //------------------------------------------------------------------------------
-bool vtkSDFMapper::PrepareScene()
+void vtkSDFMapper::ResolveInputAndTime()
 {
   vtkPolyData* input = this->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
   if (input == this->Proxy)
@@ -233,6 +228,7 @@ bool vtkSDFMapper::PrepareScene()
     this->GetInputAlgorithm()->Update();
     input = this->GetInput();
   }
+  // The input's time, when the SDF comes with it, so bounds, pictures and picks agree.
   this->EffectiveTime = this->Time;
   if (!this->SDF && input)
   {
@@ -246,6 +242,12 @@ bool vtkSDFMapper::PrepareScene()
       this->EffectiveTime = input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
     }
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFMapper::PrepareScene()
+{
+  this->ResolveInputAndTime();
   vtkSDFNode* sdf = this->GetEffectiveSDF();
   if (!sdf)
   {

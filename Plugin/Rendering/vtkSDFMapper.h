@@ -150,6 +150,9 @@ public:
   vtkBooleanMacro(InlineConstants, bool);
   ///@}
 
+  /** The time the SDF was last bounded or drawn at: SetTime()'s, or the input's. */
+  vtkGetMacro(EffectiveTime, double);
+
   /** Lipschitz constant the tracer divides by at the last render. */
   vtkGetMacro(LastLipschitz, double);
 
@@ -176,6 +179,8 @@ protected:
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
 
+  /** Updates the input and sets EffectiveTime: SetTime()'s, or the input's SDFTime. */
+  void ResolveInputAndTime();
   /** Resolves the SDF and time, updates the proxy box; false (with an error) if none. */
   bool PrepareScene();
   bool ComputeSceneBounds(double bounds[6]);

@@ -4,10 +4,6 @@
 #include "vtkActorCollection.h"
 #include "vtkAssemblyNode.h"
 #include "vtkAssemblyPath.h"
-#include "vtkDataObject.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -31,27 +27,6 @@
 
 namespace
 {
-/** The time the mapper renders at: its own, unless its input carries one (PrepareScene). */
-double SceneTime(vtkSDFMapper* mapper)
-{
-  double t = mapper->GetTime();
-  vtkPolyData* input =
-    !mapper->GetSDF() && mapper->GetNumberOfInputConnections(0) ? mapper->GetInput() : nullptr;
-  if (input)
-  {
-    auto* a = vtkDoubleArray::SafeDownCast(input->GetFieldData()->GetArray("SDFTime"));
-    if (a && a->GetNumberOfValues() > 0)
-    {
-      t = a->GetValue(0);
-    }
-    else if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
-    {
-      t = input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
-    }
-  }
-  return t;
-}
-
 double BoxDiagonal(const double b[6])
 {
   const double dx = b[1] - b[0], dy = b[3] - b[2], dz = b[5] - b[4];
@@ -338,7 +313,9 @@ double vtkSDFPicker::IntersectSDFWithLine(
     // The mapper reports why it draws nothing; nothing is there to pick.
     return VTK_DOUBLE_MAX;
   }
-  sdf->SetTime(SceneTime(mapper));
+  // GetBounds() settles the mapper's time (its own, or its input's) as drawing does.
+  mapper->GetBounds();
+  sdf->SetTime(mapper->GetEffectiveTime());
   sdf->Update();
   const double lipschitz = sdf->GetLipschitz();
   double u[3] = { p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2] };
