@@ -19,7 +19,7 @@ packages=(
   libnetcdf-dev libpng-dev libtheora-dev libtiff-dev libx11-dev zlib1g-dev python3-mpi4py
   libutfcpp-dev libdouble-conversion-dev libpugixml-dev libprotobuf-dev protobuf-compiler
   libcgns-dev libjsoncpp-dev libogg-dev libsqlite3-dev libproj-dev
-  python3-numpy python3-matplotlib glslang-tools
+  python3-dev python3-numpy python3-matplotlib glslang-tools
 )
 
 missing=()
