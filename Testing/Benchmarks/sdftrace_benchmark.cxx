@@ -40,6 +40,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 namespace
 {
 double Now()
@@ -49,15 +51,32 @@ double Now()
     .count();
 }
 
-double TimeFrames(vtkRenderWindow* win, int frames)
+// CPU time of the process, all threads (llvmpipe's rasterizer threads included), in ms.
+double CpuNow()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return ms(u.ru_utime) + ms(u.ru_stime);
+}
+
+// What one row measures: wall and CPU ms per frame.
+struct Timing
+{
+  double Wall = 0.0;
+  double Cpu = 0.0;
+};
+
+Timing TimeFrames(vtkRenderWindow* win, int frames)
 {
   win->Render(); // warm-up: shader compilation, buffer upload
   const double t0 = Now();
+  const double c0 = CpuNow();
   for (int i = 0; i < frames; ++i)
   {
     win->Render();
   }
-  return (Now() - t0) / frames;
+  return { (Now() - t0) / frames, (CpuNow() - c0) / frames };
 }
 }
 
@@ -96,41 +115,42 @@ int main(int argc, char** argv)
   vtkCamera* cam = ren->GetActiveCamera();
   // The scene's own settings: soft shadows, VTK's shadow maps, ambient occlusion. Nothing
   // moves between frames, so the maps are baked once (in the warm-up) and then read.
-  const double traceMs = TimeFrames(win, frames);
+  const Timing traceMs = TimeFrames(win, frames);
   vtkSDFMapper* mapper = builder->GetSDFMapper();
   // A shadow map re-baked every frame, as in an animation: the SDF's time changes.
-  double bakedMs = 0.0;
+  Timing bakedMs;
   {
     const double t = mapper->GetTime();
     mapper->SetTime(t + 1e-3);
     win->Render();
     const double t0 = Now();
+    const double c0 = CpuNow();
     for (int i = 0; i < frames; ++i)
     {
       mapper->SetTime(t + 1e-3 * (i + 2));
       win->Render();
     }
-    bakedMs = (Now() - t0) / frames;
+    bakedMs = { (Now() - t0) / frames, (CpuNow() - c0) / frames };
     mapper->SetTime(t);
   }
   // A pass dropped while the window lives must give its OpenGL resources back first.
   ren->GetPass()->ReleaseGraphicsResources(win);
   ren->SetPass(nullptr);
-  const double softMs = TimeFrames(win, frames);
+  const Timing softMs = TimeFrames(win, frames);
   scene->SetShadows(false);
   scene->SetShadowMaps(false);
   scene->SetAmbientOcclusion(false);
   mapper->SetShadows(false);
   mapper->SetAmbientOcclusion(false);
-  const double plainMs = TimeFrames(win, frames);
+  const Timing plainMs = TimeFrames(win, frames);
   vtkSDFSceneBuilder::UseShadowMaps(ren);
-  const double mapMs = TimeFrames(win, frames);
+  const Timing mapMs = TimeFrames(win, frames);
   ren->GetPass()->ReleaseGraphicsResources(win);
   ren->SetPass(nullptr);
   // The same with the scene's constants compiled into the shader (the first frame, which
   // rebuilds it, is TimeFrames' warm-up), then back to uniforms.
   mapper->InlineConstantsOn();
-  const double inlinedMs = TimeFrames(win, frames);
+  const Timing inlinedMs = TimeFrames(win, frames);
   mapper->InlineConstantsOff();
 
   // Steps per pixel: a STEPS render through a grey ramp, unlit so colour = table value.
@@ -209,32 +229,29 @@ int main(int argc, char** argv)
   meshActor->SetMapper(meshMapper);
   ren2->AddActor(meshActor);
   ren2->GetActiveCamera()->DeepCopy(cam);
-  const double meshMs = TimeFrames(win2, frames);
+  const Timing meshMs = TimeFrames(win2, frames);
 
-  std::printf("| %dx%d frame | ms/frame | steps/pixel mean | steps/pixel p99 | triangles | "
-              "build ms |\n",
+  std::printf("| %dx%d frame | wall ms/frame | CPU ms/frame | steps/pixel mean | "
+              "steps/pixel p99 | triangles | build ms |\n",
     size, size);
-  std::printf("|---|---|---|---|---|---|\n");
-  std::printf("| sphere tracing, scene defaults: soft shadows + shadow maps + AO | %.1f | %.1f | "
-              "%.0f | - | - |\n",
-    traceMs, mean, p99);
-  std::printf("| the same, shadow maps re-baked every frame (SDF time changes) | %.1f | %.1f | "
-              "%.0f | - | - |\n",
-    bakedMs, mean, p99);
+  std::printf("|---|---|---|---|---|---|---|\n");
+  auto row = [&](const char* name, const Timing& t)
+  { std::printf("| %s | %.1f | %.1f | %.1f | %.0f | - | - |\n", name, t.Wall, t.Cpu, mean, p99); };
+  row("sphere tracing, scene defaults: soft shadows + shadow maps + AO", traceMs);
+  row("the same, shadow maps re-baked every frame (SDF time changes)", bakedMs);
+  row("sphere tracing, soft shadows + AO, no shadow maps", softMs);
+  row("sphere tracing, shadow maps only", mapMs);
+  row("sphere tracing, plain", plainMs);
+  row("sphere tracing, plain, InlineConstants", inlinedMs);
   std::printf(
-    "| sphere tracing, soft shadows + AO, no shadow maps | %.1f | %.1f | %.0f | - | - |\n", softMs,
-    mean, p99);
-  std::printf(
-    "| sphere tracing, shadow maps only | %.1f | %.1f | %.0f | - | - |\n", mapMs, mean, p99);
-  std::printf("| sphere tracing, plain | %.1f | %.1f | %.0f | - | - |\n", plainMs, mean, p99);
-  std::printf("| sphere tracing, plain, InlineConstants | %.1f | %.1f | %.0f | - | - |\n",
-    inlinedMs, mean, p99);
-  std::printf("| marching cubes %d^3 (vtkSampleFunction + vtkFlyingEdges3D) | %.1f | - | - | "
-              "%lld | %.0f |\n",
-    grid, meshMs, static_cast<long long>(triangles), meshBuildMs);
-  std::printf("\nratio plain sphere tracing / mesh frame time: %.2f\n", plainMs / meshMs);
-  std::printf("ratio with shadow maps / without (plain, maps baked once): %.2f; re-baked every "
-              "frame / soft shadows only: %.2f\n",
-    mapMs / plainMs, bakedMs / softMs);
+    "| marching cubes %d^3 (vtkSampleFunction + vtkFlyingEdges3D) | %.1f | %.1f | - | - | "
+    "%lld | %.0f |\n",
+    grid, meshMs.Wall, meshMs.Cpu, static_cast<long long>(triangles), meshBuildMs);
+  std::printf("\nratio plain sphere tracing / mesh frame time: %.2f (CPU %.2f)\n",
+    plainMs.Wall / meshMs.Wall, plainMs.Cpu / meshMs.Cpu);
+  std::printf("ratio with shadow maps / without (plain): %.2f (CPU %.2f); re-baked every frame / "
+              "soft shadows only: %.2f (CPU %.2f)\n",
+    mapMs.Wall / plainMs.Wall, mapMs.Cpu / plainMs.Cpu, bakedMs.Wall / softMs.Wall,
+    bakedMs.Cpu / softMs.Cpu);
   return 0;
 }
