@@ -3,8 +3,9 @@
  * @brief   Picks SDF actors on their true surface and every other prop as vtkCellPicker
  *          does; the nearest hit along the ray wins.
  *
- * vtkSDFMapper draws an invisible proxy box, which is all that vtkCellPicker and
- * vtkHardwareSelector see of an SDF actor. This picker sphere-traces the pick ray on the
+ * vtkSDFMapper draws an invisible proxy box, which is all that vtkCellPicker sees of an
+ * SDF actor (vtkHardwareSelector and vtkPropPicker select it by its traced pixels, but
+ * give no surface point). This picker sphere-traces the pick ray on the
  * CPU through the mapper's node tree instead: for every visible, pickable vtkActor whose
  * mapper is a vtkSDFMapper it maps the ray into the actor's model coordinates (the
  * inverse of the actor's matrix), clips it to the camera's near/far range and to the box

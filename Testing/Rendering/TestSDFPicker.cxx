@@ -8,13 +8,19 @@
 #include "SDFRenderTestUtilities.h"
 
 #include "vtkCellPicker.h"
+#include "vtkDataObject.h"
+#include "vtkHardwareSelector.h"
+#include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkProp3DCollection.h"
+#include "vtkPropPicker.h"
 #include "vtkSDFBoolean.h"
 #include "vtkSDFPicker.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFTranslate.h"
+#include "vtkSelection.h"
+#include "vtkSelectionNode.h"
 
 #include <sstream>
 
@@ -421,6 +427,54 @@ TEST_F(SDFPicker, ThroughTorusHole)
     const double ring[3] = { 0.75, 0.3, 0.0 };
     EXPECT_LT(Distance(scene.Picker->GetPickPosition(), ring), 1e-4);
   }
+}
+
+//------------------------------------------------------------------------------
+// VTK's own hardware selection (vtkHardwareSelector, and vtkPropPicker through it) renders
+// the actors' shaders, where the tracer discards the proxy box's fragments that miss the
+// surface: through the torus's hole the sphere behind is selected, on the ring the torus,
+// and off the surface in the box's corner nothing.
+TEST_F(SDFPicker, HardwareSelectionSeesTheSurface)
+{
+  Scene scene;
+  scene.Camera()->SetPosition(0.0, 6.0, 0.0);
+  scene.Camera()->SetViewUp(0.0, 0.0, -1.0);
+  auto torus = vtkSmartPointer<vtkSDFTorus>::New();
+  torus->SetMajorRadius(0.75);
+  torus->SetMinorRadius(0.3);
+  auto torusActor = SDFActor(torus);
+  scene.Renderer->AddActor(torusActor);
+  auto behind = MeshSphereActor(0.0, -2.0, 0.0, 0.4, 64);
+  scene.Renderer->AddActor(behind);
+  scene.Render();
+  auto selected = [&](double x, double y) -> vtkProp*
+  {
+    vtkNew<vtkHardwareSelector> selector;
+    selector->SetRenderer(scene.Renderer);
+    const unsigned int i = static_cast<unsigned int>(x);
+    const unsigned int j = static_cast<unsigned int>(y);
+    selector->SetArea(i, j, i, j);
+    selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    vtkSmartPointer<vtkSelection> result = vtk::TakeSmartPointer(selector->Select());
+    if (!result || result->GetNumberOfNodes() != 1)
+    {
+      return nullptr;
+    }
+    vtkSelectionNode* node = result->GetNode(0);
+    return vtkProp::SafeDownCast(node->GetProperties()->Get(vtkSelectionNode::PROP()));
+  };
+  EXPECT_EQ(selected(100.0, 100.0), behind.Get()) << "through the hole";
+  double ring[2];
+  scene.ToDisplay(0.75, 0.3, 0.0, ring);
+  EXPECT_EQ(selected(ring[0], ring[1]), torusActor.Get()) << "on the ring";
+  double corner[2];
+  scene.ToDisplay(0.98, 0.3, 0.98, corner);
+  EXPECT_EQ(selected(corner[0], corner[1]), nullptr) << "in the box, off the surface";
+  vtkNew<vtkPropPicker> propPicker;
+  ASSERT_EQ(propPicker->Pick(100.0, 100.0, 0.0, scene.Renderer), 1);
+  EXPECT_EQ(propPicker->GetViewProp(), behind.Get());
+  ASSERT_EQ(propPicker->Pick(ring[0], ring[1], 0.0, scene.Renderer), 1);
+  EXPECT_EQ(propPicker->GetViewProp(), torusActor.Get());
 }
 
 //------------------------------------------------------------------------------
