@@ -23,6 +23,7 @@ foreach (_test
     TestSDFMapperErrors    # 7. bad state
     TestSDFMapperUnbounded # planes and unions with them, without ProxyBounds
     TestSDFMapperShadowMap # vtkShadowMapPass with SDF and mesh casters and receivers
+    TestSDFMapperPasses    # vtkSSAOPass and vtkToneMappingPass with SDF actors
     TestSDFMapperColoring  # distance colouring, time, the scene through the input
     TestSDFPicker)         # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
