@@ -105,6 +105,18 @@ Json NumberJson(double v)
   return Json(v);
 }
 
+// A view-up along the view direction leaves the camera's roll undefined.
+bool IsAlongView(const double position[3], const double focal[3], const double up[3])
+{
+  const double d[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
+  const double c[3] = { d[1] * up[2] - d[2] * up[1], d[2] * up[0] - d[0] * up[2],
+    d[0] * up[1] - d[1] * up[0] };
+  const double lc = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  const double ld = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double lu = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+  return !(lc > 1e-9 * ld * lu);
+}
+
 // Soft shadows alone stay the boolean they always were; with shadow maps, the mode's name.
 Json ShadowJson(bool soft, bool maps)
 {
@@ -406,6 +418,11 @@ private:
     if (position[0] == focal[0] && position[1] == focal[1] && position[2] == focal[2])
     {
       return this->Fail(Member(path, "focalPoint"), "must differ from the camera position");
+    }
+    if (IsAlongView(position, focal, up))
+    {
+      return this->Fail(Member(path, "viewUp"),
+        "must not be parallel to the view direction (focalPoint - position)");
     }
     s->SetHasCamera(true);
     s->SetCameraPosition(position);

@@ -17,6 +17,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -63,6 +64,33 @@ struct RenderOptions
   int Steps = 0;
 };
 
+// A camera VTK cannot orient: the eye on the focal point, or the view-up along the view.
+bool CheckCamera(const OptionParser& p, const std::vector<double>& c, int& status)
+{
+  if (c.empty())
+  {
+    return true;
+  }
+  const double d[3] = { c[3] - c[0], c[4] - c[1], c[5] - c[2] };
+  if (d[0] == 0.0 && d[1] == 0.0 && d[2] == 0.0)
+  {
+    status = p.Fail("--camera: the position must differ from the focal point");
+    return false;
+  }
+  if (c.size() == 9)
+  {
+    const double u[3] = { c[6], c[7], c[8] };
+    double cross[3];
+    vtkMath::Cross(d, u, cross);
+    if (!(vtkMath::Norm(cross) > 1e-9 * vtkMath::Norm(d) * vtkMath::Norm(u)))
+    {
+      status = p.Fail("--camera: the view-up must not be zero or parallel to the view direction");
+      return false;
+    }
+  }
+  return true;
+}
+
 // false when the command is over (help printed, or a usage error): status says how.
 bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
 {
@@ -104,7 +132,7 @@ bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
     status = p.Fail("--depth writes a .vti image, not '" + o.Depth + "'");
     return false;
   }
-  return true;
+  return CheckCamera(p, o.Camera, status);
 }
 
 void ApplyRenderOptions(vtkSDFScene* scene, const RenderOptions& o)

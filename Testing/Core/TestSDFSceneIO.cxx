@@ -612,6 +612,8 @@ const BadInput BadScenes[] = {
     "/render/maxSteps: must be an integer >= 1, got 0" },
   { R"J({"sdf": {"type": "sphere"}, "render": {"shadows": "yes"}})J",
     "/render/shadows: expected true, false, \"off\", \"soft\", \"map\" or \"both\", got \"yes\"" },
+  { R"J({"sdf": {"type": "sphere"}, "camera": {"position": [0, 0, 5], "focalPoint": [0, 0, 0], "viewUp": [0, 0, 2]}})J",
+    "/camera/viewUp: must not be parallel to the view direction (focalPoint - position)" },
   { R"J({"sdf": {"type": "sphere"}, "render": {"shadows": 1}})J",
     "/render/shadows: expected true, false, \"off\", \"soft\", \"map\" or \"both\", got a number" },
   { R"J({"sdf": {"type": "sphere"}, "render": {"bounds": [0, 1, 0, 1, 2, 1]}})J",

@@ -161,6 +161,10 @@ class BadOptionTest(unittest.TestCase):
                   "six or nine numbers", "8 given"),
                  ("render", ["--coloring", "rainbow"], "--coloring", "'rainbow'"),
                  ("render", ["--shadows", "yes"], "--shadows", "'yes'"),
+                 ("render", ["--camera", "1", "1", "1", "1", "1", "1"], "--camera",
+                  "position must differ from the focal point"),
+                 ("render", ["--camera", "0", "0", "5", "0", "0", "0", "0", "0", "1"],
+                  "--camera", "parallel to the view direction"),
                  ("render", ["--steps", "12.5"], "--steps", "not an integer"),
                  ("render", ["one.json", "two.json"], "unexpected argument 'two.json'"),
                  # The depth image holds float arrays and field data: .vti only.
