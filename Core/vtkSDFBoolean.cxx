@@ -25,8 +25,7 @@ vtkSDFFoldDefinitionMacro(vtkSDFBoolean, BooleanOperators)
   //------------------------------------------------------------------------------
   const vtkSDFFoldNode::Operator* vtkSDFBoolean::GetOperators(int& count) const
 {
-  count = static_cast<int>(sizeof(Operators) / sizeof(Operators[0]));
-  return Operators;
+  return OperatorTable(Operators, count);
 }
 
 //------------------------------------------------------------------------------

@@ -74,6 +74,13 @@ protected:
 #ifndef __VTK_WRAP__
   /** The family's operator table and its length. */
   virtual const Operator* GetOperators(int& count) const = 0;
+  /** GetOperators() of a family whose table is a static array. */
+  template <size_t N>
+  static const Operator* OperatorTable(const Operator (&table)[N], int& count)
+  {
+    count = static_cast<int>(N);
+    return table;
+  }
   const Operator& GetOperator() const;
 #endif
 

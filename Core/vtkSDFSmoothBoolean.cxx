@@ -34,8 +34,7 @@ vtkSDFFoldDefinitionMacro(vtkSDFSmoothBoolean, SmoothOperators)
 //------------------------------------------------------------------------------
 const vtkSDFFoldNode::Operator* vtkSDFSmoothBoolean::GetOperators(int& count) const
 {
-  count = static_cast<int>(sizeof(Operators) / sizeof(Operators[0]));
-  return Operators;
+  return OperatorTable(Operators, count);
 }
 
 //------------------------------------------------------------------------------

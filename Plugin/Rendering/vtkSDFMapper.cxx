@@ -10,6 +10,7 @@
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
@@ -36,6 +37,7 @@
 #include "sdfTraceDec.h"
 #include "sdfTraceImpl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -324,10 +326,17 @@ void vtkSDFMapper::ReportError(const std::string& message)
 void vtkSDFMapper::UpdateViewProxy(vtkRenderer* ren, vtkActor* actor)
 {
   double box[6];
-  vtkSDFProxyGeometry::MakeViewQuad(ren, actor, this->Proxy, box);
-  if (box[0] <= box[1] && box[2] <= box[3] && box[4] <= box[5])
+  vtkNew<vtkPolyData> quad;
+  vtkSDFProxyGeometry::MakeViewQuad(ren, actor, quad, box);
+  // The same view gives the same quad: replacing it anyway would re-upload the proxy's
+  // buffers every frame.
+  if (!this->ViewProxy || !std::equal(box, box + 6, this->SceneBounds))
   {
-    std::copy(box, box + 6, this->SceneBounds);
+    this->Proxy->ShallowCopy(quad);
+    if (box[0] <= box[1] && box[2] <= box[3] && box[4] <= box[5])
+    {
+      std::copy(box, box + 6, this->SceneBounds);
+    }
   }
   if (this->SceneScale <= 0.0)
   {
