@@ -71,7 +71,9 @@ void vtkSDFBlobs::ComputeDerivedValues(std::vector<float>& packed)
     lo = glm::min(lo, c);
     hi = glm::max(hi, c);
   }
-  const float pad = reach * 1.001f + 1e-5f;
+  // A margin beyond the reach: the clamp below must stay clear of the surface, which for
+  // one centre touches the sphere of radius reach, or it would flatten it there.
+  const float pad = reach * 1.1f + 1e-5f;
   lo -= glm::vec3(pad);
   hi += glm::vec3(pad);
   double region[6];

@@ -6,7 +6,21 @@
  * front faces culled (so the camera may be inside it); the fragment shader builds the
  * ray in view coordinates (perspective or parallel), clips it to the box and the near
  * plane, sphere-traces the scene's emitted GLSL with a step divided by the Lipschitz
- * constant and a tolerance of a fraction of the pixel footprint, and discards misses.
+ * constant, and discards misses.
+ *
+ * Hits: the tolerance is a distance in the scene, PixelTolerance (0.5) times the pixel
+ * footprint at the point, and only says where to look closely. Within it the tracer
+ * probes one tolerance ahead (and the middle and quarters of that gap where the two
+ * spheres do not cover it, so a ray clipping an edge is caught) and, where the value
+ * falls, at the secant's crossing up to two tolerances on (a grazing ray along a face).
+ * A ray is a hit only where the value changes sign; the bracket is refined by regula
+ * falsi to the zero crossing, whose depth is written. A ray that passes within the
+ * tolerance without crossing (a silhouette) goes on, so silhouettes are where the surface
+ * crosses the pixel centre, for distance bounds (twist, blobs) as for exact distances.
+ * Limits: a chord through the solid shorter than a quarter of the tolerance may be
+ * missed, and a surface that only touches a ray (no sign change, e.g. a zero-thickness
+ * shell) is a hit within 1e-3 of the tolerance. The step cap (MaximumSteps) counts these
+ * probes; a ray that reaches it is a miss.
  * On a hit it moves vertexVC and the normal to the hit and lets VTK's own light code
  * run, so headlights, light kits, positional and spot lights, vtkProperty materials and
  * vtkShadowMapPass apply as for a mesh; gl_FragDepth is written from the hit, so

@@ -57,36 +57,52 @@ vec3 sdfNormalMC(vec3 p, float h)
     vec3(k.x, k.x, k.x) * sdfMap(p + vec3(k.x, k.x, k.x) * h));
 }
 
-// Soft shadow toward a light: the smallest ratio of clearance to distance
-// along the shadow ray, in model coordinates.
+// Soft shadow toward a light, in model coordinates: the smallest ratio of clearance to
+// distance along the shadow ray. The clearance is that of the closest approach between
+// two samples (where their spheres meet), not of the samples themselves, so the estimate
+// does not band with the sample positions (Quilez's improved soft shadows).
 float sdfSoftShadow(vec3 o, vec3 d, float tmin, float tmax)
 {
   float res = 1.0;
   float t = tmin;
+  float ph = 1e20;
   for (int i = 0; i < sdfShadowSteps; ++i)
   {
     float h = sdfEval(o + t * d);
-    res = min(res, sdfShadowSoftness * h / t);
+    float y = h * h / (2.0 * ph);
+    float c = sqrt(max(h * h - y * y, 0.0));
+    res = min(res, sdfShadowSoftness * c / max(t - y, 1e-6));
+    ph = h;
     if (res < 0.001 || t > tmax)
     {
       break;
     }
     t += max(h, tmin);
   }
-  return clamp(res, 0.0, 1.0);
+  res = clamp(res, 0.0, 1.0);
+  return res * res * (3.0 - 2.0 * res);
 }
 
-// Ambient occlusion from five distance samples along the normal.
+// Ambient occlusion from five distance samples along the normal. The samples are measured
+// from the value at the hit and divided by the value's slope along the normal there, so
+// a field that is not a distance (blobs, a bound) is read as the distance it implies and
+// an open surface is not darkened by a Lipschitz constant or by the hit's small offset.
 float sdfOcclusion(vec3 p, vec3 n)
 {
+  float eps = 0.02 * sdfAOScale;
+  float f0 = sdfMap(p);
+  float slope = (sdfMap(p + eps * n) - f0) / eps;
+  if (!(slope > 1e-6))
+  {
+    return 1.0;
+  }
   float occ = 0.0;
   float weight = 1.0;
   for (int i = 1; i <= 5; ++i)
   {
     float h = sdfAOScale * float(i) / 5.0;
-    // The raw value: divided by a large Lipschitz constant even a flat, open surface
-    // would look occluded. Samples farther than h from the surface occlude nothing.
-    occ += max(h - sdfMap(p + h * n), 0.0) * weight;
+    // Samples farther than h from the surface occlude nothing.
+    occ += max(h - (sdfMap(p + h * n) - f0) / slope, 0.0) * weight;
     weight *= 0.6;
   }
   return clamp(1.0 - 2.0 * occ / sdfAOScale, 0.0, 1.0);

@@ -210,10 +210,10 @@ TEST(SDFLipschitz, ReportedConstants)
   EXPECT_NEAR(bend->GetLipschitz(), 1.0, 1e-6);
   bend->SetRate(0.5);
   EXPECT_GT(bend->GetLipschitz(), 1.5);
-  // One blob centre: 2 r over the region, whose farthest corner is sqrt(3) (sqrt(-T) + pad)
-  // from the centre.
+  // One blob centre: 2 r over the region, whose farthest corner is sqrt(3) times its
+  // half-size from the centre; the half-size is the reach sqrt(-T) and a margin of 10 %.
   auto one = Blobs({ { 1, 2, 3 } }, -0.6);
-  EXPECT_NEAR(one->GetLipschitz(), 2.0 * std::sqrt(3.0) * std::sqrt(0.6), 1e-2);
+  EXPECT_NEAR(one->GetLipschitz(), 2.0 * std::sqrt(3.0) * 1.1 * std::sqrt(0.6), 1e-2);
   // Operators.
   auto u = With<vtkSDFBoolean>({ Sphere(dvec3(0.0), 1), blobs });
   EXPECT_DOUBLE_EQ(u->GetLipschitz(), blobs->GetLipschitz());

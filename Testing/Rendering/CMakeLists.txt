@@ -24,6 +24,7 @@ foreach (_test
     TestSDFMapperUnbounded # planes and unions with them, without ProxyBounds
     TestSDFMapperShadowMap # vtkShadowMapPass with SDF and mesh casters and receivers
     TestSDFMapperPasses    # vtkSSAOPass and vtkToneMappingPass with SDF actors
+    TestSDFMapperShading   # soft shadows and ambient occlusion: none on convex objects
     TestSDFMapperColoring  # distance colouring, time, the scene through the input
     TestSDFPicker)         # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx

@@ -4,12 +4,15 @@
  *         vtkSDFMapper's fragment shader (Shaders/trace/sdfTraceImpl.glsl).
  *
  * The same rays (one through each pixel centre of a renderer's viewport), the same box
- * and near-plane clipping, the same stepping (step = d / L with L = GetLipschitz(), hit
- * when the step is below a tolerance of PixelTolerance pixel footprints, a step cap and
- * three refinement steps), but the nodes' C++ evaluation (vtkSDFNode::Evaluate) and
- * VTK's own camera matrices (vtkCamera::GetCompositeProjectionTransformMatrix), so a
- * test comparing the result with the mapper's depth buffer checks the shader's ray
- * setup, its emitted GLSL and its depth output against independent code.
+ * and near-plane clipping, the same stepping (step = d / L with L = GetLipschitz(), a
+ * tolerance of PixelTolerance pixel footprints, the probe and secant near the surface,
+ * a hit only at a sign change, refined by regula falsi, a step cap), but the nodes' C++
+ * evaluation (vtkSDFNode::Evaluate) and VTK's own camera matrices
+ * (vtkCamera::GetCompositeProjectionTransformMatrix), so a test comparing the result
+ * with the mapper's depth buffer checks the shader's ray setup, its emitted GLSL and its
+ * depth output against independent code. With Reference set it traces by plain sphere
+ * tracing to a tolerance of PixelTolerance instead (give a tiny one): the reference for
+ * where silhouettes and hits truly lie.
  *
  * Input: an SDF, a renderer (or a camera and an image size), the actor's
  * matrix. Output: per pixel the window depth of the hit (1 on a miss) and the step count.
@@ -42,7 +45,11 @@ struct CPUTraceOptions
 {
   int MaximumSteps = 256;
   double PixelTolerance = 0.5;
-  int RefinementSteps = 3;
+  /**
+   * Trace as an independent reference (plain sphere tracing to PixelTolerance, then
+   * bisection) instead of mirroring the shader's loop.
+   */
+  bool Reference = false;
 };
 
 /** One traced viewport, rows from the bottom like vtkRenderWindow::GetZbufferData. */
@@ -204,47 +211,18 @@ public:
             static_cast<float>(oMC[1] + s * dMC[1]), static_cast<float>(oMC[2] + s * dMC[2]));
           return static_cast<double>(sdf->Evaluate(p)) / L;
         };
-        bool hit = false;
-        int steps = 0;
-        for (int s = 0; s < options.MaximumSteps; ++s)
-        {
-          const double d = eval(t);
-          const double eps = (pixelConst + t / mcPerVC * pixelSlope) * mcPerVC;
-          steps = s + 1;
-          if (d < eps)
-          {
-            hit = true;
-            break;
-          }
-          t += d;
-          if (t > tExit)
-          {
-            break;
-          }
-        }
+        const auto epsAt = [&](double s)
+        { return (pixelConst + s / mcPerVC * pixelSlope) * mcPerVC; };
+        const RayResult ray = options.Reference
+          ? TraceReference(eval, t, tExit, epsAt, options.MaximumSteps)
+          : TraceMirror(eval, t, tExit, epsAt, options.MaximumSteps);
         const size_t idx = static_cast<size_t>(j) * w + i;
-        out.Steps[idx] = steps;
-        if (!hit)
+        out.Steps[idx] = ray.Steps;
+        if (!ray.Hit)
         {
           continue;
         }
-        // The mapper's refinement: the secant over one tolerance where the value falls
-        // along the ray, kept if it at least halves the value, else a sphere step.
-        const double eps = (pixelConst + t / mcPerVC * pixelSlope) * mcPerVC;
-        double a = eval(t);
-        for (int r = 0; r < options.RefinementSteps; ++r)
-        {
-          const double fall = (a - eval(t + eps)) / eps;
-          double tc = t + (fall > 1.0 / 64.0 ? a / fall : a);
-          double c = eval(tc);
-          if (fall > 1.0 / 64.0 && !(std::abs(c) < 0.5 * std::abs(a)))
-          {
-            tc = t + a;
-            c = eval(tc);
-          }
-          t = tc;
-          a = c;
-        }
+        t = ray.T;
         t = std::max(t, tStart);
         double hitMC[4] = { oMC[0] + t * dMC[0], oMC[1] + t * dMC[1], oMC[2] + t * dMC[2], 1.0 };
         double hitWC[4];
@@ -257,6 +235,174 @@ public:
       }
     }
     return out;
+  }
+
+  /** One ray's outcome: hit, parameter of the hit, main-loop steps. */
+  struct RayResult
+  {
+    bool Hit = false;
+    double T = 0.0;
+    int Steps = 0;
+  };
+
+  /**
+   * The shader's loop (Shaders/trace/sdfTraceImpl.glsl): sphere steps; within the
+   * tolerance a probe one tolerance ahead (and its middle and quarters where the spheres
+   * leave a gap) and a secant point at most two more ahead look for a sign change; a bracketed
+   * crossing is refined by regula falsi (Illinois).
+   */
+  template <typename Eval, typename Eps>
+  static RayResult TraceMirror(
+    const Eval& eval, double t, double tExit, const Eps& epsAt, int maximumSteps)
+  {
+    RayResult r;
+    double tOut = t, fOut = 1.0, tIn = -1.0, fIn = 0.0;
+    for (int s = 0; s < maximumSteps; ++s)
+    {
+      const double d = eval(t);
+      const double eps = epsAt(t);
+      r.Steps = s + 1;
+      if (d <= 0.0)
+      {
+        tIn = s == 0 ? -1.0 : t;
+        fIn = d;
+        r.Hit = true;
+        break;
+      }
+      if (d < 1e-3 * eps)
+      {
+        r.Hit = true;
+        break;
+      }
+      tOut = t;
+      fOut = d;
+      double next = t + d;
+      if (d < eps)
+      {
+        const double tb = t + eps;
+        const double b = eval(tb);
+        if (b <= 0.0)
+        {
+          tIn = tb;
+          fIn = b;
+          r.Hit = true;
+          break;
+        }
+        if (d + b < eps)
+        {
+          const double h = 0.25 * eps;
+          const double fm = eval(t + 2.0 * h);
+          const bool left = d + fm < 2.0 * h;
+          const double f1 = left ? eval(t + h) : 1.0;
+          const double f3 = f1 > 0.0 && fm > 0.0 && fm + b < 2.0 * h ? eval(t + 3.0 * h) : 1.0;
+          if (f1 <= 0.0 || fm <= 0.0 || f3 <= 0.0)
+          {
+            const int k = f1 <= 0.0 ? 1 : (fm <= 0.0 ? 2 : 3);
+            tIn = t + k * h;
+            fIn = k == 1 ? f1 : (k == 2 ? fm : f3);
+            tOut = k == 3 ? t + 2.0 * h : (k == 2 && left ? t + h : t);
+            fOut = k == 3 ? fm : (k == 2 && left ? f1 : d);
+            r.Hit = true;
+            break;
+          }
+        }
+        next = tb + b;
+        const double fall = (d - b) / eps;
+        const double tc = t + d / std::max(fall, 1e-30);
+        if (fall > 0.0 && tc <= tb + 2.0 * eps)
+        {
+          const double c = eval(tc);
+          if (c <= 0.0)
+          {
+            tOut = tb;
+            fOut = b;
+            tIn = tc;
+            fIn = c;
+            r.Hit = true;
+            break;
+          }
+          if (b + c >= tc - tb)
+          {
+            next = std::max(next, tc + c);
+          }
+        }
+      }
+      t = next;
+      if (t > tExit)
+      {
+        break;
+      }
+    }
+    if (r.Hit && tIn >= 0.0)
+    {
+      const double eps = epsAt(t);
+      int side = 0;
+      for (int k = 0; k < 8 && tIn - tOut > 1e-4 * eps; ++k)
+      {
+        const double tm = tOut + (tIn - tOut) * fOut / (fOut - fIn);
+        const double fm = eval(tm);
+        if (fm > 0.0)
+        {
+          tOut = tm;
+          fOut = fm;
+          fIn *= side == 1 ? 0.5 : 1.0;
+          side = 1;
+        }
+        else
+        {
+          tIn = tm;
+          fIn = fm;
+          fOut *= side == -1 ? 0.5 : 1.0;
+          side = -1;
+        }
+      }
+      t = tOut + (tIn - tOut) * fOut / (fOut - fIn);
+    }
+    r.T = t;
+    return r;
+  }
+
+  /**
+   * An independent reference: plain sphere tracing to a tolerance of `epsAt` (give a
+   * tiny PixelTolerance), then bisection to the sign change if there is one nearby.
+   */
+  template <typename Eval, typename Eps>
+  static RayResult TraceReference(
+    const Eval& eval, double t, double tExit, const Eps& epsAt, int maximumSteps)
+  {
+    RayResult r;
+    for (int s = 0; s < maximumSteps && t <= tExit; ++s)
+    {
+      const double d = eval(t);
+      r.Steps = s + 1;
+      if (d < epsAt(t))
+      {
+        r.Hit = true;
+        break;
+      }
+      t += d;
+    }
+    if (r.Hit && eval(t) > 0.0)
+    {
+      // Bisection between t and the first point a few tolerances on that is inside.
+      const double eps = epsAt(t);
+      double a = t, b = -1.0;
+      for (int k = 1; k <= 8 && b < 0.0; ++k)
+      {
+        if (eval(t + k * eps) <= 0.0)
+        {
+          b = t + k * eps;
+        }
+      }
+      for (int k = 0; b > 0.0 && k < 40; ++k)
+      {
+        const double m = 0.5 * (a + b);
+        (eval(m) > 0.0 ? a : b) = m;
+      }
+      t = b > 0.0 ? 0.5 * (a + b) : t;
+    }
+    r.T = t;
+    return r;
   }
 
   /**

@@ -49,12 +49,11 @@ size_t Covered(const RGBImage& img)
   return img.CountNonBackground();
 }
 
-// The tracer accepts a hit within PixelTolerance (0.5) pixels of the surface, so a
-// silhouette of radius r covers the disc of radius r + half a pixel.
+// A pixel is covered where its centre's ray crosses the surface: a silhouette of radius r
+// covers the disc of radius r (pixel centres inside it, up to the pixel grid).
 double SilhouetteArea(double r)
 {
-  const double grown = r + 0.5 * 2.0 * Scale / Size;
-  return M_PI * grown * grown;
+  return M_PI * r * r;
 }
 }
 
