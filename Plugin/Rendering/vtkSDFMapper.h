@@ -6,7 +6,8 @@
  * front faces culled (so the camera may be inside it); the fragment shader builds the
  * ray in view coordinates (perspective or parallel), clips it to the box and the near
  * plane, sphere-traces the scene's emitted GLSL with a step divided by the Lipschitz
- * constant, and discards misses.
+ * constant, and discards misses. Far from the surface the steps are over-relaxed (1.3
+ * times the value, undone when the spheres at a step's ends leave a gap).
  *
  * Hits: the tolerance is a distance in the scene, PixelTolerance (0.5) times the pixel
  * footprint at the point, and only says where to look closely. Within it the tracer

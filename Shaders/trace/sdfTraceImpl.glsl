@@ -35,6 +35,10 @@
   float sdfFOut = 1.0;
   float sdfTIn = -1.0;
   float sdfFIn = 0.0;
+  // Over-relaxed steps (enhanced sphere tracing, Keinert et al. 2014): far from the
+  // surface a step of sdfOmega times the value, kept only if the spheres at its two ends
+  // still overlap; otherwise it is undone and plain steps follow.
+  float sdfOmega = 1.3;
   // A uniform bound keeps the compiler from unrolling the loop.
   for (int sdfI = 0; sdfI < sdfMaxSteps; ++sdfI)
   {
@@ -42,6 +46,12 @@
     // The tolerance follows the pixel footprint at this distance.
     sdfEpsMC = (sdfPixelConst + sdfT / sdfMCPerVC * sdfPixelSlope) * sdfMCPerVC;
     sdfSteps = sdfI + 1;
+    if (sdfOmega > 1.0 && abs(sdfD) + sdfFOut < sdfT - sdfTOut)
+    {
+      sdfOmega = 1.0;
+      sdfT = sdfTOut + sdfFOut;
+      continue;
+    }
     if (sdfD <= 0.0)
     {
       // Inside at the first point: the near plane or the box cuts the solid.
@@ -58,9 +68,10 @@
     }
     sdfTOut = sdfT;
     sdfFOut = sdfD;
-    float sdfNext = sdfT + sdfD;
+    float sdfNext = sdfT + sdfOmega * sdfD;
     if (sdfD < sdfEpsMC)
     {
+      sdfOmega = 1.0;
       // Near the surface: probe one tolerance ahead, and where the value falls, at the
       // secant's crossing when that lies within two more tolerances (a grazing ray along
       // a face). A sign change within those few tolerances is the hit; a ray brushing a
@@ -118,7 +129,8 @@
         }
       }
     }
-    sdfT = sdfNext;
+    // A relaxed step past the exit is not checked: take the plain one there.
+    sdfT = sdfNext > sdfBox.y ? sdfT + sdfD : sdfNext;
     if (sdfT > sdfBox.y)
     {
       break;

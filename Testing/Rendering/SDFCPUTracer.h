@@ -246,7 +246,8 @@ public:
   };
 
   /**
-   * The shader's loop (Shaders/trace/sdfTraceImpl.glsl): sphere steps; within the
+   * The shader's loop (Shaders/trace/sdfTraceImpl.glsl): over-relaxed sphere steps
+   * (undone when the spheres at a step's ends leave a gap), then plain ones; within the
    * tolerance a probe one tolerance ahead (and its middle and quarters where the spheres
    * leave a gap) and a secant point at most two more ahead look for a sign change; a bracketed
    * crossing is refined by regula falsi (Illinois).
@@ -257,11 +258,18 @@ public:
   {
     RayResult r;
     double tOut = t, fOut = 1.0, tIn = -1.0, fIn = 0.0;
+    double omega = 1.3;
     for (int s = 0; s < maximumSteps; ++s)
     {
       const double d = eval(t);
       const double eps = epsAt(t);
       r.Steps = s + 1;
+      if (omega > 1.0 && std::abs(d) + fOut < t - tOut)
+      {
+        omega = 1.0;
+        t = tOut + fOut;
+        continue;
+      }
       if (d <= 0.0)
       {
         tIn = s == 0 ? -1.0 : t;
@@ -276,9 +284,10 @@ public:
       }
       tOut = t;
       fOut = d;
-      double next = t + d;
+      double next = t + omega * d;
       if (d < eps)
       {
+        omega = 1.0;
         const double tb = t + eps;
         const double b = eval(tb);
         if (b <= 0.0)
@@ -327,7 +336,7 @@ public:
           }
         }
       }
-      t = next;
+      t = next > tExit ? t + d : next;
       if (t > tExit)
       {
         break;
