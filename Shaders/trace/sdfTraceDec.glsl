@@ -60,7 +60,9 @@ vec3 sdfNormalMC(vec3 p, float h)
 // Soft shadow toward a light, in model coordinates: the smallest ratio of clearance to
 // distance along the shadow ray. The clearance is that of the closest approach between
 // two samples (where their spheres meet), not of the samples themselves, so the estimate
-// does not band with the sample positions (Quilez's improved soft shadows).
+// does not band with the sample positions (Quilez's improved soft shadows), and steps are
+// capped at a fifth of the distance travelled, so that a grazing ray samples its closest
+// approach densely enough not to alias into striations between neighbouring pixels.
 float sdfSoftShadow(vec3 o, vec3 d, float tmin, float tmax)
 {
   float res = 1.0;
@@ -77,7 +79,7 @@ float sdfSoftShadow(vec3 o, vec3 d, float tmin, float tmax)
     {
       break;
     }
-    t += max(h, tmin);
+    t += clamp(h, tmin, 0.2 * t + tmin);
   }
   res = clamp(res, 0.0, 1.0);
   return res * res * (3.0 - 2.0 * res);

@@ -4,12 +4,20 @@
 // distances (sphere, rounded box) and for fields that are not distances (one blob, an
 // ellipsoid's bound, a sphere through a non-uniform scale), whose small values must not
 // read as nearby occluders.
+//
+// And where they do shade a smooth surface, the shading is smooth: the twisted column of
+// Examples/scenes/twist.json shades itself under a grazing light, and the shadow factor
+// (the image with shadows over the image without) must not form one-pixel ridges, the
+// striations of a shadow ray whose samples alias with its closest approach (its steps are
+// capped at a fifth of the distance travelled for that).
 #include "SDFRenderTestUtilities.h"
 
 #include "vtkLight.h"
 #include "vtkSDFBlobs.h"
 #include "vtkSDFEllipsoid.h"
 #include "vtkSDFNonUniformScale.h"
+#include "vtkSDFSmoothBoolean.h"
+#include "vtkSDFTranslate.h"
 
 #include <cmath>
 
@@ -136,6 +144,58 @@ vtkSmartPointer<vtkSDFNode> ScaledSphere()
   return s;
 }
 
+/**
+ * Interior pixels where the shadow factor is a local extremum along a row or a column by
+ * more than `step` against both neighbours, over the interior pixels checked.
+ */
+double RidgeFraction(const Shot& on, const Shot& off, double step, size_t* checkedOut)
+{
+  auto factor = [&](int i, int j)
+  {
+    const double plain = off.Image.At(i, j)[0];
+    return plain < 40.0 ? -1.0 : on.Image.At(i, j)[0] / plain;
+  };
+  auto ridge = [step](double a, double l, double r)
+  { return (a - l > step && a - r > step) || (l - a > step && r - a > step); };
+  size_t checked = 0, ridges = 0;
+  for (int j = 1; j < Size - 1; ++j)
+  {
+    for (int i = 1; i < Size - 1; ++i)
+    {
+      const double c = factor(i, j);
+      const double l = factor(i - 1, j), r = factor(i + 1, j);
+      const double d = factor(i, j - 1), u = factor(i, j + 1);
+      if (!Interior(off, i, j) || c < 0 || l < 0 || r < 0 || d < 0 || u < 0)
+      {
+        continue;
+      }
+      ++checked;
+      ridges += ridge(c, l, r) || ridge(c, d, u);
+    }
+  }
+  *checkedOut = checked;
+  return checked ? double(ridges) / checked : 1.0;
+}
+
+/** The twisted column of Examples/scenes/twist.json (time 1.2), with the ball on top. */
+vtkSmartPointer<vtkSDFNode> TwistedColumn()
+{
+  auto box = vtkSmartPointer<vtkSDFBox>::New();
+  box->SetCenter(0, 0, 0);
+  box->SetSize(0.5, 3.0, 1.5);
+  auto twist = vtkSmartPointer<vtkSDFTwist>::New();
+  twist->SetRate(0.6 * std::sin(1.2));
+  twist->AddChild(box);
+  auto ball = vtkSmartPointer<vtkSDFTranslate>::New();
+  ball->SetOffset(0, 3.5, 0);
+  ball->AddChild(SphereScene(0.8));
+  auto u = vtkSmartPointer<vtkSDFSmoothBoolean>::New();
+  u->SetRadius(0.3);
+  u->AddChild(twist);
+  u->AddChild(ball);
+  return u;
+}
+
 using SDFMapperShading = RenderTest;
 
 void ExpectUnshadowed(vtkSDFNode* sdf, const char* name)
@@ -163,4 +223,21 @@ TEST_F(SDFMapperShading, ConvexBoundsDoNotShadowThemselves)
   ExpectUnshadowed(OneBlob(), "Blob");
   ExpectUnshadowed(Ellipsoid(), "Ellipsoid");
   ExpectUnshadowed(ScaledSphere(), "ScaledSphere");
+}
+
+TEST_F(SDFMapperShading, SelfShadowOfATwistedColumnHasNoStriations)
+{
+  auto column = TwistedColumn();
+  const double eye[3] = { 7.0, 4.0, 9.0 };
+  const double light[3] = { 6.0, 8.0, 4.0 };
+  const Shot off = Render(column, false, false, eye, light);
+  const Shot on = Render(column, true, false, eye, light);
+  WritePNG(on.Image, "SDFMapperShading_Twist");
+  size_t checked = 0;
+  const double ridges = RidgeFraction(on, off, 0.04, &checked);
+  EXPECT_GT(checked, 3000u);
+  // llvmpipe: 0.36 % (a few pixels along the penumbra); 1.36 % when the shadow ray's steps
+  // are not capped relative to its length.
+  EXPECT_LT(ridges, 6e-3) << "striations: " << 100.0 * ridges << " % of " << checked
+                          << " interior pixels are one-pixel ridges of the shadow factor";
 }
