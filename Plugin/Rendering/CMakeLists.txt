@@ -1,7 +1,10 @@
 set(classes
+  vtkSDFFieldDataPass
   vtkSDFMapper
   vtkSDFPicker
   vtkSDFProxyGeometry
+  vtkSDFRenderPasses
+  vtkSDFSceneTextures
   vtkSDFSceneBuilder)
 
 sdftrace_embed_shaders(shader FILES

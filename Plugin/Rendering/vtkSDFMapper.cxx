@@ -7,7 +7,6 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -15,22 +14,22 @@
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLHelper.h"
-#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSDFFieldDataPass.h"
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFProxyGeometry.h"
+#include "vtkSDFRenderPasses.h"
 #include "vtkSDFSceneIO.h"
+#include "vtkSDFSceneTextures.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
-#include "vtkShadowMapBakerPass.h"
 #include "vtkStringArray.h"
-#include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
 #include "sdfShadeImpl.h"
@@ -45,25 +44,6 @@ vtkStandardNewMacro(vtkSDFMapper);
 
 namespace
 {
-/** True while vtkShadowMapBakerPass renders the actor into a light's shadow map. */
-bool IsBakingShadowMap(vtkActor* actor)
-{
-  vtkInformation* keys = actor->GetPropertyKeys();
-  if (!keys || !keys->Has(vtkOpenGLRenderPass::RenderPasses()))
-  {
-    return false;
-  }
-  const int n = keys->Length(vtkOpenGLRenderPass::RenderPasses());
-  for (int i = 0; i < n; ++i)
-  {
-    if (vtkShadowMapBakerPass::SafeDownCast(keys->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 double BoxDiagonal(const double b[6])
 {
   return std::sqrt(
@@ -76,14 +56,17 @@ vtkSDFMapper::vtkSDFMapper()
 {
   this->Proxy = vtkPolyData::New();
   this->Writer = vtkSDFGLSLWriter::New();
+  this->Textures = vtkSDFSceneTextures::New();
   this->MCVC = vtkMatrix4x4::New();
   this->VCMC = vtkMatrix4x4::New();
   // Model coordinates must reach the shader unshifted: the tracer works in them.
   this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
   this->ScalarVisibilityOff();
-  // The proxy is the input until a pipeline connects one; PrepareScene updates it.
+  // The executive's input is always the pass, which ResolveInputAndTime updates; what is
+  // drawn is always the proxy (RenderPieceStart).
   this->Static = 1;
-  this->SetInputData(this->Proxy);
+  this->InputPass = vtkSDFFieldDataPass::New();
+  this->Superclass::SetInputConnection(0, this->InputPass->GetOutputPort());
 }
 
 //------------------------------------------------------------------------------
@@ -91,15 +74,13 @@ vtkSDFMapper::~vtkSDFMapper()
 {
   this->SetSDF(nullptr);
   this->SetColorSDF(nullptr);
-  for (SceneTexture& t : this->Textures)
-  {
-    t.Texture->Delete();
-  }
+  this->Textures->Delete();
   if (this->InputSDF)
   {
     this->InputSDF->Delete();
   }
   this->Proxy->Delete();
+  this->InputPass->Delete();
   this->Writer->Delete();
   this->MCVC->Delete();
   this->VCMC->Delete();
@@ -118,14 +99,56 @@ int vtkSDFMapper::FillInputPortInformation(int port, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFMapper::SetInputConnection(int port, vtkAlgorithmOutput* input)
+{
+  if (port != 0)
+  {
+    // Out of range: the superclass says so.
+    this->Superclass::SetInputConnection(port, input);
+    return;
+  }
+  if (input ==
+    (this->InputPass->GetNumberOfInputConnections(0) ? this->InputPass->GetInputConnection(0, 0)
+                                                     : nullptr))
+  {
+    return;
+  }
+  this->InputPass->SetInputConnection(0, input);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::SetInputDataObject(int port, vtkDataObject* data)
+{
+  if (port != 0)
+  {
+    this->Superclass::SetInputDataObject(port, data);
+    return;
+  }
+  // The pass makes the trivial producer (and keeps it when the data is the same).
+  const vtkMTimeType before = this->InputPass->GetMTime();
+  this->InputPass->SetInputDataObject(0, data);
+  if (this->InputPass->GetMTime() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkSDFMapper::GetSceneInput()
+{
+  return this->InputPass->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
+}
+
+//------------------------------------------------------------------------------
 vtkSDFNode* vtkSDFMapper::GetEffectiveSDF()
 {
   if (this->SDF)
   {
     return this->SDF;
   }
-  vtkPolyData* input = this->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
-  if (!input || input == this->Proxy)
+  vtkPolyData* input = this->GetSceneInput();
+  if (!input)
   {
     return nullptr;
   }
@@ -220,16 +243,10 @@ double* vtkSDFMapper::GetBounds()
 //------------------------------------------------------------------------------
 void vtkSDFMapper::ResolveInputAndTime()
 {
-  vtkPolyData* input = this->GetNumberOfInputConnections(0) ? this->GetInput() : nullptr;
-  if (input == this->Proxy)
-  {
-    input = nullptr;
-  }
-  if (!this->SDF && input)
-  {
-    this->GetInputAlgorithm()->Update();
-    input = this->GetInput();
-  }
+  // Also without an input: the pass's output (no points, no cells) is what the
+  // superclass's RenderPiece checks before it draws the proxy.
+  this->InputPass->Update();
+  vtkPolyData* input = this->GetSceneInput();
   // The input's time, when the SDF comes with it, so bounds, pictures and picks agree.
   this->EffectiveTime = this->Time;
   if (!this->SDF && input)
@@ -382,7 +399,8 @@ void vtkSDFMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
     this->UpdateViewProxy(ren, actor);
   }
   // The superclass registers our graphics resources with the window and draws; the
-  // geometry it draws is always the proxy box (RenderPieceStart).
+  // geometry it draws is always the proxy (RenderPieceStart), the input (updated by
+  // PrepareScene: the mapper is Static) carrying the scene only.
   this->Superclass::RenderPiece(ren, actor);
 }
 
@@ -410,16 +428,21 @@ void vtkSDFMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
     ostate->vtkglEnable(GL_CULL_FACE);
   }
   ostate->vtkglCullFace(GL_FRONT);
+  // One draw per surface layer the pass stage takes (one outside translucency passes).
+  // The first draw builds the shader, which tells the stage.
+  this->LayerFromBack = 0;
+  this->LayerIndex = 0;
   this->Superclass::RenderPieceDraw(ren, actor);
-  ostate->vtkglCullFace(GL_BACK);
-  // Free the texture units BindTextures() took for the draw.
-  for (SceneTexture& t : this->Textures)
+  const auto layers = vtkSDFRenderPasses::GetLayers(this->LayerStage, ren);
+  for (size_t i = 1; i < layers.size(); ++i)
   {
-    if (t.Texture)
-    {
-      t.Texture->Deactivate();
-    }
+    this->LayerFromBack = layers[i].FromBack;
+    this->LayerIndex = layers[i].Index;
+    this->Superclass::RenderPieceDraw(ren, actor);
   }
+  ostate->vtkglCullFace(GL_BACK);
+  // Free the texture units the draws took.
+  this->Textures->Deactivate();
 }
 
 //------------------------------------------------------------------------------
@@ -509,7 +532,9 @@ void vtkSDFMapper::ReplaceShaderValues(
   std::string dec = sdfTraceDec;
   vtkShaderProgram::Substitute(dec, "//SDF::Scene::Dec", this->SceneSource);
   vtkShaderProgram::Substitute(FS, "//VTK::Normal::Dec", dec);
-  vtkShaderProgram::Substitute(FS, "//VTK::Depth::Impl", sdfTraceImpl);
+  // The translucency passes' layer selection follows the tracer (vtkSDFRenderPasses).
+  vtkShaderProgram::Substitute(
+    FS, "//VTK::Depth::Impl", std::string(sdfTraceImpl) + "\n  //SDF::Layer::Impl\n");
   vtkShaderProgram::Substitute(FS, "//VTK::Normal::Impl", sdfShadeImpl);
   vtkShaderProgram::Substitute(FS, "//VTK::Light::Impl", "//VTK::Light::Impl\n  //SDF::AO::Impl\n");
   // Coincident-topology offsets would overwrite the traced depth.
@@ -544,13 +569,9 @@ void vtkSDFMapper::ReplaceShaderValues(
   vtkShaderProgram::Substitute(FS, "//SDF::AO::Impl",
     "if (sdfAmbientOcclusion != 0) { gl_FragData[0].rgb *= sdfOcclusion(sdfHitMC, "
     "sdfNormalMCv); }");
-  // vtkShadowMapBakerPass stores the light-space depth of gl_FragCoord, which is the
-  // proxy box's fragment: give it the traced hit's instead (its window depth, and its clip
-  // w, the eye depth of a perspective light), so the SDF casts its true shadow.
-  vtkShaderProgram::Substitute(
-    FS, "float ldepth =  gl_FragCoord.z;", "float ldepth = sdfFragDepth;");
-  vtkShaderProgram::Substitute(
-    FS, "ldepth =  (1.0/gl_FragCoord.w - nearZ)", "ldepth =  (sdfPosDC.w - nearZ)");
+  vtkSDFRenderPasses::SubstituteShadowMapDepth(FS);
+  this->LayerStage = vtkSDFRenderPasses::GetTranslucencyStage(FS, actor);
+  vtkSDFRenderPasses::SubstituteLayerCode(FS, this->LayerStage);
   shaders[vtkShader::Fragment]->SetSource(FS);
 }
 
@@ -618,7 +639,8 @@ void vtkSDFMapper::SetMapperShaderParameters(
   this->Writer->CollectUniformValues(this->UniformValues);
   program->SetUniform1fv(
     "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
-  this->BindTextures(ren, program);
+  this->Textures->Bind(
+    this->Writer, static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), program);
   const double* b = this->SceneBounds;
   const float lo[3] = { static_cast<float>(b[0]), static_cast<float>(b[2]),
     static_cast<float>(b[4]) };
@@ -629,7 +651,7 @@ void vtkSDFMapper::SetMapperShaderParameters(
   program->SetUniformf("sdfInvLipschitz", static_cast<float>(1.0 / this->LastLipschitz));
   program->SetUniformi("sdfMaxSteps", this->MaximumSteps);
   // A shadow-map bake only needs the hit's depth: no soft shadows, no occlusion.
-  const bool baking = IsBakingShadowMap(actor);
+  const bool baking = vtkSDFRenderPasses::IsBakingShadowMap(actor);
   program->SetUniformi("sdfShadows", this->Shadows && !baking ? 1 : 0);
   program->SetUniformi("sdfShadowSteps", 64);
   program->SetUniformf("sdfShadowSoftness", static_cast<float>(this->ShadowSoftness));
@@ -646,6 +668,11 @@ void vtkSDFMapper::SetMapperShaderParameters(
     mode = SOLID;
   }
   program->SetUniformi("sdfColorMode", mode);
+  if (program->IsUniformUsed("sdfLayerIndex"))
+  {
+    program->SetUniformi("sdfLayerFromBack", this->LayerFromBack);
+    program->SetUniformi("sdfLayerIndex", this->LayerIndex);
+  }
 
   double range[2] = { this->ColorRange[0], this->ColorRange[1] };
   if (!(range[0] < range[1]))
@@ -676,69 +703,9 @@ void vtkSDFMapper::SetMapperShaderParameters(
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFMapper::BindTextures(vtkRenderer* ren, vtkShaderProgram* program)
-{
-  auto* win = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
-  const size_t n = static_cast<size_t>(this->Writer->GetNumberOfTextures());
-  for (size_t i = n; i < this->Textures.size(); ++i)
-  {
-    this->Textures[i].Texture->ReleaseGraphicsResources(win);
-    this->Textures[i].Texture->Delete();
-  }
-  this->Textures.resize(n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    vtkImageData* im = this->Writer->GetTexture(static_cast<int>(i));
-    SceneTexture& t = this->Textures[i];
-    if (!t.Texture)
-    {
-      t.Texture = vtkTextureObject::New();
-    }
-    t.Texture->SetContext(win);
-    if (t.Image != im || t.Uploaded < im->GetMTime() || !t.Texture->GetHandle())
-    {
-      int dims[3];
-      im->GetDimensions(dims);
-      if (im->GetScalarType() != VTK_FLOAT || im->GetNumberOfScalarComponents() != 1)
-      {
-        vtkErrorMacro(<< "SDF texture " << i << " must hold one float per point");
-        continue;
-      }
-      // One float channel, filtered trilinearly by the hardware; clamping to the edge
-      // makes the outermost texels the image's boundary points.
-      t.Texture->SetInternalFormat(GL_R32F);
-      t.Texture->SetFormat(GL_RED);
-      t.Texture->SetDataType(GL_FLOAT);
-      t.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-      t.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      t.Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-      t.Texture->SetMinificationFilter(vtkTextureObject::Linear);
-      t.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-      if (!t.Texture->Create3DFromRaw(
-            dims[0], dims[1], dims[2], 1, VTK_FLOAT, im->GetScalarPointer()))
-      {
-        vtkErrorMacro(<< "Could not upload SDF texture " << i << " (" << dims[0] << " x " << dims[1]
-                      << " x " << dims[2] << ")");
-        continue;
-      }
-      t.Image = im;
-      t.Uploaded = im->GetMTime();
-    }
-    t.Texture->Activate();
-    program->SetUniformi(
-      vtkSDFGLSLWriter::GetTextureName(static_cast<int>(i)).c_str(), t.Texture->GetTextureUnit());
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkSDFMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
-  for (SceneTexture& t : this->Textures)
-  {
-    t.Texture->ReleaseGraphicsResources(win);
-    t.Texture->Delete();
-  }
-  this->Textures.clear();
+  this->Textures->ReleaseGraphicsResources(win);
   this->BuiltStructure.clear();
   this->OpenGLChecked = false;
   this->Superclass::ReleaseGraphicsResources(win);

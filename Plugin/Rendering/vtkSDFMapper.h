@@ -27,6 +27,26 @@
  * vtkShadowMapPass apply as for a mesh; gl_FragDepth is written from the hit, so
  * polydata drawn before or after is occluded correctly by the depth test.
  *
+ * Translucency: an actor whose opacity is below 1 is drawn in VTK's translucent pass and
+ * composes with translucent and opaque meshes through depth peeling
+ * (vtkDualDepthPeelingPass, what vtkRenderer::SetUseDepthPeeling(1) uses, and
+ * vtkDepthPeelingPass) and vtkOrderIndependentTranslucentPass (the renderer's default
+ * without depth peeling). Every surface layer along a ray takes part, as every layer of a
+ * mesh does: a translucent sphere shows its back through its front. The mapper draws the
+ * proxy once per layer a pass stage needs, each draw tracing to one zero crossing
+ * (vtkSDFRenderPasses). Limits: peeling stops after vtkRenderer's MaximumNumberOfPeels
+ * (two layers a peel), and what remains is blended nearest layer only; the
+ * order-independent pass gets at most 2 x MaximumNumberOfPeels layers per pixel. VTK
+ * 9.2's own limits apply as for meshes: dual depth peeling and FXAA need a window
+ * without multisampling, and dual depth peeling composes only the nearest layer where
+ * opaque geometry lies behind every translucent pixel (Plugin/Rendering/README.md).
+ *
+ * Picking: the input's geometry is never what is drawn, and the mapper keeps it from the
+ * pickers that intersect a mapper's input (vtkSDFFieldDataPass): vtkCellPicker and
+ * vtkPointPicker never hit an SDF actor (use vtkSDFPicker for its true surface), while
+ * vtkPicker picks it by its bounds as it picks any prop; vtkHardwareSelector and
+ * vtkPropPicker select it by its traced pixels.
+ *
  * Input: optional. Either SetSDF(node), or a vtkPolyData (e.g. from vtkSDFSceneSource)
  * whose field data holds the node tree as JSON in a string array named "SDF" (and
  * optionally the time in a double array "SDFTime"). Time: SetTime(), or the input's.
@@ -41,10 +61,10 @@
 #include <string> // std::string
 #include <vector> // std::vector
 
+class vtkSDFFieldDataPass;
 class vtkSDFNode;
 class vtkSDFGLSLWriter;
-class vtkImageData;
-class vtkTextureObject;
+class vtkSDFSceneTextures;
 class vtkPolyData;
 class vtkMatrix4x4;
 
@@ -177,6 +197,18 @@ public:
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
   void ReleaseGraphicsResources(vtkWindow* win) override;
 
+  ///@{
+  /**
+   * The input (optional) is read through a vtkSDFFieldDataPass, so that GetInput()
+   * holds the scene's field data without the input's geometry. Connections made through
+   * SetInputData/SetInputConnection go to it.
+   */
+  using Superclass::SetInputConnection;
+  void SetInputConnection(int port, vtkAlgorithmOutput* input) override;
+  using Superclass::SetInputDataObject;
+  void SetInputDataObject(int port, vtkDataObject* data) override;
+  ///@}
+
   /** The SDF used for rendering: SetSDF's, else the input's (nullptr if none). */
   vtkSDFNode* GetEffectiveSDF();
 
@@ -209,8 +241,8 @@ protected:
    * values written into it as literals (those that do not depend on time).
    */
   std::string ComputeSceneKey();
-  /** Uploads the writer's 3D textures (vtkSDFGrid) when they changed and binds them. */
-  void BindTextures(vtkRenderer* ren, vtkShaderProgram* program);
+  /** The input given by SetInputConnection/SetInputData, through InputPass; or none. */
+  vtkPolyData* GetSceneInput();
 
   vtkSDFNode* SDF = nullptr;
   vtkSDFNode* ColorSDF = nullptr;
@@ -241,19 +273,19 @@ protected:
   std::string ReportedError;
 
   vtkPolyData* Proxy = nullptr;
+  vtkSDFFieldDataPass* InputPass = nullptr;
+  // The translucency stage (vtkSDFRenderPasses::Stages) of the last shader built, and
+  // the layer (from the back or front, rank) the current draw selects.
+  int LayerStage = 0;
+  int LayerFromBack = 0;
+  int LayerIndex = 0;
   vtkSDFGLSLWriter* Writer = nullptr;
   std::string SceneSource;
   std::string BuiltStructure;
   std::vector<float> UniformValues;
   vtkMatrix4x4* MCVC = nullptr;
   vtkMatrix4x4* VCMC = nullptr;
-  struct SceneTexture
-  {
-    vtkTextureObject* Texture = nullptr;
-    vtkImageData* Image = nullptr;
-    vtkMTimeType Uploaded = 0;
-  };
-  std::vector<SceneTexture> Textures;
+  vtkSDFSceneTextures* Textures = nullptr;
   bool OpenGLChecked = false;
   bool OpenGLOK = false;
 

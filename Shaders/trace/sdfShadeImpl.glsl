@@ -7,6 +7,9 @@
   // sdfNormalMC for shadows and ambient occlusion.
   vec3 sdfNormalMCv = sdfNormalMC(sdfHitMC, max(sdfEpsMC, 1e-6 * sdfSceneScale));
   vec3 normalVCVSOutput = normalize((vec4(sdfNormalMCv, 0.0) * sdfVCMC).xyz);
+  // A translucency layer may face away (a sphere's back), as a mesh's back faces do, which
+  // VTK turns toward the viewer; vtkSDFRenderPasses fills this tag in those passes.
+  //SDF::LayerNormal::Impl
   if (sdfColorMode == 1)
   {
     vec3 sdfC = sdfMapc(sdfHitMC).yzw;

@@ -5,7 +5,8 @@
 // Inputs: uniforms set by vtkSDFMapper each frame (matrices, proxy box, Lipschitz,
 // pixel footprint, shading switches, lookup table); the emitted functions sdfMap (the
 // scene) and sdfColorField (the second SDF for distance colouring).
-// Outputs: functions used by sdfTraceImpl.glsl and sdfShadeImpl.glsl.
+// Outputs: functions used by sdfTraceImpl.glsl, sdfShadeImpl.glsl and the layer selection
+// vtkSDFRenderPasses inserts for VTK's translucency passes.
 
 //SDF::Scene::Dec
 
@@ -29,6 +30,8 @@ uniform float sdfAOScale;
 uniform int sdfColorMode;      // 0 solid, 1 per-node colours, 2 step count, 3 distance field
 uniform vec3 sdfLUT[64];
 uniform vec2 sdfColorRange;
+uniform int sdfLayerFromBack;  // translucency layer: counted from the front (0) or back (1)
+uniform int sdfLayerIndex;     // translucency layer: its rank in that order
 
 float sdfEval(vec3 p)
 {
@@ -127,6 +130,16 @@ float sdfShadowVC(vec3 hitMC, vec3 normalMC, float epsMC, vec3 toLightVC, float 
   {
     return 1.0;
   }
+  // A light at the eye or along the view axis (a headlight) shadows next to nothing the
+  // eye sees, as vtkShadowMapPass has it; tracing toward it would only darken silhouettes
+  // wherever the value is a bound smaller than the distance.
+  vec3 toLight = normalize(toLightVC);
+  vec3 hitVC = (sdfMCVC * vec4(hitMC, 1.0)).xyz;
+  vec3 toEyeVC = sdfVCDC[2][3] == 0.0 ? vec3(0.0, 0.0, 1.0) : normalize(-hitVC);
+  if (toLight.z > 0.9999 || dot(toLight, toEyeVC) > 0.9999)
+  {
+    return 1.0;
+  }
   vec3 dir4 = (sdfVCMC * vec4(toLightVC, 0.0)).xyz;
   float scale = length(dir4);
   vec3 dir = dir4 / scale;
@@ -138,4 +151,112 @@ float sdfShadowVC(vec3 hitMC, vec3 normalMC, float epsMC, vec3 toLightVC, float 
     return 1.0;
   }
   return sdfSoftShadow(o, dir, max(2.0 * epsMC, 1e-4 * sdfSceneScale), tmax);
+}
+
+// Hit tolerance (model coordinates) at ray parameter t: a fraction of the pixel footprint.
+float sdfEpsAt(float t, float mcPerVC)
+{
+  return (sdfPixelConst + t / mcPerVC * sdfPixelSlope) * mcPerVC;
+}
+
+// Window depth of a model-coordinate point, as gl_FragDepth holds it.
+float sdfWindowDepth(vec3 pMC)
+{
+  vec4 dc = sdfVCDC * (sdfMCVC * vec4(pMC, 1.0));
+  return clamp(0.5 * (dc.z / dc.w) + 0.5, 0.0, 1.0);
+}
+
+// The next zero crossing of the ray o + t d after the one at t0, or -1 before tEnd. Steps
+// are the distance bound |f| (which never passes the surface) and at least one tolerance,
+// so the crossing left behind is not found again and a ray that only brushes the surface
+// goes on; a change of sign brackets the next crossing, which regula falsi refines.
+// Each step spends one of budget.
+float sdfNextCrossing(vec3 o, vec3 d, float t0, float tEnd, float mcPerVC, inout int budget)
+{
+  float tA = t0 + sdfEpsAt(t0, mcPerVC);
+  float fA = sdfEval(o + tA * d);
+  // The side of the surface the ray is on after the crossing (inside after an entry).
+  float side = fA < 0.0 ? -1.0 : 1.0;
+  for (; budget > 0 && tA <= tEnd; --budget)
+  {
+    float tB = tA + max(side * fA, sdfEpsAt(tA, mcPerVC));
+    float fB = sdfEval(o + tB * d);
+    if (side * fB < 0.0)
+    {
+      for (int i = 0; i < 6; ++i)
+      {
+        float tM = tA + (tB - tA) * fA / (fA - fB);
+        float fM = sdfEval(o + tM * d);
+        if (side * fM > 0.0)
+        {
+          tA = tM;
+          fA = fM;
+        }
+        else
+        {
+          tB = tM;
+          fB = fM;
+        }
+      }
+      float t = tA + (tB - tA) * fA / (fA - fB);
+      return t <= tEnd ? t : -1.0;
+    }
+    tA = tB;
+    fA = fB;
+  }
+  return -1.0;
+}
+
+// The surface layer one draw gives a translucency pass: (t, window depth) of the
+// sdfLayerIndex-th zero crossing (from the front, or from the back with sdfLayerFromBack)
+// among those whose depth lies in [lo, hi], or t = -1 when there is none. t0 is the
+// first crossing (the tracer's hit). A mesh gives depth peeling one fragment per layer;
+// the tracer gives one per draw, so the mapper draws once per layer a pass needs.
+vec2 sdfSelectLayer(vec3 o, vec3 d, float t0, float tEnd, float mcPerVC, float lo, float hi)
+{
+  int budget = sdfMaxSteps;
+  int seen = 0;
+  vec2 last = vec2(-1.0);
+  vec2 beforeLast = vec2(-1.0);
+  for (float t = t0; t >= 0.0; t = sdfNextCrossing(o, d, t, tEnd, mcPerVC, budget))
+  {
+    float z = sdfWindowDepth(o + t * d);
+    if (z > hi)
+    {
+      break;
+    }
+    if (z >= lo)
+    {
+      if (sdfLayerFromBack == 0 && seen == sdfLayerIndex)
+      {
+        return vec2(t, z);
+      }
+      ++seen;
+      beforeLast = last;
+      last = vec2(t, z);
+    }
+  }
+  if (sdfLayerFromBack == 0)
+  {
+    return vec2(-1.0);
+  }
+  return sdfLayerIndex == 0 ? last : beforeLast;
+}
+
+// sdfSelectLayer within a peel's depth range [lo, hi], widened by snap; a layer within
+// snap of lo or hi gets that depth, since the stage that stored it may have traced it in
+// a program whose last bits differ. None (t = -1) when the range is empty (lo > hi).
+vec2 sdfSelectPeelLayer(
+  vec3 o, vec3 d, float t0, float tEnd, float mcPerVC, float lo, float hi, float snap)
+{
+  if (lo > hi)
+  {
+    return vec2(-1.0);
+  }
+  vec2 layer = sdfSelectLayer(o, d, t0, tEnd, mcPerVC, lo - snap, hi + snap);
+  if (layer.x >= 0.0)
+  {
+    layer.y = abs(layer.y - lo) < snap ? lo : (abs(layer.y - hi) < snap ? hi : layer.y);
+  }
+  return layer;
 }

@@ -23,7 +23,9 @@ foreach (_test
     TestSDFMapperErrors    # 7. bad state
     TestSDFMapperUnbounded # planes and unions with them, without ProxyBounds
     TestSDFMapperShadowMap # vtkShadowMapPass with SDF and mesh casters and receivers
-    TestSDFMapperPasses    # vtkSSAOPass and vtkToneMappingPass with SDF actors
+    TestSDFMapperPasses    # vtkSSAOPass, vtkToneMappingPass and FXAA with SDF actors
+    TestSDFMapperTranslucency # depth peeling and order-independent translucency
+    TestSDFMapperCellPicker # vtkCellPicker and vtkPointPicker never see the proxy box
     TestSDFMapperShading   # soft shadows and ambient occlusion: none on convex objects
     TestSDFMapperColoring  # distance colouring, time, the scene through the input
     TestSDFPicker)         # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes

@@ -1,7 +1,8 @@
 // VTK's render passes with SDF actors: vtkSSAOPass reads the traced surface's depth and
 // normals (its G-buffer), so an SDF ball on an SDF ground darkens the ground near the
 // contact as much as a mesh ball beside it does; vtkToneMappingPass maps the SDF's
-// colours like the mesh's, leaving what is covered unchanged.
+// colours like the mesh's, leaving what is covered unchanged; FXAA (SetUseFXAA) smooths
+// an SDF ball's silhouette as it smooths a mesh ball's and leaves the interiors alone.
 #include "SDFRenderTestUtilities.h"
 
 #include "vtkRenderStepsPass.h"
@@ -154,4 +155,107 @@ TEST_F(SDFMapperPasses, ToneMappingKeepsTheSurface)
   const double sdfRatio = MeanAround(toned.Image, toned.Open) / MeanAround(plain.Image, plain.Open);
   EXPECT_GT(std::abs(sdfRatio - 1.0), 0.01) << "tone mapping changed nothing";
 }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/** A flat white SDF ball (left half) and mesh ball (right half) on black. */
+RGBImage RenderBalls(bool fxaa, int multiSamples = 0)
+{
+  auto win = MakeWindow(200, 200);
+  win->SetMultiSamples(multiSamples);
+  auto ren = AddRenderer(win);
+  auto sdf = SDFActor(SphereScene(0.7));
+  sdf->SetPosition(-0.9, 0.0, 0.0);
+  FlatMaterial(sdf->GetProperty(), 1.0, 1.0, 1.0);
+  auto mesh = MeshSphereActor(0.9, 0.0, 0.0, 0.7, 256);
+  FlatMaterial(mesh->GetProperty(), 1.0, 1.0, 1.0);
+  ren->AddActor(sdf);
+  ren->AddActor(mesh);
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(0.0, 0.0, 6.0);
+  cam->SetFocalPoint(0.0, 0.0, 0.0);
+  cam->SetViewUp(0.0, 1.0, 0.0);
+  cam->SetClippingRange(1.0, 10.0);
+  ren->SetUseFXAA(fxaa);
+  win->Render();
+  return GrabRGB(win);
+}
+
+struct EdgeStats
+{
+  size_t Covered = 0;      // pixels not black
+  size_t Intermediate = 0; // pixels neither black nor white (blended)
+  int InteriorChange = 0;  // largest change where the 5 x 5 neighbourhood was uniform
+};
+
+/** Statistics of `img` over columns [i0, i1), changes measured against `plain`. */
+EdgeStats Stats(const RGBImage& img, const RGBImage& plain, int i0, int i1)
+{
+  EdgeStats s;
+  for (int j = 2; j + 2 < img.Height; ++j)
+  {
+    for (int i = std::max(i0, 2); i < std::min(i1, img.Width - 2); ++i)
+    {
+      const int v = img.At(i, j)[0];
+      s.Covered += v > 0 ? 1 : 0;
+      s.Intermediate += v > 8 && v < 247 ? 1 : 0;
+      bool uniform = true;
+      for (int dj = -2; uniform && dj <= 2; ++dj)
+      {
+        for (int di = -2; uniform && di <= 2; ++di)
+        {
+          uniform = plain.At(i + di, j + dj)[0] == plain.At(i, j)[0];
+        }
+      }
+      if (uniform)
+      {
+        s.InteriorChange = std::max(s.InteriorChange, std::abs(v - plain.At(i, j)[0]));
+      }
+    }
+  }
+  return s;
+}
+}
+
+// FXAA reads the colour buffer: the SDF ball's silhouette is smoothed as the mesh ball's.
+TEST_F(SDFMapperPasses, FXAASmoothsSDFSilhouettesLikeMeshSilhouettes)
+{
+  const RGBImage plain = RenderBalls(false);
+  const RGBImage fxaa = RenderBalls(true);
+  WritePNG(fxaa, "SDFMapperPasses_FXAA");
+  const EdgeStats sdfPlain = Stats(plain, plain, 0, 100);
+  const EdgeStats meshPlain = Stats(plain, plain, 100, 200);
+  const EdgeStats sdf = Stats(fxaa, plain, 0, 100);
+  const EdgeStats mesh = Stats(fxaa, plain, 100, 200);
+  std::cout << "covered (plain, FXAA): SDF " << sdfPlain.Covered << ", " << sdf.Covered << "; mesh "
+            << meshPlain.Covered << ", " << mesh.Covered
+            << ". Intermediate pixels (plain, FXAA): SDF " << sdfPlain.Intermediate << ", "
+            << sdf.Intermediate << "; mesh " << meshPlain.Intermediate << ", " << mesh.Intermediate
+            << "\n";
+  // Flat white on black: without antialiasing a pixel is either.
+  ASSERT_GT(sdfPlain.Covered, 3000u);
+  EXPECT_LT(sdfPlain.Intermediate, 5u);
+  EXPECT_LT(meshPlain.Intermediate, 5u);
+  // The frame is not lost: the balls cover what they covered (give or take the blended rim).
+  EXPECT_NEAR(double(sdf.Covered), double(sdfPlain.Covered), 0.1 * sdfPlain.Covered);
+  EXPECT_NEAR(double(mesh.Covered), double(meshPlain.Covered), 0.1 * meshPlain.Covered);
+  // Both silhouettes are blended, alike (the same ball, the same size on screen).
+  EXPECT_GT(mesh.Intermediate, 100u) << "FXAA blended nothing: the test sees no smoothing";
+  EXPECT_GT(sdf.Intermediate, 100u);
+  EXPECT_NEAR(double(sdf.Intermediate), double(mesh.Intermediate), 0.25 * mesh.Intermediate);
+  // Inside the balls and on the background, nothing changes.
+  EXPECT_LE(sdf.InteriorChange, 1);
+  EXPECT_LE(mesh.InteriorChange, 1);
+
+  // With a multisampled window VTK 9.2's FXAA cannot copy the colour buffer (an OpenGL
+  // error under Mesa) and the frame comes out black, meshes-only scenes alike: FXAA needs
+  // SetMultiSamples(0). Whatever VTK does there, the SDF ball fares as the mesh ball.
+  const RGBImage msaa = RenderBalls(true, 8);
+  const EdgeStats sdfMSAA = Stats(msaa, msaa, 0, 100);
+  const EdgeStats meshMSAA = Stats(msaa, msaa, 100, 200);
+  std::cout << "FXAA with 8 samples: covered SDF " << sdfMSAA.Covered << ", mesh "
+            << meshMSAA.Covered << "\n";
+  EXPECT_NEAR(double(sdfMSAA.Covered), double(meshMSAA.Covered), 0.1 * meshPlain.Covered);
 }

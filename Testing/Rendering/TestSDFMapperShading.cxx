@@ -34,8 +34,8 @@ struct Shot
   std::vector<float> Depth;
 };
 
-Shot Render(
-  vtkSDFNode* sdf, bool shadows, bool occlusion, const double eye[3], const double light[3])
+Shot Render(vtkSDFNode* sdf, bool shadows, bool occlusion, const double eye[3],
+  const double light[3], bool headlight = false)
 {
   auto win = MakeWindow(Size, Size);
   auto ren = AddRenderer(win);
@@ -51,7 +51,14 @@ Shot Render(
   ren->AddActor(actor);
   ren->SetAutomaticLightCreation(false);
   vtkNew<vtkLight> l;
-  l->SetLightTypeToSceneLight();
+  if (headlight)
+  {
+    l->SetLightTypeToHeadlight();
+  }
+  else
+  {
+    l->SetLightTypeToSceneLight();
+  }
   l->SetPositional(false);
   l->SetPosition(light[0], light[1], light[2]);
   l->SetFocalPoint(0.0, 0.0, 0.0);
@@ -177,6 +184,17 @@ double RidgeFraction(const Shot& on, const Shot& off, double step, size_t* check
   return checked ? double(ridges) / checked : 1.0;
 }
 
+/** The blob cluster of Examples/scenes/blobs.json at time 0. */
+vtkSmartPointer<vtkSDFNode> BlobCluster()
+{
+  auto blobs = vtkSmartPointer<vtkSDFBlobs>::New();
+  blobs->SetThreshold(-1.0);
+  blobs->AddCenter(-0.6, 0.0, 0.0);
+  blobs->AddCenter(0.6, 0.0, 0.0);
+  blobs->AddCenter(0.0, 1.0, 0.0);
+  return blobs;
+}
+
 /** The twisted column of Examples/scenes/twist.json (time 1.2), with the ball on top. */
 vtkSmartPointer<vtkSDFNode> TwistedColumn()
 {
@@ -240,4 +258,29 @@ TEST_F(SDFMapperShading, SelfShadowOfATwistedColumnHasNoStriations)
   // are not capped relative to its length.
   EXPECT_LT(ridges, 6e-3) << "striations: " << 100.0 * ridges << " % of " << checked
                           << " interior pixels are one-pixel ridges of the shadow factor";
+}
+
+// A headlight shadows nothing the eye sees (vtkShadowMapPass skips it too). Traced, it
+// would ring the silhouettes of a field whose value is a bound below the distance.
+TEST_F(SDFMapperShading, HeadlightCastsNoShadow)
+{
+  auto blobs = BlobCluster();
+  const double eye[3] = { 0.0, 2.0, 9.0 };
+  const double light[3] = { 0.0, 0.0, 1.0 };
+  const Shot off = Render(blobs, false, false, eye, light, true);
+  const Shot on = Render(blobs, true, false, eye, light, true);
+  size_t checked = 0, darker = 0;
+  for (int j = 0; j < Size; ++j)
+  {
+    for (int i = 0; i < Size; ++i)
+    {
+      if (Interior(off, i, j))
+      {
+        ++checked;
+        darker += off.Image.At(i, j)[0] - on.Image.At(i, j)[0] > 2;
+      }
+    }
+  }
+  EXPECT_GT(checked, 3000u);
+  EXPECT_EQ(darker, 0u) << darker << " of " << checked << " pixels darkened by a headlight";
 }

@@ -364,7 +364,7 @@ TEST_F(SDFPicker, TransformedActor)
 
 //------------------------------------------------------------------------------
 // (b) Through the hole of a torus (in the XZ plane, seen from +Y): what lies behind is
-// hit, not the proxy box, which a vtkCellPicker does hit.
+// hit, not the proxy box (which vtkCellPicker does not see either: TestSDFMapperCellPicker).
 TEST_F(SDFPicker, ThroughTorusHole)
 {
   for (const bool meshBehind : { true, false })
@@ -396,9 +396,8 @@ TEST_F(SDFPicker, ThroughTorusHole)
     scene.Render();
 
     vtkNew<vtkCellPicker> cellPicker;
-    ASSERT_EQ(cellPicker->Pick(100.0, 100.0, 0.0, scene.Renderer), 1);
-    EXPECT_EQ(cellPicker->GetActor(), torusActor.Get())
-      << "precondition: a vtkCellPicker sees the torus's proxy box over the hole";
+    cellPicker->Pick(100.0, 100.0, 0.0, scene.Renderer);
+    EXPECT_NE(cellPicker->GetActor(), torusActor.Get());
 
     ASSERT_EQ(scene.Pick(100.0, 100.0), 1);
     const double* p = scene.Picker->GetPickPosition();
@@ -568,12 +567,9 @@ TEST_F(SDFPicker, Misses)
   EXPECT_EQ(picks, 1);
   EXPECT_EQ(ends, 2);
 
-  // Through the box's corner, beside the sphere: the proxy box is hit, the SDF is not.
-  vtkNew<vtkCellPicker> cellPicker;
+  // Through the box's corner, beside the sphere: the proxy box is not hit.
   double d[2];
   scene.ToDisplay(0.9, 0.9, 0.0, d);
-  ASSERT_EQ(cellPicker->Pick(d[0], d[1], 0.0, scene.Renderer), 1)
-    << "precondition: the ray crosses the proxy box";
   EXPECT_EQ(scene.Pick(d[0], d[1]), 0);
   EXPECT_EQ(scene.Picker->GetActor(), nullptr);
 
