@@ -24,7 +24,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <new>
+#include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkSDFMesher);
@@ -90,6 +93,10 @@ struct ContourBricks
   std::atomic<vtkIdType> Kept{ 0 };
   std::atomic<vtkIdType> Evaluations{ 0 };
   std::atomic<vtkIdType> LargestBrick{ 0 };
+  // The pieces' memory: once it passes Budget the bricks left are not contoured.
+  double Budget = std::numeric_limits<double>::infinity();
+  std::atomic<long long> PieceBytes{ 0 };
+  std::atomic<bool> OverBudget{ false };
 
   ContourBricks(const vtkSDFNode* sdf, const Grid& g, const Layout& l, double lipschitz, double iso,
     std::vector<vtkSmartPointer<vtkPolyData>>& parts)
@@ -113,7 +120,7 @@ struct ContourBricks
     std::vector<unsigned char> exact;
     std::vector<glm::vec3> points;
     std::vector<float> exactValues;
-    for (vtkIdType b = first; b < last; ++b)
+    for (vtkIdType b = first; b < last && !this->OverBudget; ++b)
     {
       const int bijk[3] = { static_cast<int>(b % nx), static_cast<int>((b / nx) % ny),
         static_cast<int>(b / (nx * ny)) };
@@ -259,9 +266,15 @@ struct ContourBricks
       contour->ComputeGradientsOff();
       contour->ComputeScalarsOff();
       contour->Update();
-      if (contour->GetOutput()->GetNumberOfCells() > 0)
+      vtkPolyData* piece = contour->GetOutput();
+      if (piece->GetNumberOfCells() > 0)
       {
-        this->Parts[static_cast<size_t>(b)] = contour->GetOutput();
+        this->Parts[static_cast<size_t>(b)] = piece;
+        const long long bytes = static_cast<long long>(piece->GetActualMemorySize()) * 1024;
+        if (static_cast<double>(this->PieceBytes += bytes) > this->Budget)
+        {
+          this->OverBudget = true;
+        }
       }
     }
   }
@@ -428,6 +441,58 @@ struct PointNormals
     }
   }
 };
+
+// The sparse path: contours the bricks the surface may cross and joins their pieces.
+// Null, with error set, when the bricks' bookkeeping or the pieces do not fit in memory:
+// the pieces may take a third of it, the rest is for joining, merging and normals.
+vtkSmartPointer<vtkPolyData> ContourSparse(vtkSDFNode* sdf, const Grid& g, const Layout& layout,
+  double iso, double memoryLimit, std::string& error, vtkIdType& kept, vtkIdType& evaluations,
+  vtkIdType& gridBytes)
+{
+  const vtkIdType bricks =
+    static_cast<vtkIdType>(layout.Bricks[0]) * layout.Bricks[1] * layout.Bricks[2];
+  const double bookkeeping = static_cast<double>(bricks) * sizeof(vtkSmartPointer<vtkPolyData>);
+  std::ostringstream what;
+  what << "the list of its " << static_cast<double>(bricks)
+       << " bricks (SampleDimensions, Spacing)";
+  if (!CheckMemory(bookkeeping, memoryLimit, error, what.str()))
+  {
+    return nullptr;
+  }
+  std::string limit;
+  double budget = AvailableMemory(limit);
+  if (memoryLimit > 0.0 && (!(budget > 0.0) || memoryLimit * 1024.0 * 1024.0 < budget))
+  {
+    budget = memoryLimit * 1024.0 * 1024.0;
+    limit = "memory limit (MemoryLimit)";
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>> parts(static_cast<size_t>(bricks));
+  ContourBricks contour(sdf, g, layout, sdf->GetLipschitz(), iso, parts);
+  if (budget > 0.0)
+  {
+    contour.Budget = (budget - bookkeeping) / 3.0;
+  }
+  vtkSMPTools::For(0, bricks, 1, contour);
+  if (contour.OverBudget)
+  {
+    error = "the surface needs more than " + FormatMiB(contour.Budget) + ", a third of the " +
+      FormatMiB(budget) + " of " + limit + ": lower SampleDimensions or raise Spacing";
+    return nullptr;
+  }
+  kept = contour.Kept;
+  evaluations = contour.Evaluations;
+  gridBytes = static_cast<vtkIdType>(contour.LargestBrick) *
+    static_cast<vtkIdType>(sizeof(float) + 1) * vtkSMPTools::GetEstimatedNumberOfThreads();
+  std::vector<vtkPolyData*> nonEmpty;
+  for (const auto& p : parts)
+  {
+    if (p)
+    {
+      nonEmpty.push_back(p);
+    }
+  }
+  return Concatenate(nonEmpty).Execute();
+}
 }
 
 //------------------------------------------------------------------------------
@@ -583,23 +648,14 @@ int vtkSDFMesher::RequestData(
     {
       if (this->Sparse)
       {
-        std::vector<vtkSmartPointer<vtkPolyData>> parts(static_cast<size_t>(bricks));
-        ContourBricks contour(sdf.Get(), g, layout, sdf->GetLipschitz(), this->IsoValue, parts);
-        vtkSMPTools::For(0, bricks, 1, contour);
-        this->NumberOfBandBlocks = contour.Kept;
-        this->NumberOfEvaluations = contour.Evaluations;
-        this->GridBytes = static_cast<vtkIdType>(contour.LargestBrick) *
-          static_cast<vtkIdType>(sizeof(float) + 1) * vtkSMPTools::GetEstimatedNumberOfThreads();
-
-        std::vector<vtkPolyData*> nonEmpty;
-        for (const auto& p : parts)
+        surface = ContourSparse(sdf.Get(), g, layout, this->IsoValue, this->MemoryLimit, error,
+          this->NumberOfBandBlocks, this->NumberOfEvaluations, this->GridBytes);
+        if (!surface)
         {
-          if (p)
-          {
-            nonEmpty.push_back(p);
-          }
+          vtkErrorMacro(<< "cannot mesh sparsely: " << error);
+          failed = true;
+          return;
         }
-        surface = Concatenate(nonEmpty).Execute();
       }
       else
       {
@@ -610,7 +666,7 @@ int vtkSDFMesher::RequestData(
           (ext[5] - ext[4] + 1) * sizeof(float);
         if (!CheckMemory(bytes, this->MemoryLimit, error))
         {
-          vtkErrorMacro(<< "cannot mesh densely: " << error);
+          vtkErrorMacro(<< "cannot mesh densely (SampleDimensions, Spacing): " << error);
           failed = true;
           return;
         }

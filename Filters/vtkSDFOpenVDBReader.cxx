@@ -1,6 +1,7 @@
 #include "vtkSDFOpenVDBReader.h"
 
 #include "vtkSDFFieldData.h"
+#include "vtkSDFSamplingUtilities.h"
 #include "vtkSDFSceneIO.h"
 
 #include "vtkDoubleArray.h"
@@ -16,14 +17,83 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
-#include <openvdb/io/File.h>
+#include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <new>
 #include <sstream>
 
 vtkStandardNewMacro(vtkSDFOpenVDBReader);
+
+namespace
+{
+/**
+ * The file's metadata and every grid, read through an istream that throws on any short
+ * read: OpenVDB does not check its reads, so a truncated file otherwise gives strings
+ * and counts of whatever followed (gigabytes of garbage, or a hang), not an error.
+ */
+openvdb::GridPtrVecPtr ReadGrids(const std::string& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+  {
+    OPENVDB_THROW(openvdb::IoError, "cannot open it: " << std::strerror(errno));
+  }
+  in.exceptions(std::ios::failbit | std::ios::badbit);
+  try
+  {
+    openvdb::io::Stream stream(in, /*delayLoad=*/false);
+    openvdb::GridPtrVecPtr grids = stream.getGrids();
+    if (!grids)
+    {
+      OPENVDB_THROW(openvdb::IoError, "not an OpenVDB file");
+    }
+    return grids;
+  }
+  catch (const std::exception&)
+  {
+    // The stream's own exception (its type differs between libstdc++'s ABIs, so it is
+    // recognised by the stream's state) or OpenVDB's on the data read before.
+    if (in.rdstate() != std::ios::goodbit)
+    {
+      OPENVDB_THROW(openvdb::IoError, "the file is truncated or corrupt (it ends too early)");
+    }
+    throw;
+  }
+}
+
+/** An image has axis-aligned voxels: a transform of scale and translation only. */
+bool IsAxisAligned(const openvdb::math::Transform& xform)
+{
+  const openvdb::math::Mat4d m = xform.baseMap()->getAffineMap()->getMat4();
+  bool axisAligned = xform.isLinear();
+  for (int r = 0; r < 3 && axisAligned; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      axisAligned = axisAligned && (r == c ? m(r, c) > 0.0 : m(r, c) == 0.0);
+    }
+  }
+  return axisAligned;
+}
+
+/** An exception's message cut to an excerpt: a corrupt file's strings may be huge. */
+std::string Excerpt(const char* what)
+{
+  std::string s = what ? what : "unknown error";
+  const size_t keep = 300;
+  if (s.size() > keep)
+  {
+    s = s.substr(0, keep) + "... (" + std::to_string(s.size() - keep) + " more characters)";
+  }
+  return s;
+}
+}
 
 struct vtkSDFOpenVDBReader::Internals
 {
@@ -72,18 +142,11 @@ bool vtkSDFOpenVDBReader::CanReadFile(const char* fileName)
   {
     return false;
   }
-  openvdb::initialize();
-  try
-  {
-    openvdb::io::File file(fileName);
-    file.open(false);
-    file.close();
-    return true;
-  }
-  catch (const std::exception&)
-  {
-    return false;
-  }
+  // OpenVDB files start with a 64-bit magic number; reading more would read the file.
+  std::ifstream in(fileName, std::ios::binary);
+  int64_t magic = 0;
+  return in.read(reinterpret_cast<char*>(&magic), sizeof(magic)) &&
+    magic == static_cast<int64_t>(openvdb::OPENVDB_MAGIC);
 }
 
 //------------------------------------------------------------------------------
@@ -110,47 +173,39 @@ bool vtkSDFOpenVDBReader::ReadGrid()
   openvdb::GridBase::Ptr base;
   try
   {
-    openvdb::io::File vdb(file);
-    vdb.open(false);
+    openvdb::GridPtrVecPtr grids = ReadGrids(file);
     std::string all;
-    for (auto it = vdb.beginName(); it != vdb.endName(); ++it)
+    for (const auto& g : *grids)
     {
-      this->GridNames->InsertNextValue(it.gridName());
-      all += (all.empty() ? "" : ", ") + it.gridName();
-    }
-    if (name.empty())
-    {
-      // The first level set: only the grids' metadata is needed to choose.
-      openvdb::GridPtrVecPtr grids = vdb.readAllGridMetadata();
-      for (const auto& g : *grids)
+      this->GridNames->InsertNextValue(g->getName());
+      all += (all.empty() ? "" : ", ") + g->getName();
+      // The named grid, or without a name the first level set.
+      if (!base &&
+        (name.empty() ? g->getGridClass() == openvdb::GRID_LEVEL_SET : g->getName() == name))
       {
-        if (g->getGridClass() == openvdb::GRID_LEVEL_SET)
-        {
-          name = g->getName();
-          break;
-        }
-      }
-      if (name.empty())
-      {
-        vtkErrorMacro(<< file << " holds no level-set grid (grids: " << (all.empty() ? "none" : all)
-                      << ")");
-        this->ErrorCode = vtkErrorCode::FileFormatError;
-        return false;
+        base = g;
       }
     }
-    else if (!vdb.hasGrid(name))
+    all = Excerpt(all.c_str());
+    if (!base && name.empty())
     {
-      vtkErrorMacro(<< file << " has no grid named '" << name
+      vtkErrorMacro(<< file << " holds no level-set grid (grids: " << (all.empty() ? "none" : all)
+                    << ")");
+      this->ErrorCode = vtkErrorCode::FileFormatError;
+      return false;
+    }
+    if (!base)
+    {
+      vtkErrorMacro(<< file << " has no grid named '" << Excerpt(name.c_str())
                     << "' (grids: " << (all.empty() ? "none" : all) << ")");
       this->ErrorCode = vtkErrorCode::FileFormatError;
       return false;
     }
-    base = vdb.readGrid(name);
-    vdb.close();
+    name = base->getName();
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< "Cannot read " << file << ": " << e.what());
+    vtkErrorMacro(<< "Cannot read " << file << ": " << Excerpt(e.what()));
     this->ErrorCode = vtkErrorCode::CannotOpenFileError;
     return false;
   }
@@ -176,18 +231,8 @@ bool vtkSDFOpenVDBReader::ReadGrid()
     this->ErrorCode = vtkErrorCode::FileFormatError;
     return false;
   }
-  // An image has axis-aligned voxels: accept scale and translation only.
   const openvdb::math::Transform& xform = grid->transform();
-  const openvdb::math::Mat4d m = xform.baseMap()->getAffineMap()->getMat4();
-  bool axisAligned = xform.isLinear();
-  for (int r = 0; r < 3 && axisAligned; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      axisAligned = axisAligned && (r == c ? m(r, c) > 0.0 : m(r, c) == 0.0);
-    }
-  }
-  if (!axisAligned)
+  if (!IsAxisAligned(xform))
   {
     vtkErrorMacro(<< "Grid '" << name << "' of " << file
                   << " has a rotated, flipped or non-linear transform; only scale and "
@@ -200,6 +245,13 @@ bool vtkSDFOpenVDBReader::ReadGrid()
   {
     vtkErrorMacro(<< "Grid '" << name << "' of " << file << " has no active voxels");
     this->ErrorCode = vtkErrorCode::FileFormatError;
+    return false;
+  }
+  // Box dimensions beyond the int range wrap to negative numbers: checked as such.
+  const openvdb::Coord boxDim = box.dim();
+  const int dims[3] = { boxDim[0], boxDim[1], boxDim[2] };
+  if (!this->CheckImageSize(dims, name))
+  {
     return false;
   }
   const openvdb::Vec3d origin = xform.indexToWorld(box.min());
@@ -221,6 +273,34 @@ bool vtkSDFOpenVDBReader::ReadGrid()
   this->Background = grid->background();
   this->ErrorCode = vtkErrorCode::NoError;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBReader::CheckImageSize(const int dim[3], const std::string& name)
+{
+  // The image covers the whole active bounding box densely: two small blobs far apart
+  // make a box of billions of voxels from a file of kilobytes.
+  const double points = static_cast<double>(dim[0]) * dim[1] * dim[2];
+  std::ostringstream what;
+  what << "the image of grid '" << Excerpt(name.c_str()) << "' (its active box, " << dim[0] << " x "
+       << dim[1] << " x " << dim[2] << " voxels)";
+  std::string error;
+  if (dim[0] <= 0 || dim[1] <= 0 || dim[2] <= 0)
+  {
+    error = what.str() + " has more voxels along an axis than an image can index";
+  }
+  else if (!sdftrace::sampling::CheckMemory(
+             points * sizeof(float), this->MemoryLimit, error, what.str()))
+  {
+    error += "; raise MemoryLimit or read a grid with a smaller active box";
+  }
+  if (error.empty())
+  {
+    return true;
+  }
+  vtkErrorMacro(<< "Cannot read " << this->FileName << ": " << error);
+  this->ErrorCode = vtkErrorCode::FileFormatError;
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -262,12 +342,19 @@ int vtkSDFOpenVDBReader::RequestData(
   const vtkIdType n = static_cast<vtkIdType>(dim[0]) * dim[1] * dim[2];
   vtkNew<vtkFloatArray> distance;
   distance->SetName("Distance");
-  if (!distance->Allocate(n))
+  bool allocated = false;
+  try
+  {
+    allocated = sdftrace::sampling::AllocateGridArray(distance, n);
+  }
+  catch (const std::bad_alloc&)
+  {
+  }
+  if (!allocated || distance->GetNumberOfTuples() != n)
   {
     vtkErrorMacro(<< "Cannot allocate " << n << " voxels for grid '" << this->ReadGridName << "'");
     return 0;
   }
-  distance->SetNumberOfTuples(n);
   try
   {
     // VTK's point order is x fastest, OpenVDB's LayoutXYZ; copyToDense fills the
@@ -336,5 +423,6 @@ void vtkSDFOpenVDBReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReadGridName: " << this->ReadGridName << "\n";
   os << indent << "Background: " << this->Background << "\n";
   os << indent << "GridNames: " << this->GridNames->GetNumberOfValues() << "\n";
+  os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
   os << indent << "SDF: " << (this->SDFValid ? "valid" : "none") << "\n";
 }

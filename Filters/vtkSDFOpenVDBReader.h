@@ -15,9 +15,13 @@
  * vtkSDFOpenVDBWriter, "SDFScene" (the original tree as JSON). GetSDF() is a vtkSDFGrid
  * over the output, valid after Update().
  *
- * Bad input (missing or corrupt file, unknown grid name, a grid that is not a float
- * level set, a rotated transform) is a VTK error and an empty output; OpenVDB's
- * exceptions never escape.
+ * The whole file is read (every grid, delayed loading off) through a stream that stops
+ * at the first short read, so a truncated file is an error at once. The image must fit
+ * in memory (MemoryLimit, else the available memory), checked before it is allocated.
+ *
+ * Bad input (missing, truncated or corrupt file, unknown grid name, a grid that is not a
+ * float level set, a rotated transform, an image too large) is a VTK error and an empty
+ * output; OpenVDB's exceptions never escape, and their messages are cut to an excerpt.
  *
  * Example:
  * @code
@@ -72,7 +76,16 @@ public:
   /** An SDF node over the output image (after Update(); nullptr before or on error). */
   vtkSDFGrid* GetSDF();
 
-  /** Whether the file can be opened as a .vdb file (its header only). */
+  ///@{
+  /**
+   * The most memory the image may take, in MiB; 0 (the default): the available memory.
+   * A grid whose dense image needs more is refused before anything is allocated.
+   */
+  vtkSetMacro(MemoryLimit, double);
+  vtkGetMacro(MemoryLimit, double);
+  ///@}
+
+  /** Whether the file starts as a .vdb file does (its magic number only). */
   static bool CanReadFile(const char* fileName);
 
 protected:
@@ -91,6 +104,7 @@ protected:
   vtkStringArray* GridNames = nullptr;
   vtkSDFGrid* SDF = nullptr;
   bool SDFValid = false;
+  double MemoryLimit = 0.0;
 
 private:
   vtkSDFOpenVDBReader(const vtkSDFOpenVDBReader&) = delete;
@@ -98,6 +112,8 @@ private:
 
   /** Reads the grid (when FileName or GridName changed); false with an error. */
   bool ReadGrid();
+  /** Whether the dense image of dims voxels fits in memory; false with an error. */
+  bool CheckImageSize(const int dims[3], const std::string& name);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -6,7 +6,7 @@
 #include "vtkSDFOpenVDBPieces.h"
 #include "vtkSDFSceneIO.h"
 
-#include <openvdb/io/File.h>
+#include <openvdb/io/Archive.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/SignedFloodFill.h>
@@ -19,16 +19,107 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include <fcntl.h>
 #include <unistd.h>
+
+namespace
+{
+// io::File::write neither checks its stream nor flushes it to disk; Archive's own
+// seekable write into a stream of ours lets both be checked.
+class StreamArchive : public openvdb::io::Archive
+{
+public:
+  void WriteTo(std::ostream& os, const openvdb::GridCPtrVec& grids, const openvdb::MetaMap& meta)
+  {
+    this->write(os, grids, /*seekable=*/true, meta);
+  }
+};
+
+// The .vdb bytes of grid into os; false with why on an exception or a failed stream.
+bool WriteArchive(
+  openvdb::GridBase::ConstPtr grid, uint32_t flags, std::ostream& os, std::string& why)
+{
+  try
+  {
+    StreamArchive archive;
+    archive.setCompression(flags);
+    openvdb::MetaMap fileMeta;
+    fileMeta.insertMeta("creator", openvdb::StringMetadata("SDFTrace"));
+    archive.WriteTo(os, openvdb::GridCPtrVec{ grid }, fileMeta);
+    os.flush();
+  }
+  catch (const std::exception& e)
+  {
+    why = e.what();
+    return false;
+  }
+  if (!os)
+  {
+    why = errno ? std::strerror(errno) : "a write failed";
+    return false;
+  }
+  return true;
+}
+
+// Writes beside target, checks every write, the close and fsync, then renames: readers
+// never see a partial file and a failure keeps an old target. False with why.
+bool WriteFileAtomically(
+  openvdb::GridBase::ConstPtr grid, uint32_t flags, const std::string& target, std::string& why)
+{
+  const std::string tmp = target + ".tmp" + std::to_string(static_cast<long>(getpid()));
+  {
+    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+    if (!os)
+    {
+      why = std::strerror(errno);
+      return false;
+    }
+    errno = 0;
+    if (WriteArchive(grid, flags, os, why))
+    {
+      os.close();
+      if (!os)
+      {
+        why = errno ? std::strerror(errno) : "closing the file failed";
+      }
+    }
+  }
+  if (why.empty())
+  {
+    const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || fsync(fd) != 0)
+    {
+      why = std::strerror(errno);
+    }
+    if (fd >= 0)
+    {
+      ::close(fd);
+    }
+  }
+  if (why.empty() && std::rename(tmp.c_str(), target.c_str()) != 0)
+  {
+    why = std::strerror(errno);
+  }
+  if (!why.empty())
+  {
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+}
 
 vtkStandardNewMacro(vtkSDFOpenVDBWriter);
 vtkCxxSetObjectMacro(vtkSDFOpenVDBWriter, SDF, vtkSDFNode);
@@ -64,7 +155,7 @@ int vtkSDFOpenVDBWriter::Write()
     vtkErrorMacro(<< "No SDF to write: call SetSDF()");
     return 0;
   }
-  if (!this->FileName || !*this->FileName)
+  if (!this->WriteToOutputString && (!this->FileName || !*this->FileName))
   {
     vtkErrorMacro(<< "No output file name: call SetFileName()");
     return 0;
@@ -156,6 +247,17 @@ int vtkSDFOpenVDBWriter::Write()
     lo[i] = static_cast<int>(a) & ~7;
     hi[i] = static_cast<int>(z) & ~7;
     leaves[i] = (hi[i] - lo[i]) / 8 + 1;
+    // The voxels are evaluated at float points and hold float values: a voxel size that
+    // puts the box's voxels or the background beyond the float range would write a grid
+    // of infinities.
+    const double extentReach = std::max(std::abs(double(lo[i])), std::abs(double(hi[i]) + 8.0)) * h;
+    if (!(extentReach < FLT_MAX) || !std::isfinite(background))
+    {
+      vtkErrorMacro(<< "The voxel size " << h << " is too large: the voxels' coordinates ("
+                    << extentReach << ") or the band's background (" << band
+                    << ") exceed the float range");
+      return 0;
+    }
   }
   const double candidates = leaves[0] * leaves[1] * leaves[2];
   if (candidates > this->MaximumCandidateLeaves)
@@ -402,42 +504,28 @@ int vtkSDFOpenVDBWriter::Write()
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // Write beside the target and rename: readers never see a partial file.
-  const std::string target = this->FileName;
-  const std::string tmp = target + ".tmp" + std::to_string(static_cast<long>(getpid()));
-  try
+  uint32_t flags = openvdb::io::COMPRESS_ACTIVE_MASK;
+  flags |= this->Compression == ZIP ? openvdb::io::COMPRESS_ZIP : 0u;
+  flags |= this->Compression == BLOSC ? openvdb::io::COMPRESS_BLOSC : 0u;
+  std::string why;
+  if (this->WriteToOutputString)
   {
-    openvdb::io::File file(tmp);
-    uint32_t flags = openvdb::io::COMPRESS_ACTIVE_MASK;
-    flags |= this->Compression == ZIP ? openvdb::io::COMPRESS_ZIP : 0u;
-    flags |= this->Compression == BLOSC ? openvdb::io::COMPRESS_BLOSC : 0u;
-    file.setCompression(flags);
-    openvdb::MetaMap fileMeta;
-    fileMeta.insertMeta("creator", openvdb::StringMetadata("SDFTrace"));
-    file.write(openvdb::GridCPtrVec{ grid }, fileMeta);
-    file.close();
-    // A short check that what landed on disk opens and names the grid (a full disk
-    // can truncate a stream without an exception).
-    openvdb::io::File check(tmp);
-    check.open(false);
-    const bool ok = check.hasGrid(this->GridName);
-    check.close();
-    if (!ok)
+    std::ostringstream os;
+    this->OutputString.clear();
+    if (WriteArchive(grid, flags, os, why))
     {
-      throw std::runtime_error("the written file does not hold the grid");
+      this->OutputString = os.str();
     }
   }
-  catch (const std::exception& e)
+  else
   {
-    std::remove(tmp.c_str());
-    vtkErrorMacro(<< "Cannot write " << target << ": " << e.what());
-    return 0;
+    WriteFileAtomically(grid, flags, this->FileName, why);
   }
-  if (std::rename(tmp.c_str(), target.c_str()) != 0)
+  if (!why.empty())
   {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    vtkErrorMacro(<< "Cannot write " << target << ": " << why);
+    vtkErrorMacro(<< "Cannot write "
+                  << (this->WriteToOutputString ? "the output string" : this->FileName) << ": "
+                  << why);
     return 0;
   }
 
@@ -471,6 +559,7 @@ void vtkSDFOpenVDBWriter::PrintSelf(ostream& os, vtkIndent indent)
      << " " << this->Region[3] << " " << this->Region[4] << " " << this->Region[5] << "\n";
   os << indent << "MaximumCandidateLeaves: " << this->MaximumCandidateLeaves << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "WriteToOutputString: " << this->WriteToOutputString << "\n";
   os << indent << "ActiveVoxelCount: " << this->ActiveVoxelCount << "\n";
   os << indent << "LeafCount: " << this->LeafCount << "\n";
   os << indent << "LocalLeafCount: " << this->LocalLeafCount << "\n";

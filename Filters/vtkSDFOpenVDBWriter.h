@@ -16,7 +16,10 @@
  * (|d| / L > leaf half-diagonal + band) is never sampled. OpenVDB's own
  * tools::signedFloodFill then gives the inactive tiles their sign, and
  * tools::pruneLevelSet collapses uniform nodes. The file is written to a temporary
- * name beside FileName and renamed, so a failed write leaves no partial file.
+ * name beside FileName, checked (every write, the flush, fsync and close) and renamed,
+ * so a failed write (a full disk, a file-size limit) is an error that leaves no partial
+ * file and an old FileName intact. With WriteToOutputString on, the file's bytes go to
+ * GetOutputString() instead (for callers that write the file themselves).
  *
  * Processes: with a Controller of N > 1 processes, Write() is collective. Process r
  * builds the leaves of the r-th of N slabs (along z) of the candidate leaves; process 0
@@ -75,7 +78,18 @@ public:
   ///@}
 
   ///@{
-  /** Edge of a voxel in world units; must be set (> 0). */
+  /** Write the file's bytes to OutputString instead of FileName (default off). */
+  vtkSetMacro(WriteToOutputString, bool);
+  vtkGetMacro(WriteToOutputString, bool);
+  vtkBooleanMacro(WriteToOutputString, bool);
+  const std::string& GetOutputString() const { return this->OutputString; }
+  ///@}
+
+  ///@{
+  /**
+   * Edge of a voxel in world units; must be set (> 0), and small enough that the voxel
+   * coordinates and the band's background value are finite floats.
+   */
   vtkSetMacro(VoxelSize, double);
   vtkGetMacro(VoxelSize, double);
   ///@}
@@ -172,6 +186,8 @@ protected:
   double Region[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
   double MaximumCandidateLeaves = 1e8;
   vtkMultiProcessController* Controller = nullptr;
+  bool WriteToOutputString = false;
+  std::string OutputString;
 
   vtkIdType ActiveVoxelCount = 0;
   vtkIdType LeafCount = 0;

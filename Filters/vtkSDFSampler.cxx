@@ -360,7 +360,8 @@ int vtkSDFSampler::RequestData(
   if (!CheckMemory(bytes, this->MemoryLimit, error))
   {
     vtkErrorMacro(<< "cannot sample " << (ext[1] - ext[0] + 1) << " x " << (ext[3] - ext[2] + 1)
-                  << " x " << (ext[5] - ext[4] + 1) << " points: " << error);
+                  << " x " << (ext[5] - ext[4] + 1)
+                  << " points (SampleDimensions, Spacing): " << error);
     return 0;
   }
 

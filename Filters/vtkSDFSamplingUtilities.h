@@ -22,7 +22,10 @@
 #include <string>
 
 #if defined(__linux__)
+#include <cstdio>
 #include <sys/mman.h>
+#include <sys/resource.h>
+#include <unistd.h>
 #endif
 
 namespace sdftrace
@@ -272,6 +275,15 @@ inline bool ComputeGrid(const GridSettings& s, vtkSDFNode* sdf, Grid& grid, std:
   for (int a = 0; a < 3; ++a)
   {
     const double extent = b[2 * a + 1] - b[2 * a];
+    if (!std::isfinite(extent))
+    {
+      msg << (s.UseSDFBounds ? "the SDF's bounds are" : "the model bounds (ModelBounds) are")
+          << " too large to sample along "
+          << "xyz"[a] << ": [" << b[2 * a] << ", " << b[2 * a + 1]
+          << "] spans more than the largest number" << (s.UseSDFBounds ? "; set ModelBounds" : "");
+      error = msg.str();
+      return false;
+    }
     double n;
     double h;
     if (useSpacing)
@@ -331,28 +343,75 @@ inline bool AllocateGridArray(vtkFloatArray* array, vtkIdType tuples)
 }
 
 /**
- * Whether `bytes` may be allocated: at most `limitMiB` (when positive) and at most the
- * available physical memory. Refusing up front gives a clear error instead of a failed
- * allocation (an exception, or the OOM killer) in the middle of a pipeline.
+ * The memory an allocation may take now, in bytes: the available physical memory, and
+ * no more than an address-space limit (ulimit -v, RLIMIT_AS) leaves beyond what the
+ * process maps already. `what` names the binding limit. Zero when neither is known.
  */
-inline bool CheckMemory(double bytes, double limitMiB, std::string& error)
+inline double AvailableMemory(std::string& what)
+{
+  const double MiB = 1024.0 * 1024.0;
+  vtksys::SystemInformation info;
+  info.RunMemoryCheck(); // fills the physical memory figures (MiB)
+  double available = static_cast<double>(info.GetAvailablePhysicalMemory()) * MiB;
+  what = "available physical memory";
+#if defined(__linux__)
+  struct rlimit limit;
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+  {
+    // /proc/self/statm: the first field is the mapped size in pages.
+    double mapped = 0.0;
+    if (FILE* f = std::fopen("/proc/self/statm", "r"))
+    {
+      unsigned long pages = 0;
+      if (std::fscanf(f, "%lu", &pages) == 1)
+      {
+        mapped = static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGESIZE));
+      }
+      std::fclose(f);
+    }
+    const double left = std::max(0.0, static_cast<double>(limit.rlim_cur) - mapped);
+    if (!(available > 0.0) || left < available)
+    {
+      available = left;
+      what = "memory left under the address-space limit (ulimit -v)";
+    }
+  }
+#endif
+  return available;
+}
+
+/** bytes in MiB, e.g. "3.05176e+10 MiB". */
+inline std::string FormatMiB(double bytes)
+{
+  std::ostringstream s;
+  s << bytes / (1024.0 * 1024.0) << " MiB";
+  return s.str();
+}
+
+/**
+ * Whether `bytes` may be allocated: at most `limitMiB` (when positive) and at most the
+ * memory available (AvailableMemory()). Refusing up front gives a clear error instead of
+ * a failed allocation (an exception, or the OOM killer) in the middle of a pipeline.
+ * `error` names what needs the memory, e.g. "the grid".
+ */
+inline bool CheckMemory(
+  double bytes, double limitMiB, std::string& error, const std::string& what = "the grid")
 {
   const double MiB = 1024.0 * 1024.0;
   std::ostringstream msg;
   if (limitMiB > 0.0 && bytes > limitMiB * MiB)
   {
-    msg << "the grid needs " << bytes / MiB << " MiB, more than the memory limit of " << limitMiB
-        << " MiB";
+    msg << what << " needs " << FormatMiB(bytes) << ", more than the memory limit of "
+        << FormatMiB(limitMiB * MiB) << " (MemoryLimit)";
     error = msg.str();
     return false;
   }
-  vtksys::SystemInformation info;
-  info.RunMemoryCheck(); // fills the physical memory figures (MiB)
-  const double available = static_cast<double>(info.GetAvailablePhysicalMemory()) * MiB;
+  std::string limit;
+  const double available = AvailableMemory(limit);
   if (available > 0.0 && bytes > available)
   {
-    msg << "the grid needs " << bytes / MiB << " MiB, more than the " << available / MiB
-        << " MiB of available physical memory";
+    msg << what << " needs " << FormatMiB(bytes) << ", more than the " << FormatMiB(available)
+        << " of " << limit;
     error = msg.str();
     return false;
   }

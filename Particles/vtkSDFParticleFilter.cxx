@@ -25,11 +25,19 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 vtkStandardNewMacro(vtkSDFParticleFilter);
 
@@ -57,6 +65,47 @@ double Uniform01(uint64_t seed, uint64_t ball, uint64_t k)
 bool Finite3(const double v[3])
 {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+// The memory the balls may take, in bytes: MemAvailable, and no more than an
+// address-space limit (ulimit -v) leaves beyond what the process maps; `what` names the
+// binding one. Zero when neither is known. Checked before allocating, so that too many
+// balls are refused with a message instead of std::bad_alloc.
+double AvailableMemory(std::string& what)
+{
+  double available = 0.0;
+#if defined(__linux__)
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  while (meminfo >> key >> kib)
+  {
+    if (key == "MemAvailable:")
+    {
+      available = kib * 1024.0;
+      what = "available physical memory";
+      break;
+    }
+    meminfo.ignore(256, '\n');
+  }
+  struct rlimit as;
+  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
+  {
+    std::ifstream statm("/proc/self/statm");
+    double pages = 0.0;
+    statm >> pages;
+    const double left =
+      std::max(0.0, static_cast<double>(as.rlim_cur) - pages * sysconf(_SC_PAGESIZE));
+    if (!(available > 0.0) || left < available)
+    {
+      available = left;
+      what = "memory left under the address-space limit (ulimit -v)";
+    }
+  }
+#else
+  (void)what;
+#endif
+  return available;
 }
 
 // Tries per emitted ball to find a place outside the SDF.
@@ -309,7 +358,8 @@ int vtkSDFParticleFilter::RequestData(
     output->Initialize();
     if (!in.ReportedEmptyPiece)
     {
-      vtkLog(INFO, "vtkSDFParticleFilter: piece "
+      vtkLog(INFO,
+        "vtkSDFParticleFilter: piece "
           << outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
           << " is empty; all balls are simulated on piece 0 (rank 0)");
       in.ReportedEmptyPiece = true;
@@ -366,6 +416,15 @@ int vtkSDFParticleFilter::RequestData(
   else if (this->SubSteps < 1)
   {
     bad << "SubSteps must be >= 1, got " << this->SubSteps;
+  }
+  else if (!(this->TimeStep / this->SubSteps >= FLT_MIN) ||
+    !(vtkMath::Norm(this->Gravity) * this->TimeStep * this->TimeStep < FLT_MAX / 16.0) ||
+    !(this->TimeStep < FLT_MAX / 16.0))
+  {
+    // The simulation runs in float: a step beyond its range makes every ball inf or NaN,
+    // one below it never moves them.
+    bad << "TimeStep " << this->TimeStep << " is out of the float range the simulation runs in "
+        << "(its sub-steps, and gravity times its square, must be finite floats)";
   }
   else if (this->NumberOfTimeSteps < 0)
   {
@@ -697,10 +756,14 @@ bool vtkSDFParticleFilter::Internals::BuildInitialState(
   }
   // Ball memory: 32 bytes, twice over (state and first checkpoint) plus the output.
   const double bytes = static_cast<double>(n) * 100.0;
-  if (bytes > 64.0 * 1024.0 * 1024.0 * 1024.0)
+  std::string limit;
+  const double available = AvailableMemory(limit);
+  if (available > 0.0 && bytes > available)
   {
-    vtkErrorWithObjectMacro(self, << n << " balls need about " << bytes / (1024.0 * 1024.0 * 1024.0)
-                                  << " GiB; refusing more than 64 GiB");
+    const double GiB = 1024.0 * 1024.0 * 1024.0;
+    vtkErrorWithObjectMacro(self, << n << " balls need about " << bytes / GiB
+                                  << " GiB, more than the " << available / GiB << " GiB of "
+                                  << limit << ": simulate fewer (NumberOfParticles)");
     return false;
   }
 

@@ -3,6 +3,7 @@
 # other commands with the modules they use.
 set(sdftrace_commands_sources
   sdftraceCommands.cxx
+  sdftraceIO.cxx
   sdftraceOptionParser.cxx
   sdftraceRenderCommand.cxx)
 set(sdftrace_commands_libraries SDFTrace::Core SDFTrace::Rendering

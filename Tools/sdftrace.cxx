@@ -4,10 +4,13 @@
 // picks one. `sdftrace` alone lists them, `sdftrace COMMAND --help` gives a command's
 // options. Every failure exits non-zero with a message.
 #include "sdftraceCommands.h"
+#include "sdftraceIO.h"
 
 #include <cfenv>
 #include <cstring>
+#include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace
@@ -33,12 +36,28 @@ int main(int argc, char** argv)
     ListCommands(std::cerr);
     return 2;
   }
+  sdftrace_cli::InstallSignalCleanup();
   const std::string command = argv[1];
   for (const sdftrace_cli::Command& c : sdftrace_cli::GetCommands())
   {
     if (command == c.Name)
     {
-      return c.Run(argc - 2, argv + 2);
+      // The commands check sizes before allocating; an allocation that fails anyway
+      // (another process took the memory, an address-space limit) still ends in a
+      // message and exit status 1, and unwinding removes the temporary files.
+      try
+      {
+        return c.Run(argc - 2, argv + 2);
+      }
+      catch (const std::bad_alloc&)
+      {
+        std::cerr << "sdftrace: " << c.Name << ": out of memory\n";
+      }
+      catch (const std::exception& e)
+      {
+        std::cerr << "sdftrace: " << c.Name << ": " << sdftrace_cli::Excerpt(e.what()) << "\n";
+      }
+      return 1;
     }
   }
   if (command == "--help" || command == "-h" || command == "help")

@@ -4,14 +4,17 @@
 //
 // Without SCENE.json they use the embedded default scene; without --bounds, the SDF's
 // bounds (padded); without --dims or --spacing, 128^3 points. Outputs are written to a
-// temporary name and renamed, so a failure never leaves a half-written file; every
-// error exits non-zero with a message. `sdftrace sample --help` and `sdftrace mesh
+// temporary name, checked to the last byte and renamed (sdftraceIO.h), so a failure
+// never leaves a half-written file; every error exits non-zero with a message. `sdftrace sample
+// --help` and `sdftrace mesh
 // --help` list the options.
 #include "sdftraceCommands.h"
 #include "sdftraceIO.h"
 #include "sdftraceOptionParser.h"
 #include "sdftraceScene.h"
 
+#include "vtkCellArray.h"
+#include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPLYWriter.h"
@@ -28,8 +31,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace
@@ -174,6 +179,146 @@ bool ParseMeshOptions(int argc, char** argv, MeshOptions& o, int& status)
   return true;
 }
 
+// The size a binary PLY file must have: its header (read back from the file), then per
+// element its properties, the face lists holding each polygon's points. -1 when the
+// header is cut short or names what this does not know (then the file is refused).
+long long BinaryPLYSize(const std::string& file, vtkPolyData* mesh)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  long long size = 0;
+  long long count = 0;
+  long long perItem = 0;
+  std::string element;
+  auto closeElement = [&]()
+  {
+    if (element == "face")
+    {
+      // Only "property list uchar int vertex_indices" varies with the polygons.
+      vtkCellArray* polys = mesh->GetPolys();
+      size += count * perItem + 4 * (polys->GetNumberOfConnectivityIds());
+    }
+    else
+    {
+      size += count * perItem;
+    }
+  };
+  auto typeSize = [](const std::string& t) -> int
+  {
+    static const char* names[] = { "char", "uchar", "int8", "uint8", "short", "ushort", "int16",
+      "uint16", "int", "uint", "int32", "uint32", "float", "float32", "double", "float64" };
+    static const int sizes[] = { 1, 1, 1, 1, 2, 2, 2, 2, 4, 4, 4, 4, 4, 4, 8, 8 };
+    for (int i = 0; i < 16; ++i)
+    {
+      if (t == names[i])
+      {
+        return sizes[i];
+      }
+    }
+    return 0;
+  };
+  while (std::getline(in, line) && size < (1 << 20))
+  {
+    size += static_cast<long long>(line.size()) + 1;
+    std::istringstream words(line);
+    std::string word, type, itemType, name;
+    words >> word;
+    if (word == "element")
+    {
+      closeElement();
+      perItem = 0;
+      words >> element >> count;
+    }
+    else if (word == "property" && words >> type && type == "list")
+    {
+      // A face list: the count's size per face here, the items by the polygons above.
+      words >> type >> itemType >> name;
+      if (element != "face" || typeSize(type) != 1 || typeSize(itemType) != 4)
+      {
+        return -1;
+      }
+      perItem += 1;
+    }
+    else if (word == "property")
+    {
+      if (typeSize(type) == 0)
+      {
+        return -1;
+      }
+      perItem += typeSize(type);
+    }
+    else if (word == "end_header")
+    {
+      closeElement();
+      return size;
+    }
+  }
+  return -1;
+}
+
+// vtkPLYWriter writes by name without checking its writes (and its output string stays
+// empty in VTK 9.2): the file must then have the size its own header gives.
+bool WritePLY(vtkPolyData* mesh, const std::string& path, ErrorCounter& errors)
+{
+  AtomicFile file;
+  if (!file.Open(path))
+  {
+    return false;
+  }
+  vtkNew<vtkPLYWriter> writer;
+  errors.WatchAlgorithm(writer);
+  writer->SetInputData(mesh);
+  writer->SetFileTypeToBinary();
+  writer->SetFileName(file.GetTemporaryName().c_str());
+  const int before = errors.Count;
+  if (!writer->Write() || errors.Count != before)
+  {
+    std::cerr << "sdftrace: cannot write '" << path << "'\n";
+    return false;
+  }
+  const long long size = BinaryPLYSize(file.GetTemporaryName(), mesh);
+  if (size < 0)
+  {
+    std::cerr << "sdftrace: cannot write '" << path
+              << "': its header is cut short (a full disk or the file-size limit?)\n";
+    return false;
+  }
+  return file.Commit(size);
+}
+
+// vtkSTLWriter writes by name and does not check its final flush: the file must then
+// have the binary STL size, an 84-byte header and 50 bytes per triangle.
+bool WriteSTL(vtkPolyData* mesh, const std::string& path, ErrorCounter& errors)
+{
+  AtomicFile file;
+  if (!file.Open(path))
+  {
+    return false;
+  }
+  vtkNew<vtkSTLWriter> writer;
+  errors.WatchAlgorithm(writer);
+  writer->SetInputData(mesh);
+  writer->SetFileTypeToBinary();
+  writer->SetFileName(file.GetTemporaryName().c_str());
+  const int before = errors.Count;
+  if (!writer->Write() || errors.Count != before || writer->GetErrorCode() != 0)
+  {
+    std::cerr << "sdftrace: cannot write '" << path << "'"
+              << (writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError
+                     ? ": the disk is full or the file-size limit is reached"
+                     : "")
+              << "\n";
+    return false;
+  }
+  vtkIdType triangles = 0;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    triangles += std::max<vtkIdType>(0, polys->GetCellSize(c) - 2);
+  }
+  return file.Commit(84 + 50 * static_cast<long long>(triangles));
+}
+
 bool WriteMesh(vtkPolyData* mesh, const std::string& path, ErrorCounter& errors)
 {
   const std::string ext = Extension(path);
@@ -184,17 +329,16 @@ bool WriteMesh(vtkPolyData* mesh, const std::string& path, ErrorCounter& errors)
     writer->SetDataModeToBinary();
     return WriteAtomically(writer.Get(), path, errors);
   }
-  if (ext == ".stl")
-  {
-    vtkNew<vtkSTLWriter> writer;
-    writer->SetInputData(mesh);
-    writer->SetFileTypeToBinary();
-    return WriteAtomically(writer.Get(), path, errors);
-  }
-  vtkNew<vtkPLYWriter> writer;
-  writer->SetInputData(mesh);
-  writer->SetFileTypeToBinary();
-  return WriteAtomically(writer.Get(), path, errors);
+  return ext == ".stl" ? WriteSTL(mesh, path, errors) : WritePLY(mesh, path, errors);
+}
+
+// Messages of the sampler and the mesher name their properties; the user gave options.
+void RenameGridProperties(ErrorCounter& errors)
+{
+  errors.Rename("SampleDimensions", "--dims");
+  errors.Rename("Spacing", "--spacing");
+  errors.Rename("MemoryLimit", "--memory-limit");
+  errors.Rename("ModelBounds", "--bounds");
 }
 }
 
@@ -214,6 +358,7 @@ int SampleCommand(int argc, char** argv)
   }
 
   ErrorCounter errors;
+  RenameGridProperties(errors);
   vtkNew<vtkSDFSampler> sampler;
   errors.WatchAlgorithm(sampler);
   sampler->SetSDF(scene->GetSDF());
@@ -266,6 +411,7 @@ int MeshCommand(int argc, char** argv)
   }
 
   ErrorCounter errors;
+  RenameGridProperties(errors);
   vtkNew<vtkSDFMesher> mesher;
   errors.WatchAlgorithm(mesher);
   mesher->SetSDF(scene->GetSDF());

@@ -11,8 +11,10 @@
 // the SDF at the scene's time); with --frames N also frame_<step>.png every N steps: the
 // scene as `sdftrace render` draws it (vtkSDFSceneBuilder) plus the balls as sphere
 // impostors (vtkOpenGLSphereMapper), both depth-tested in one renderer. Runs of more
-// than 100 steps report their progress on stderr. Files are written to a temporary name
-// and renamed; every error exits non-zero with a message. `sdftrace simulate --help`
+// than 100 steps report their progress on stderr. Files are written to a temporary name,
+// checked to the last byte and renamed (sdftraceIO.h); a step whose balls are no longer
+// finite (a --dt beyond the float range) ends the run; every error exits non-zero with a
+// message. `sdftrace simulate --help`
 // lists the options.
 #include "sdftraceCommands.h"
 #include "sdftraceIO.h"
@@ -22,10 +24,13 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkOpenGLSphereMapper.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -329,6 +334,28 @@ private:
   double Start;
 };
 
+// A step that overflowed the float range (a huge --dt, say) gives infinite or NaN
+// balls: an error, not a series of them.
+bool CheckFinite(vtkPolyData* balls, int step)
+{
+  vtkPoints* points = balls->GetPoints();
+  vtkDataArray* velocity = balls->GetPointData()->GetArray("Velocity");
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    const double* p = points->GetPoint(i);
+    const double* v = velocity ? velocity->GetTuple3(i) : p;
+    if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) &&
+          std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+    {
+      std::cerr << "sdftrace: the simulation diverged at step " << step << ": ball " << i
+                << " is at (" << p[0] << ", " << p[1] << ", " << p[2]
+                << "); use a smaller --dt or more --substeps\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 // Steps 0..S: each step's .vtp, a frame every N steps, then the .pvd listing them.
 bool WriteSeries(vtkSDFParticleFilter* filter, FrameWriter* frames, const SimulateOptions& o,
   double sceneTime, const std::string& pvdPath, ErrorCounter& errors, SeriesCounts& counts)
@@ -350,6 +377,10 @@ bool WriteSeries(vtkSDFParticleFilter* filter, FrameWriter* frames, const Simula
     if (!filter->UpdateTimeStep(t) || errors.Count)
     {
       std::cerr << "sdftrace: the simulation failed at step " << k << "\n";
+      return false;
+    }
+    if (!CheckFinite(filter->GetOutput(), k))
+    {
       return false;
     }
     vtkNew<vtkPolyData> copy;
@@ -411,8 +442,11 @@ int SimulateCommand(int argc, char** argv)
   DefaultsFromBounds(sdf, o);
 
   ErrorCounter errors;
+  errors.Rename("NumberOfParticles", "--count");
+  errors.Rename("TimeStep", "--dt");
+  errors.Rename("SubSteps", "--substeps");
   vtkNew<vtkSDFParticleFilter> filter;
-  errors.Watch(filter);
+  errors.WatchAlgorithm(filter);
   ConfigureFilter(filter, collider, o, sceneTime);
   std::unique_ptr<FrameWriter> frames;
   if (o.FrameEvery > 0)

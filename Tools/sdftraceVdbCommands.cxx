@@ -3,8 +3,9 @@
 // `vdb` writes the scene's SDF (the embedded default scene without SCENE.json) as a
 // narrow-band level set (vtkSDFOpenVDBWriter); `vdb-import` converts a level-set grid
 // to a .vti image of distances (vtkSDFOpenVDBReader). Outputs are written to a
-// temporary name and renamed; every error exits non-zero with a message. `sdftrace vdb
-// --help` and `sdftrace vdb-import --help` list the options.
+// temporary name, checked to the last byte and renamed (sdftraceIO.h); every error
+// exits non-zero with a message. `sdftrace vdb --help` and `sdftrace vdb-import --help`
+// list the options.
 //
 // Needs SDFTrace::Filters built with OpenVDB (SDFTRACE_HAVE_OPENVDB); without it both
 // commands say so and fail.
@@ -29,18 +30,27 @@
 #include "vtkSDFOpenVDBWriter.h"
 #endif
 
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
-#include <unistd.h>
-
 #ifdef SDFTRACE_HAVE_OPENVDB
 namespace
 {
 using namespace sdftrace_cli;
+
+std::string Extension(const std::string& path)
+{
+  std::string e = vtksys::SystemTools::GetFilenameLastExtension(path);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e;
+}
 
 struct VdbOptions
 {
@@ -72,7 +82,16 @@ bool ParseVdbOptions(int argc, char** argv, VdbOptions& o, int& status)
     .Seen(&o.HaveCompression);
   p.Number("--time", "T", &o.Time, "scene time (default: the scene's)").Seen(&o.HaveTime);
   p.String("--out", "f.vdb", &o.Out, "the file written").Required().NonEmpty();
-  return p.Parse(argc, argv, status);
+  if (!p.Parse(argc, argv, status))
+  {
+    return false;
+  }
+  if (Extension(o.Out) != ".vdb")
+  {
+    status = p.Fail("vdb writes OpenVDB files: --out must end in .vdb");
+    return false;
+  }
+  return true;
 }
 
 struct VdbImportOptions
@@ -80,6 +99,7 @@ struct VdbImportOptions
   std::string In;
   std::string Out;
   std::string Grid;
+  double MemoryLimit = 0.0;
 };
 
 bool ParseVdbImportOptions(int argc, char** argv, VdbImportOptions& o, int& status)
@@ -89,8 +109,21 @@ bool ParseVdbImportOptions(int argc, char** argv, VdbImportOptions& o, int& stat
     "array Distance over the grid's active bounding box.");
   p.Positional("f.vdb", &o.In, "the OpenVDB file").Required();
   p.String("--grid", "NAME", &o.Grid, "the grid read (default: the first level set)");
+  p.Number("--memory-limit", "MIB", &o.MemoryLimit,
+     "refuse images needing more memory (default: the available physical memory)")
+    .Positive();
   p.String("--out", "f.vti", &o.Out, "the image written").Required().NonEmpty();
-  return p.Parse(argc, argv, status);
+  if (!p.Parse(argc, argv, status))
+  {
+    return false;
+  }
+  if (Extension(o.Out) != ".vti")
+  {
+    status = p.Fail("vdb-import writes VTK XML images: --out must end in .vti, not '" +
+      Excerpt(Extension(o.Out), 20) + "'");
+    return false;
+  }
+  return true;
 }
 }
 
@@ -107,7 +140,7 @@ int VdbCommand(int argc, char** argv)
     vtkSDFOpenVDBWriter::BLOSC };
 
   vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
-  if (!scene)
+  if (!scene || !CheckWritable(o.Out))
   {
     return 1;
   }
@@ -125,8 +158,15 @@ int VdbCommand(int argc, char** argv)
   {
     writer->SetCompression(compressions[o.Compression]);
   }
-  writer->SetFileName(o.Out.c_str());
+  // The bytes come back in memory (a narrow band is small) and go through the same
+  // checked, signal-safe atomic write as every other output.
+  writer->WriteToOutputStringOn();
   if (!writer->Write() || errors.Count)
+  {
+    return 1;
+  }
+  const std::string& bytes = writer->GetOutputString();
+  if (!WriteBytesAtomically(bytes.data(), bytes.size(), o.Out))
   {
     return 1;
   }
@@ -146,14 +186,17 @@ int VdbImportCommand(int argc, char** argv)
   {
     return status;
   }
+  if (!CheckWritable(o.Out))
+  {
+    return 1;
+  }
   ErrorCounter errors;
+  errors.Rename("MemoryLimit", "--memory-limit");
   vtkNew<vtkSDFOpenVDBReader> reader;
-  errors.Watch(reader);
-  // The pipeline's own "returned failure" message would only repeat the reader's.
-  vtkNew<vtkCallbackCommand> quiet;
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  errors.WatchAlgorithm(reader);
   reader->SetFileName(o.In.c_str());
   reader->SetGridName(o.Grid.c_str());
+  reader->SetMemoryLimit(o.MemoryLimit);
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (errors.Count || !image || image->GetNumberOfPoints() == 0)
@@ -165,20 +208,12 @@ int VdbImportCommand(int argc, char** argv)
     return 1;
   }
 
-  // Through a temporary file beside the target and a rename, as for every output.
-  const std::string temp = o.Out + ".tmp" + std::to_string(static_cast<long>(getpid()));
   vtkNew<vtkXMLImageDataWriter> writer;
-  errors.Watch(writer);
-  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
   writer->SetInputData(image);
-  writer->SetFileName(temp.c_str());
   // Inline base64 data: ParaView 5.11's reader misparses some appended blocks.
   writer->SetDataModeToBinary();
-  const int ok = writer->Write();
-  if (!ok || errors.Count || std::rename(temp.c_str(), o.Out.c_str()) != 0)
+  if (!WriteAtomically(writer.Get(), o.Out, errors))
   {
-    std::remove(temp.c_str());
-    std::cerr << "sdftrace: cannot write '" << o.Out << "'\n";
     return 1;
   }
   int dims[3];

@@ -370,6 +370,20 @@ TEST(SDFMesher, BadInputsAreErrors)
   mesher->SparseOff();
   mesher->SetSampleDimensions(100000, 100000, 100000);
   expectError("available physical memory");
+  // Sparse, the list of 3e10 bricks alone is too much; and a surface whose pieces pass
+  // the memory limit stops the contouring with an error, not std::bad_alloc.
+  mesher->SparseOn();
+  expectError("the list of its 3.05176e+10 bricks");
+  mesher->SetSampleDimensions(200, 200, 200);
+  mesher->SetMemoryLimit(1.0);
+  expectError("the surface needs more than");
+  mesher->SetMemoryLimit(0.0);
+  mesher->SparseOff();
+  // Bounds whose extent overflows a double say so (not "too many points").
+  mesher->UseSDFBoundsOff();
+  mesher->SetModelBounds(-1e308, 1e308, -1, 1, -1, 1);
+  expectError("too large to sample along x");
+  mesher->UseSDFBoundsOn();
   // The sparse path needs no grid: a huge grid of a small sphere is refused only when
   // dense, but a flat grid has no cells and gives an empty mesh without error.
   mesher->SetSampleDimensions(10, 10, 1);

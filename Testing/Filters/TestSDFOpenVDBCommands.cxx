@@ -109,7 +109,9 @@ TEST(OpenVDBCommands, BadArgumentsFail)
     { "--voxel-size", "0.1", "--out" }, // incomplete option
     { scenes + "/missing.json", "--voxel-size", "0.1", "--out", vdb },
     { "--voxel-size", "0.1", "--out", "/nonexistent-sdftrace-dir/x.vdb" },
-    { "--voxel-size", "1e-7", "--out", vdb }, // too many voxels
+    { "--voxel-size", "1e-7", "--out", vdb },                      // too many voxels
+    { "--voxel-size", "1e300", "--out", vdb },                     // voxels beyond the float range
+    { "--voxel-size", "0.1", "--out", OutputPath("cli_bad.png") }, // not a .vdb
   };
   for (const auto& args : bad)
   {
@@ -133,6 +135,8 @@ TEST(OpenVDBCommands, BadArgumentsFail)
     { good, "--grid", "nope", "--out", vti },
     { good, "--out", "/nonexistent-sdftrace-dir/x.vti" },
     { good, "--what", "--out", vti },
+    { good, "--out", OutputPath("cli_bad.png") }, // not a .vti
+    { good, "--memory-limit", "0.001", "--out", vti },
   };
   for (const auto& args : badImport)
   {
@@ -144,5 +148,6 @@ TEST(OpenVDBCommands, BadArgumentsFail)
     EXPECT_NE(RunCommand(VdbImportCommand, args), 0) << line;
   }
   EXPECT_FALSE(FileExists(vti));
+  EXPECT_FALSE(FileExists(OutputPath("cli_bad.png")));
 }
 }

@@ -28,6 +28,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -317,6 +318,16 @@ public:
           .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
       });
     Publish("empty.vdb", [](const std::string& path) { std::ofstream(path, std::ios::binary); });
+    // Cut inside the file's metadata and grid descriptors, where OpenVDB reads strings of
+    // garbage lengths unless the stream stops it.
+    for (size_t cut : { 8, 60, 100, 300 })
+    {
+      Publish("cut" + std::to_string(cut) + ".vdb",
+        [&](const std::string& path) {
+          std::ofstream(path, std::ios::binary)
+            .write(bytes.data(), static_cast<std::streamsize>(cut));
+        });
+    }
 
     openvdb::FloatGrid::Ptr fog = openvdb::FloatGrid::create(0.0f);
     fog->setName("density");
@@ -360,8 +371,11 @@ TEST_P(OpenVDBReaderErrors, IsAClearError)
     reader->SetFileName(OutputPath(c.Name).c_str());
   }
   reader->SetGridName(c.GridName.c_str());
+  const auto start = std::chrono::steady_clock::now();
   reader->Update();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   EXPECT_TRUE(e.Has(c.Message)) << e.Text;
+  EXPECT_LT(e.Text.size(), 1000u) << "an excerpt, not the file's garbage";
   EXPECT_NE(reader->GetErrorCode(), 0u);
   EXPECT_EQ(reader->GetSDF(), nullptr);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
@@ -371,7 +385,9 @@ TEST_P(OpenVDBReaderErrors, IsAClearError)
 INSTANTIATE_TEST_SUITE_P(BadInputs, OpenVDBReaderErrors,
   ::testing::Values(BadFile{ "", "", "No file name" }, BadFile{ "missing.vdb", "", "Cannot read" },
     BadFile{ "garbage.vdb", "", "Cannot read" }, BadFile{ "truncated.vdb", "", "Cannot read" },
-    BadFile{ "empty.vdb", "", "Cannot read" },
+    BadFile{ "empty.vdb", "", "Cannot read" }, BadFile{ "cut8.vdb", "", "truncated" },
+    BadFile{ "cut60.vdb", "", "truncated" }, BadFile{ "cut100.vdb", "", "truncated" },
+    BadFile{ "cut300.vdb", "", "truncated" },
     BadFile{ "nolevelset.vdb", "", "holds no level-set grid (grids: density)" },
     BadFile{ "odd.vdb", "missing", "has no grid named 'missing'" },
     BadFile{ "odd.vdb", "density", "is of class fog volume, not a level set" },
@@ -560,5 +576,32 @@ TEST(SDFGrid, BadImagesAreErrors)
     grid->Update();
     EXPECT_TRUE(e.Text.empty()) << e.Text;
   }
+}
+}
+
+namespace
+{
+//------------------------------------------------------------------------------
+// The dense image must fit: MemoryLimit (or the available memory) is checked before any
+// allocation, and the reader recovers when the limit is raised.
+TEST_F(OpenVDBReader, ImageLargerThanTheMemoryLimitIsRefused)
+{
+  const std::string path = WriteSphere("memorylimit.vdb", 0.05);
+  vtkNew<vtkSDFOpenVDBReader> reader;
+  vtkNew<vtkCallbackCommand> quiet;
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  reader->SetFileName(path.c_str());
+  reader->SetMemoryLimit(0.01);
+  {
+    Errors e(reader);
+    reader->Update();
+    EXPECT_TRUE(e.Has("more than the memory limit of 0.01 MiB")) << e.Text;
+    EXPECT_TRUE(e.Has("voxels")) << e.Text;
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  reader->SetMemoryLimit(0.0);
+  reader->Update();
+  EXPECT_EQ(reader->GetErrorCode(), 0u);
+  EXPECT_GT(reader->GetOutput()->GetNumberOfPoints(), 1000);
 }
 }

@@ -1,6 +1,7 @@
 // vtkSDFOpenVDBWriter: the level set of a sphere against OpenVDB's own
 // tools::createLevelSetSphere, voxel for voxel; file metadata and compression; atomic
-// writes and every bad input.
+// writes (also on a full disk, as a file-size limit), the output string, and every bad
+// input.
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
@@ -19,11 +20,14 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <dirent.h>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <vector>
 
@@ -423,5 +427,95 @@ TEST_F(OpenVDBWriter, FailedWriteKeepsThePreviousFile)
   rmdir(dir.c_str());
   EXPECT_TRUE(FilesStartingWith("keepdir.vdb.tmp").empty());
   EXPECT_TRUE(ReadFloatGrid(path, "sdf"));
+}
+}
+
+namespace
+{
+//------------------------------------------------------------------------------
+// A file-size limit (RLIMIT_FSIZE) with SIGXFSZ ignored: writes beyond it fail with EFBIG
+// as on a full disk. Restores both on scope exit.
+class FileSizeLimit
+{
+public:
+  explicit FileSizeLimit(rlim_t bytes)
+  {
+    getrlimit(RLIMIT_FSIZE, &this->Saved);
+    this->SavedHandler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit = this->Saved;
+    limit.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit()
+  {
+    setrlimit(RLIMIT_FSIZE, &this->Saved);
+    std::signal(SIGXFSZ, this->SavedHandler);
+  }
+
+private:
+  rlimit Saved;
+  void (*SavedHandler)(int);
+};
+
+TEST_F(OpenVDBWriter, FullDiskIsAnErrorAndKeepsThePreviousFile)
+{
+  const std::string path = OutputPath("full.vdb");
+  auto sphere = UnitSphere();
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(sphere);
+  writer->SetVoxelSize(0.02);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  const long size = FileSize(path);
+  ASSERT_GT(size, 64 * 1024);
+  std::ofstream(path, std::ios::trunc) << "old";
+  {
+    Errors e(writer);
+    FileSizeLimit limit(64 * 1024);
+    EXPECT_EQ(writer->Write(), 0);
+    EXPECT_TRUE(e.Has("Cannot write " + path + ": File too large")) << e.Text;
+  }
+  EXPECT_EQ(FileSize(path), 3);
+  EXPECT_TRUE(FilesStartingWith("full.vdb.tmp").empty());
+}
+
+TEST_F(OpenVDBWriter, OutputStringHoldsTheFile)
+{
+  const std::string path = OutputPath("string.vdb");
+  auto sphere = UnitSphere();
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(sphere);
+  writer->SetVoxelSize(0.1);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  std::ifstream f(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::remove(path.c_str());
+  writer->SetFileName(nullptr);
+  writer->WriteToOutputStringOn();
+  ASSERT_EQ(writer->Write(), 1);
+  EXPECT_FALSE(FileExists(path));
+  // The same bytes but the archive's unique tag (36 characters after the header).
+  const std::string& bytes = writer->GetOutputString();
+  ASSERT_EQ(bytes.size(), file.size());
+  EXPECT_EQ(bytes.substr(0, 21), file.substr(0, 21));
+  EXPECT_EQ(bytes.substr(21 + 36), file.substr(21 + 36));
+}
+
+TEST_F(OpenVDBWriter, VoxelSizeBeyondTheFloatRangeIsRefused)
+{
+  const std::string path = OutputPath("huge_voxels.vdb");
+  auto sphere = UnitSphere();
+  vtkNew<vtkSDFOpenVDBWriter> writer;
+  writer->SetSDF(sphere);
+  writer->SetFileName(path.c_str());
+  for (double h : { 1e300, 1e38 })
+  {
+    Errors e(writer);
+    writer->SetVoxelSize(h);
+    EXPECT_EQ(writer->Write(), 0) << h;
+    EXPECT_TRUE(e.Has("float range")) << e.Text;
+  }
+  EXPECT_FALSE(FileExists(path));
 }
 }

@@ -349,6 +349,10 @@ TEST(SDFSampler, BadInputsAreErrors)
   sampler->SetMemoryLimit(1.0);
   expectError("more than the memory limit of 1 MiB");
   sampler->SetMemoryLimit(0.0);
+  // Bounds whose extent overflows a double say so (not "too many points").
+  sampler->SetModelBounds(-1e308, 1e308, -1, 1, -1, 1);
+  expectError("model bounds (ModelBounds) are too large to sample along x");
+  sampler->SetModelBounds(-1, 1, -1, 1, -1, 1);
 
   // Unbounded SDFs need model bounds; incomplete trees are refused.
   vtkNew<vtkSDFPlane> plane;

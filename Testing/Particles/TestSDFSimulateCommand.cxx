@@ -200,3 +200,33 @@ TEST(SimulateCommand, BadArgumentsFail)
   EXPECT_NE(0, Simulate({ "/no/such/scene.json", "--gpu", "off", "--out-dir", dir }));
   EXPECT_FALSE(std::filesystem::exists(dir + "/particles.pvd"));
 }
+
+// A --dt whose steps leave the float range the simulation runs in is refused up front
+// (every ball would be inf or NaN, or never move), naming --dt.
+TEST(SimulateCommand, TimeStepsBeyondTheFloatRangeFail)
+{
+  const std::string dir = OutDir("simulate-dt");
+  for (const char* dt : { "1e300", "1e-60" })
+  {
+    ::testing::internal::CaptureStderr();
+    const int rc =
+      Simulate({ "--count", "50", "--steps", "3", "--dt", dt, "--gpu", "off", "--out-dir", dir });
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(rc, 1) << err;
+    EXPECT_NE(err.find("is out of the float range"), std::string::npos) << err;
+    EXPECT_NE(err.find("--dt"), std::string::npos) << err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/particles.pvd"));
+}
+
+// More balls than memory: refused before allocating, naming --count.
+TEST(SimulateCommand, TooManyBallsAreRefused)
+{
+  const std::string dir = OutDir("simulate-count");
+  ::testing::internal::CaptureStderr();
+  const int rc = Simulate({ "--count", "2e9", "--steps", "1", "--gpu", "off", "--out-dir", dir });
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(rc, 1) << err;
+  EXPECT_NE(err.find("GiB"), std::string::npos) << err;
+  EXPECT_NE(err.find("(--count)"), std::string::npos) << err;
+}

@@ -13,3 +13,11 @@ add_test(NAME sdftrace.cli.options
     "$<TARGET_FILE:sdftrace>" "${SDFTRACE_TEST_OUTPUT_DIR}/cli-options" ${_sdftrace_commands})
 set_tests_properties(sdftrace.cli.options PROPERTIES LABELS "tools" TIMEOUT 120
   ENVIRONMENT "SDFTRACE_DISABLED_PARTS=${SDFTRACE_DISABLED_PARTS_ENV}")
+
+# Faults and bad inputs of every command: a file-size limit (as a full disk), SIGTERM and
+# SIGINT during a write, allocations too large, truncated and nonsense inputs. Renders
+# nothing; told which commands this build has.
+add_test(NAME sdftrace.cli.bad_inputs
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.py"
+    "$<TARGET_FILE:sdftrace>" "${SDFTRACE_TEST_OUTPUT_DIR}/cli-bad-inputs" ${_sdftrace_commands})
+set_tests_properties(sdftrace.cli.bad_inputs PROPERTIES LABELS "tools" TIMEOUT 600)
