@@ -69,9 +69,10 @@ configure_file("${PROJECT_SOURCE_DIR}/Examples/scenes/default.json"
   "${CMAKE_CURRENT_BINARY_DIR}/sdftraceDefaultScene.json" COPYONLY)
 sdftrace_embed_shaders(scene FILES "${CMAKE_CURRENT_BINARY_DIR}/sdftraceDefaultScene.json")
 
+# vtkSDFNode's evaluation, bounds and Lipschitz constant live in a .cxx of their own.
 vtk_module_add_module(SDFTrace::Core
   CLASSES ${classes}
-  SOURCES ${shader_sources} ${scene_sources}
+  SOURCES vtkSDFNodeEvaluation.cxx ${shader_sources} ${scene_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers} ${scene_headers})
 # GLM is public (vtkSDFNode.h takes glm vectors): consumers find it through
 # SDFTraceConfig.cmake. nlohmann/json is private, header only.

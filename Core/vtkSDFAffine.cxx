@@ -12,11 +12,15 @@
 vtkStandardNewMacro(vtkSDFAffine);
 
 // Packed layout: row0 0-2, row1 3-5, row2 6-8, offset 9-11, then M as a column-major
-// mat3 12-20 and its largest singular value 21.
+// mat3 12-20, its largest singular value 21 and that value's inverse 22, the region (the
+// node's box) min 23-25 and max 26-28.
 namespace
 {
 constexpr int MatrixAt = 12;
 constexpr int NormAt = 21;
+constexpr int InverseAt = 22;
+constexpr int LoAt = 23;
+constexpr int HiAt = 26;
 
 glm::mat3 RowsToMat3(const std::vector<float>& v)
 {
@@ -66,24 +70,50 @@ void vtkSDFAffine::ComputeDerivedValues(std::vector<float>& packed)
   vtkMath::SingularValueDecomposition3x3(a, u, w, vt);
   const double largest = std::max({ std::abs(w[0]), std::abs(w[1]), std::abs(w[2]) });
   const double smallest = std::min({ std::abs(w[0]), std::abs(w[1]), std::abs(w[2]) });
-  if (!(smallest > 1e-12 * std::max(largest, 1e-30)))
+  const bool singular = !(smallest > 1e-12 * std::max(largest, 1e-30));
+  if (singular)
   {
     vtkErrorMacro(<< "affine: the matrix is singular");
   }
   packed.push_back(static_cast<float>(largest));
+  packed.push_back(largest > 0.0 ? static_cast<float>(1.0 / largest) : 1.0f);
+  // The child's value through M has |M| times its constant; divided by |M| it is a bound
+  // again, but outside the box it may fall below the distance to the box (by the ratio
+  // of the smallest to the largest singular value): the clamp restores that.
+  double cb[6];
+  double b[6];
+  const bool bounded = !singular && !this->Children.empty() && this->Children[0]->ComputeBounds(cb);
+  if (bounded)
+  {
+    const glm::mat3 inv = glm::inverse(m);
+    sdftrace::TransformBox(cb, inv, -(inv * glm::vec3(packed[9], packed[10], packed[11])), b);
+  }
+  sdftrace::PushRegion(packed, bounded, b);
 }
 
-double vtkSDFAffine::GetLipschitz()
+double vtkSDFAffine::GetLocalLipschitz()
 {
   this->Update();
-  const double child = this->Children.empty() ? 1.0 : this->Children[0]->GetLipschitz();
-  return child * this->PackedFloat(NormAt);
+  return this->PackedFloat(NormAt);
 }
 
 glm::vec3 vtkSDFAffine::MapPoint(const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
   return sdfAffine(p, sdftrace::ReadMat3(this->Packed, MatrixAt), this->PackedVec3(9));
+}
+
+float vtkSDFAffine::MapDistance(float d, const glm::vec3& p) const
+{
+  using namespace sdftrace::glsl;
+  return sdfClampToRegion(
+    d * this->PackedFloat(InverseAt), p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), 1.0f);
+}
+
+std::string vtkSDFAffine::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
+{
+  return "sdfClampToRegion(d * " + w->Uniform(o + InverseAt) + ", p, " + w->UniformVec3(o + LoAt) +
+    ", " + w->UniformVec3(o + HiAt) + ", 1.0f)";
 }
 
 std::string vtkSDFAffine::PointGLSL(vtkSDFGLSLWriter* w, int o)
@@ -109,7 +139,7 @@ bool vtkSDFAffine::ComputeBounds(double b[6])
 void vtkSDFAffine::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
+  os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -118,5 +148,14 @@ void vtkSDFAffine::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restric
   for (int i = 0; i < n; ++i)
   {
     q[i] = this->vtkSDFAffine::MapPoint(p[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFAffine::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+{
+  for (int i = 0; i < n; ++i)
+  {
+    d[i] = this->vtkSDFAffine::MapDistance(d[i], p[i]);
   }
 }

@@ -10,12 +10,14 @@
 
 vtkStandardNewMacro(vtkSDFBend);
 
-// Packed layout: rate 0, region min 1-3, region max 4-6, Lipschitz constant 7.
+// Packed layout: rate 0, region min 1-3, region max 4-6, Lipschitz constant of the map 7
+// and its inverse 8.
 namespace
 {
 constexpr int LoAt = 1;
 constexpr int HiAt = 4;
 constexpr int LipschitzAt = 7;
+constexpr int InverseAt = 8;
 }
 
 vtkSDFBend::vtkSDFBend()
@@ -49,12 +51,13 @@ void vtkSDFBend::ComputeDerivedValues(std::vector<float>& packed)
   packed.push_back(static_cast<float>(cb[5]) + pad);
   // Over the square region the largest distance from the axis is at its corners.
   const float rmax = rho * std::sqrt(2.0f);
-  const float childLipschitz =
-    this->Children.empty() ? 1.0f : static_cast<float>(this->Children[0]->GetLipschitz());
-  packed.push_back((1.0f + std::abs(k) * rmax) * childLipschitz);
+  // Divided by the map's constant, the child's value keeps the child's constant.
+  const float mapLipschitz = 1.0f + std::abs(k) * rmax;
+  packed.push_back(mapLipschitz);
+  packed.push_back(1.0f / mapLipschitz);
 }
 
-double vtkSDFBend::GetLipschitz()
+double vtkSDFBend::GetLocalLipschitz()
 {
   this->Update();
   return this->PackedFloat(LipschitzAt);
@@ -70,7 +73,7 @@ float vtkSDFBend::MapDistance(float d, const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
   return sdfClampToRegion(
-    d, p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), this->PackedFloat(LipschitzAt));
+    d * this->PackedFloat(InverseAt), p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), 1.0f);
 }
 
 std::string vtkSDFBend::PointGLSL(vtkSDFGLSLWriter* w, int o)
@@ -81,8 +84,8 @@ std::string vtkSDFBend::PointGLSL(vtkSDFGLSLWriter* w, int o)
 
 std::string vtkSDFBend::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
 {
-  return "sdfClampToRegion(d, p, " + w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) +
-    ", " + w->Uniform(o + LipschitzAt) + ")";
+  return "sdfClampToRegion(d * " + w->Uniform(o + InverseAt) + ", p, " + w->UniformVec3(o + LoAt) +
+    ", " + w->UniformVec3(o + HiAt) + ", 1.0f)";
 }
 
 bool vtkSDFBend::ComputeBounds(double b[6])
@@ -99,7 +102,7 @@ bool vtkSDFBend::ComputeBounds(double b[6])
 void vtkSDFBend::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
+  os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";
 }
 
 //------------------------------------------------------------------------------

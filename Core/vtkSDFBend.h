@@ -5,8 +5,9 @@
  *
  * The domain map q = R(-k x) (x, y) has a Jacobian of norm at most 1 + |k| rho, rho the
  * distance from the Z axis. rho is bounded over the region the child's bounds give, the
- * node is clamped to that region (sdfClampToRegion), and its value is a distance bound
- * with Lipschitz constant (1 + |k| rho_max) times the child's.
+ * node is clamped to that region, and its value max(child(bent p) / L, distance to the
+ * region) with L = 1 + |k| rho_max (GetLocalLipschitz()) is a 1-Lipschitz distance bound,
+ * at least the distance to the region outside it.
  *
  * One child. Parameter: `rate` (float, radians per unit length, default 0).
  * JSON: `{"type": "bend", "rate": 0.2, "child": {"type": "box", "size": [4, 0.5, 0.5]}}`
@@ -26,7 +27,7 @@ public:
 
   const char* GetNodeType() override { return "bend"; }
   bool ComputeBounds(double bounds[6]) override;
-  double GetLipschitz() override;
+  double GetLocalLipschitz() override;
 
   ///@{
   /** Typed access to the parameter. */
@@ -50,6 +51,10 @@ public:
   std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
   void ComputeDerivedValues(std::vector<float>& packed) override;
+  int GetOwnEvaluationCost() override
+  {
+    return vtkSDFNode::GetCullingCost();
+  }
 
 private:
   vtkSDFBend(const vtkSDFBend&) = delete;

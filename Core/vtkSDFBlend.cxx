@@ -25,7 +25,7 @@ vtkSDFFoldDefinitionMacro(vtkSDFBlend, BlendOperators)
 //------------------------------------------------------------------------------
 const vtkSDFFoldNode::Operator* vtkSDFBlend::GetOperators(int& count) const
 {
-  static const Operator blend = { "blend", "sdfBlend", UNION_BOUNDS, 2, 2 };
+  static const Operator blend = { "blend", "sdfBlend", UNION_BOUNDS, 2, 2, NO_CULLING };
   count = 1;
   return &blend;
 }

@@ -40,6 +40,7 @@ protected:
 #ifndef __VTK_WRAP__
   const Operator* GetOperators(int& count) const override;
   void CombineBatch(float* a, const float* b, int n) const override;
+  void CombineScattered(float* a, const float* b, const unsigned char* index, int m) const override;
   glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
 #endif
 

@@ -12,7 +12,7 @@
 vtkStandardNewMacro(vtkSDFBlobs);
 
 // Packed layout: threshold 0, centres 1 .. 3n, then region min (3), region max (3),
-// Lipschitz constant (1).
+// Lipschitz constant (1) and its inverse (1).
 
 vtkSDFBlobs::vtkSDFBlobs()
 {
@@ -95,14 +95,12 @@ void vtkSDFBlobs::ComputeDerivedValues(std::vector<float>& packed)
   {
     bestReach = 1.0f;
   }
-  // At least 1, so that outside the region the value is at least the distance to it
-  // (the bounds of round, onion and smooth union rely on that); a larger constant is
-  // still a valid one.
+  // At least 1 (any larger constant is valid too), so that the value never magnifies F.
   const float lipschitz = std::max(2.0f * bestReach, 1.0f);
-  packed.insert(packed.end(), { lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, lipschitz });
+  packed.insert(packed.end(), { lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, lipschitz, 1.0f / lipschitz });
 }
 
-double vtkSDFBlobs::GetLipschitz()
+double vtkSDFBlobs::GetLocalLipschitz()
 {
   this->Update();
   return this->PackedFloat(1 + 3 * this->NumberOfCenters + 6);
@@ -122,7 +120,7 @@ float vtkSDFBlobs::Evaluate(const glm::vec3& p) const
     s += sdfBlobTerm(pc, this->PackedVec3(1 + 3 * i));
   }
   const float d = 1.0f / std::max(s, 1e-30f) + this->PackedFloat(0);
-  return sdfClampToRegion(d, p, lo, hi, this->PackedFloat(r + 6));
+  return sdfClampToRegion(d * this->PackedFloat(r + 7), p, lo, hi, 1.0f);
 }
 
 void vtkSDFBlobs::WriteGLSL(
@@ -146,8 +144,8 @@ void vtkSDFBlobs::WriteGLSL(
     "    s += sdfBlobTerm(pc, vec3(sdfP[k], sdfP[k + 1], sdfP[k + 2]));\n"
     "  }\n"
     "  float d = 1.0f / max(s, 1e-30f) + " +
-    w->Uniform(o) + ";\n  return sdfClampToRegion(d, p, " + lo + ", " + hi + ", " +
-    w->Uniform(r + 6) + ");\n";
+    w->Uniform(o) + ";\n  return sdfClampToRegion(d * " + w->Uniform(r + 7) + ", p, " + lo + ", " +
+    hi + ", 1.0f);\n";
 }
 
 bool vtkSDFBlobs::ComputeBounds(double b[6])

@@ -5,8 +5,9 @@
  *
  * F is an implicit function, not a distance. With g = 1 / sum(...) one
  * has |grad g| <= 2 min_i |p - s_i|, so over a bounded region F is Lipschitz with
- * L = 2 max r_min; the surface lies within sqrt(n |T|) of the centres, the node is
- * clamped to that region (sdfClampToRegion) and F is traced as a bound with that L.
+ * L = 2 max r_min (GetLocalLipschitz()); the surface lies within sqrt(n |T|) of the
+ * centres, and the node's value is max(F(clamped p) / L, distance to that region)
+ * (sdfClampToRegion): a 1-Lipschitz distance bound with F's zero set.
  * Two centres moved close together melt into one blob.
  *
  * No children. Parameters: `threshold` T (float, must be negative; the surface of one
@@ -28,7 +29,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "blobs"; }
-  double GetLipschitz() override;
+  double GetLocalLipschitz() override;
   bool ComputeBounds(double bounds[6]) override;
 
   ///@{
@@ -55,6 +56,10 @@ protected:
   ~vtkSDFBlobs() override = default;
 
   void ComputeDerivedValues(std::vector<float>& packed) override;
+  int GetOwnEvaluationCost() override
+  {
+    return this->NumberOfCenters > 1 ? this->NumberOfCenters : 1;
+  }
   void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
     std::string& floatBody, std::string& colorBody) override;
 

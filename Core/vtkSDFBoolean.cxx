@@ -12,9 +12,11 @@ using sdftrace::SharedFold;
 
 // In the order of vtkSDFBoolean::Operations.
 const vtkSDFFoldNode::Operator Operators[] = {
-  { "union", "sdfUnion", vtkSDFFoldNode::UNION_BOUNDS, 1, -1 },
-  { "intersection", "sdfIntersection", vtkSDFFoldNode::INTERSECTION_BOUNDS, 1, -1 },
-  { "difference", "sdfDifference", vtkSDFFoldNode::FIRST_CHILD_BOUNDS, 2, 2 },
+  { "union", "sdfUnion", vtkSDFFoldNode::UNION_BOUNDS, 1, -1, vtkSDFFoldNode::UNORDERED_CULLING },
+  { "intersection", "sdfIntersection", vtkSDFFoldNode::INTERSECTION_BOUNDS, 1, -1,
+    vtkSDFFoldNode::NO_CULLING },
+  { "difference", "sdfDifference", vtkSDFFoldNode::FIRST_CHILD_BOUNDS, 2, 2,
+    vtkSDFFoldNode::SUBTRAHEND_CULLING },
 };
 using BooleanOperators = sdftrace::FoldOperators<SharedFold<&sdfUnion, &sdfUnionC>,
   SharedFold<&sdfIntersection, &sdfIntersectionC>, SharedFold<&sdfDifference, &sdfDifferenceC>>;

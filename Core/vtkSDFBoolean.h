@@ -56,6 +56,7 @@ protected:
   const Operator* GetOperators(int& count) const override;
   glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
   void CombineBatch(float* a, const float* b, int n) const override;
+  void CombineScattered(float* a, const float* b, const unsigned char* index, int m) const override;
 #endif
 
 private:

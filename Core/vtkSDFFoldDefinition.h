@@ -5,9 +5,9 @@
  * A family's .cxx lists its operators once, in the order of its Operation enum, as
  * `sdftrace::FoldOperators<vtkSDFSmoothBoolean, SharedFold<&sdfSmoothUnion,
  * &sdfSmoothUnionC>, ...>`; vtkSDFFoldDefinitionMacro then defines Evaluate(),
- * CombineColor() and CombineBatch() by one switch on the operation outside the loops,
- * each case calling its shared function by name so that it inlines. The GLSL side calls
- * the same functions by the names of the family's Operator table.
+ * CombineColor(), CombineBatch() and CombineScattered() by one switch on the operation outside the
+ * loops, each case calling its shared function by name so that it inlines. The GLSL side calls the
+ * same functions by the names of the family's Operator table.
  */
 #ifndef vtkSDFFoldDefinition_h
 #define vtkSDFFoldDefinition_h
@@ -103,6 +103,20 @@ private:
         for (int i = 0; i < n; ++i)                                                                \
         {                                                                                          \
           a[i] = decltype(op)::Combine(a[i], b[i], k);                                             \
+        }                                                                                          \
+        return 0;                                                                                  \
+      });                                                                                          \
+  }                                                                                                \
+  void thisClass::CombineScattered(                                                                \
+    float* __restrict a, const float* __restrict b, const unsigned char* index, int m) const       \
+  {                                                                                                \
+    const float k = this->OperatorParameter();                                                     \
+    operators::Visit(this->Operation,                                                              \
+      [&](auto op)                                                                                 \
+      {                                                                                            \
+        for (int j = 0; j < m; ++j)                                                                \
+        {                                                                                          \
+          a[index[j]] = decltype(op)::Combine(a[index[j]], b[j], k);                               \
         }                                                                                          \
         return 0;                                                                                  \
       });                                                                                          \

@@ -5,20 +5,10 @@
 #include "vtkSDFShared.h"
 
 #include <algorithm>
+#include <numeric>
 
 vtkSDFFoldNode::vtkSDFFoldNode() = default;
 vtkSDFFoldNode::~vtkSDFFoldNode() = default;
-
-//------------------------------------------------------------------------------
-double vtkSDFFoldNode::GetLipschitz()
-{
-  double l = 1.0;
-  for (vtkSDFNode* c : this->Children)
-  {
-    l = std::max(l, c->GetLipschitz());
-  }
-  return l;
-}
 
 //------------------------------------------------------------------------------
 float vtkSDFFoldNode::ClampToRegion(float d, const glm::vec3& p) const
@@ -80,14 +70,56 @@ int vtkSDFFoldNode::GetMaximumNumberOfChildren()
 }
 
 //------------------------------------------------------------------------------
+// Out of line: inlined into the families' fold loops it made them slower (measured).
+bool vtkSDFFoldNode::MayChange(const glm::vec3& p, int box, float d) const
+{
+  float reach = this->CullingSign > 0.0f ? d : -d;
+  if (this->CullingSlack)
+  {
+    reach += this->OperatorParameter();
+  }
+  return sdftrace::glsl::sdfBoxNearer(p, this->PackedVec3(box), this->PackedVec3(box + 3), reach);
+}
+
+//------------------------------------------------------------------------------
 void vtkSDFFoldNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
 {
-  this->Children[0]->EvaluateBatch(p, d, n);
+  // The points whose value a culled child may change are gathered, evaluated as one
+  // smaller batch and combined back: the same decisions, so the same bits, as Evaluate().
+  this->Children[static_cast<size_t>(this->Order[0])]->EvaluateBatch(p, d, n);
   float other[MaximumBatchSize];
-  for (size_t c = 1; c < this->Children.size(); ++c)
+  glm::vec3 near[MaximumBatchSize];
+  unsigned char index[MaximumBatchSize];
+  for (size_t j = 1; j < this->Children.size(); ++j)
   {
-    this->Children[c]->EvaluateBatch(p, other, n);
-    this->CombineBatch(d, other, n);
+    const size_t c = static_cast<size_t>(this->Order[j]);
+    int m = n;
+    if (this->BoxAt[c] >= 0)
+    {
+      // The tests first, in a loop without stores that depend on them.
+      bool pass[MaximumBatchSize];
+      for (int i = 0; i < n; ++i)
+      {
+        pass[i] = this->MayChange(p[i], this->BoxAt[c], d[i]);
+      }
+      m = 0;
+      for (int i = 0; i < n; ++i)
+      {
+        index[m] = static_cast<unsigned char>(i);
+        near[m] = p[i];
+        m += pass[i] ? 1 : 0;
+      }
+    }
+    if (m == n)
+    {
+      this->Children[c]->EvaluateBatch(p, other, n);
+      this->CombineBatch(d, other, n);
+    }
+    else if (m > 0)
+    {
+      this->Children[c]->EvaluateBatch(near, other, m);
+      this->CombineScattered(d, other, index, m);
+    }
   }
   if (this->RegionAt >= 0)
   {
@@ -122,12 +154,23 @@ void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std
 {
   const std::string op = this->GetOperator().Function;
   const std::string extra = this->HasOperatorParameter() ? ", " + w->Uniform(o) : "";
-  floatBody = "  float d = " + children[0] + "(p);\n";
+  floatBody = "  float d = " + children[static_cast<size_t>(this->Order[0])] + "(p);\n";
   colorBody = "  vec4 d = " + children[0] + "c(p);\n";
-  for (size_t i = 1; i < children.size(); ++i)
+  for (size_t j = 1; j < children.size(); ++j)
   {
-    floatBody += "  d = " + op + "(d, " + children[i] + "(p)" + extra + ");\n";
-    colorBody += "  d = " + op + "C(d, " + children[i] + "c(p)" + extra + ");\n";
+    const size_t i = static_cast<size_t>(this->Order[j]);
+    const std::string call = "d = " + op + "(d, " + children[i] + "(p)" + extra + ");\n";
+    if (w->GetCullChildren() && this->BoxAt[i] >= 0)
+    {
+      const int box = o + this->BoxAt[i];
+      floatBody += "  if (sdfBoxNearer(p, " + w->UniformVec3(box) + ", " + w->UniformVec3(box + 3) +
+        ", " + this->CullingReach(w, o) + "))\n  {\n    " + call + "  }\n";
+    }
+    else
+    {
+      floatBody += "  " + call;
+    }
+    colorBody += "  d = " + op + "C(d, " + children[j] + "c(p)" + extra + ");\n";
   }
   if (this->RegionAt >= 0)
   {
@@ -138,6 +181,54 @@ void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std
   }
   floatBody += "  return d;\n";
   colorBody += "  return d;\n";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSDFFoldNode::CullingReach(vtkSDFGLSLWriter* w, int o)
+{
+  // The same arithmetic as MayChange().
+  const std::string d = this->CullingSign > 0.0f ? "d" : "-d";
+  return this->CullingSlack ? d + " + " + w->Uniform(o) : d;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFoldNode::ComputeCulling(std::vector<float>& packed)
+{
+  const size_t n = this->Children.size();
+  this->Order.resize(n);
+  std::iota(this->Order.begin(), this->Order.end(), 0);
+  this->BoxAt.assign(n, -1);
+  const int rule = this->GetOperator().CullingRule;
+  this->CullingSign = rule == SUBTRAHEND_CULLING ? -1.0f : 1.0f;
+  this->CullingSlack = this->HasOperatorParameter();
+  if (rule == NO_CULLING || n < 2)
+  {
+    return;
+  }
+  std::vector<bool> tested(n, false);
+  for (size_t i = 1; i < n; ++i)
+  {
+    tested[i] = (rule != SUBTRAHEND_CULLING || i == 1) &&
+      this->Children[i]->GetEvaluationCost() >= vtkSDFNode::GetCullingCost();
+  }
+  if (rule == UNORDERED_CULLING)
+  {
+    tested[0] = this->Children[0]->GetEvaluationCost() >= vtkSDFNode::GetCullingCost();
+    std::stable_partition(this->Order.begin(), this->Order.end(),
+      [&](int i) { return !tested[static_cast<size_t>(i)]; });
+    // The first child evaluated sets the value that the others are tested against.
+    tested[static_cast<size_t>(this->Order[0])] = false;
+  }
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (tested[i])
+    {
+      double b[6];
+      const bool bounded = this->Children[i]->ComputeBounds(b);
+      this->BoxAt[i] = static_cast<int>(packed.size());
+      sdftrace::PushCullingBox(packed, bounded, b);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -156,6 +247,7 @@ void vtkSDFFoldNode::ComputeDerivedValues(std::vector<float>& packed)
     this->RegionAt = static_cast<int>(packed.size());
     sdftrace::PushRegion(packed, bounded, b);
   }
+  this->ComputeCulling(packed);
 }
 
 //------------------------------------------------------------------------------

@@ -13,9 +13,20 @@
  * shared functions <OperatorName> and <OperatorName>C of Shaders/sdf/sdfOperators.glsl,
  * called with the node's first packed value as a third argument when the operator has
  * a parameter (a blend radius or factor). The gradient of each op is a convex
- * combination of (or equal to) the children's, so the Lipschitz constant is the largest
- * of theirs. Intersections also take the max with the distance to their box, which keeps
- * the zero set and keeps the value a bound of the distance to the box outside it.
+ * combination of (or equal to) the children's, so 1-Lipschitz children give a
+ * 1-Lipschitz value. Intersections also take the max with the distance to their box,
+ * which keeps the zero set and keeps the value at least the distance to the box outside it.
+ *
+ * Culling: outside its box a child's value is at least the distance to the box
+ * (vtkSDFNode::ComputeBounds), so where that distance is at least the value t below which
+ * the child could change the result, the child is not evaluated and the result is the
+ * same. t is d (+ k) for unions and smooth unions (d the value so far, k the radius: the
+ * smooth minimum of a and b is a when b >= a + k) and -d (+ k) for the subtracted child
+ * of differences; intersections and blends evaluate every child. Only children that cost
+ * more than a box test (vtkSDFNode::GetCullingCost()) are tested, and a union, whose min
+ * does not depend on the order, evaluates its cheap children first so that their values
+ * cull the costly ones. The emitted GLSL culls the same way when the writer's
+ * CullChildren is on. The colour functions, evaluated once per hit, do not cull.
  */
 #ifndef vtkSDFFoldNode_h
 #define vtkSDFFoldNode_h
@@ -29,7 +40,6 @@ public:
   vtkTypeMacro(vtkSDFFoldNode, vtkSDFNode);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  double GetLipschitz() override;
   bool ComputeBounds(double bounds[6]) override;
   const char* GetNodeType() override;
   int GetMinimumNumberOfChildren() override;
@@ -56,6 +66,15 @@ public:
     FIRST_CHILD_BOUNDS   ///< the first child's box (differences)
   };
 
+  /** Which children may be skipped where their box is far (see the class comment). */
+  enum CullingRules
+  {
+    NO_CULLING,
+    MIN_CULLING,       ///< children after the first, where their box is beyond d (+ k)
+    UNORDERED_CULLING, ///< MIN_CULLING, the cheap children evaluated first (min only)
+    SUBTRAHEND_CULLING ///< the second child, where its box is beyond -d (+ k)
+  };
+
   /** One row of a family's operator table. */
   struct Operator
   {
@@ -64,6 +83,7 @@ public:
     int BoundsRule;
     int MinimumChildren;
     int MaximumChildren; ///< -1: unlimited
+    int CullingRule;
   };
 #endif
 
@@ -102,17 +122,30 @@ protected:
   /** a[i] = op(a[i], b[i]) over a batch. */
   virtual void CombineBatch(float* a, const float* b, int n) const = 0;
   glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
-  /** Evaluate() with the operator given: children folded left to right, then the region. */
+  /** a[index[j]] = op(a[index[j]], b[j]) for j < m (a batch's culled subset). */
+  virtual void CombineScattered(
+    float* a, const float* b, const unsigned char* index, int m) const = 0;
+  /**
+   * Evaluate() with the operator given: children folded in evaluation order (culled
+   * where their box is far), then the region.
+   */
   template <typename Combiner>
   float FoldEvaluate(const glm::vec3& p, Combiner combine) const
   {
-    float d = this->Children[0]->Evaluate(p);
-    for (size_t i = 1; i < this->Children.size(); ++i)
+    const int* order = this->Order.data();
+    float d = this->Children[static_cast<size_t>(order[0])]->Evaluate(p);
+    for (size_t j = 1; j < this->Children.size(); ++j)
     {
-      d = combine(d, this->Children[i]->Evaluate(p));
+      const size_t i = static_cast<size_t>(order[j]);
+      if (this->BoxAt[i] < 0 || this->MayChange(p, this->BoxAt[i], d))
+      {
+        d = combine(d, this->Children[i]->Evaluate(p));
+      }
     }
     return this->RegionAt >= 0 ? this->ClampToRegion(d, p) : d;
   }
+  /** Whether the child whose box is packed at `box` may change the value d so far at p. */
+  bool MayChange(const glm::vec3& p, int box, float d) const;
   /** The distance clamped to the node's region (RegionAt >= 0). */
   float ClampToRegion(float d, const glm::vec3& p) const;
   /** The operator's parameter (first packed value). */
@@ -131,8 +164,18 @@ private:
   void operator=(const vtkSDFFoldNode&) = delete;
 
   bool ComputeChildBounds(double b[6]);
+  void ComputeCulling(std::vector<float>& packed);
+  std::string CullingReach(vtkSDFGLSLWriter* w, int o);
 
   int RegionAt = -1; // packed index of the clamping region, -1 when none
+  // Children in evaluation order, and the packed index of each child's culling box
+  // (centre, half sizes), -1 for a child evaluated without a test.
+  std::vector<int> Order;
+  std::vector<int> BoxAt;
+  // The culling threshold is CullingSign * d, plus the operator's parameter when
+  // CullingSlack is set.
+  float CullingSign = 1.0f;
+  bool CullingSlack = false;
 
 protected:
   int Operation = 0;

@@ -198,4 +198,6 @@ void vtkSDFGLSLWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UniformValues: " << this->NumberOfValues << "\n";
   os << indent << "Functions: " << this->NumberOfFunctions << "\n";
   os << indent << "Textures: " << this->Textures.size() << "\n";
+  os << indent << "InlineConstants: " << this->InlineConstants << "\n";
+  os << indent << "CullChildren: " << this->CullChildren << "\n";
 }

@@ -52,6 +52,21 @@ public:
   vtkBooleanMacro(InlineConstants, bool);
   ///@}
 
+  ///@{
+  /**
+   * On: unions and differences call a costly child only behind the test of its box
+   * (sdfBoxNearer), as the C++ evaluation always does (vtkSDFFoldNode); the value is the
+   * same. Off (default): every child is called. A branch saves work only where all the
+   * pixels a GPU runs together skip it; Mesa's llvmpipe runs both sides of a branch
+   * under a mask, and there the tests cost more than they save on the default scene
+   * (measured: about +20 % per frame; -10 % for a twist beside 20 spheres). For hardware
+   * whose branches are real. Set it before AddScene().
+   */
+  vtkSetMacro(CullChildren, bool);
+  vtkGetMacro(CullChildren, bool);
+  vtkBooleanMacro(CullChildren, bool);
+  ///@}
+
   /**
    * Emits the tree rooted at root and entry points `float <entry>(vec3 p)` and
    * `vec4 <entry>c(vec3 p)`. Returns false (with an error) for an incomplete tree.
@@ -103,6 +118,7 @@ private:
 
   std::vector<vtkSDFNode*> Roots;
   bool InlineConstants = false;
+  bool CullChildren = false;
   std::vector<float> Values;        // the packed values of the trees, when inlining
   std::vector<char> TimeDependence; // AppendPackedTimeDependence() of the trees
   std::vector<vtkImageData*> Textures;

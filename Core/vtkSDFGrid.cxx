@@ -30,6 +30,77 @@ inline float ExtendOutside(float g, float a)
 {
   return a > 0.0f ? (g >= 0.0f ? std::sqrt(a * a + g * g) : g + a) : g;
 }
+
+// Largest gradient of the trilinear interpolant of the samples s: in a cell, d/dx is a
+// bilinear blend of the four x-edge differences, so |grad| <= |(max x-edge, max y-edge,
+// max z-edge)|.
+double LargestGradient(const float* s, const int dims[3], const double spacing[3])
+{
+  const vtkIdType sx = 1;
+  const vtkIdType sy = dims[0];
+  const vtkIdType sz = static_cast<vtkIdType>(dims[0]) * dims[1];
+  const double inv[3] = { 1.0 / spacing[0], 1.0 / spacing[1], 1.0 / spacing[2] };
+  vtkSMPThreadLocal<double> localMax(0.0);
+  vtkSMPTools::For(0, dims[2] - 1,
+    [&](vtkIdType kb, vtkIdType ke)
+    {
+      double& best = localMax.Local();
+      for (vtkIdType k = kb; k < ke; ++k)
+      {
+        for (vtkIdType j = 0; j < dims[1] - 1; ++j)
+        {
+          const float* row = s + k * sz + j * sy;
+          for (vtkIdType i = 0; i < dims[0] - 1; ++i)
+          {
+            const float* c = row + i;
+            const float v[8] = { c[0], c[sx], c[sy], c[sx + sy], c[sz], c[sx + sz], c[sy + sz],
+              c[sx + sy + sz] };
+            const double mx = std::max({ std::abs(v[1] - v[0]), std::abs(v[3] - v[2]),
+                                std::abs(v[5] - v[4]), std::abs(v[7] - v[6]) }) *
+              inv[0];
+            const double my = std::max({ std::abs(v[2] - v[0]), std::abs(v[3] - v[1]),
+                                std::abs(v[6] - v[4]), std::abs(v[7] - v[5]) }) *
+              inv[1];
+            const double mz = std::max({ std::abs(v[4] - v[0]), std::abs(v[5] - v[1]),
+                                std::abs(v[6] - v[2]), std::abs(v[7] - v[3]) }) *
+              inv[2];
+            best = std::max(best, mx * mx + my * my + mz * mz);
+          }
+        }
+      }
+    });
+  double l2 = 0.0;
+  for (double v : localMax)
+  {
+    l2 = std::max(l2, v);
+  }
+  return std::sqrt(l2);
+}
+
+// Whether a sample on the boundary of the grid is negative (the surface is cut open).
+bool HasNegativeBoundary(const float* s, const int dims[3])
+{
+  const vtkIdType sy = dims[0];
+  const vtkIdType sz = static_cast<vtkIdType>(dims[0]) * dims[1];
+  bool negativeBoundary = false;
+  for (vtkIdType k = 0; k < dims[2] && !negativeBoundary; ++k)
+  {
+    for (vtkIdType j = 0; j < dims[1] && !negativeBoundary; ++j)
+    {
+      const bool face = k == 0 || k == dims[2] - 1 || j == 0 || j == dims[1] - 1;
+      const vtkIdType step = face ? 1 : dims[0] - 1;
+      for (vtkIdType i = 0; i < dims[0]; i += step)
+      {
+        if (s[k * sz + j * sy + i] < 0.0f)
+        {
+          negativeBoundary = true;
+          break;
+        }
+      }
+    }
+  }
+  return negativeBoundary;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -75,6 +146,7 @@ bool vtkSDFGrid::PrepareSamples()
 {
   this->Samples = nullptr;
   this->Valid = false;
+  this->NegativeBoundary = false;
   this->MeasuredLipschitz = 1.0;
   if (!this->Image)
   {
@@ -177,72 +249,16 @@ bool vtkSDFGrid::PrepareSamples()
     this->InvSpacing[i] = static_cast<float>(1.0 / spacing[i]);
   }
 
-  // Largest gradient of the trilinear interpolant: in a cell, d/dx is a bilinear blend
-  // of the four x-edge differences, so |grad| <= |(max x-edge, max y-edge, max z-edge)|.
-  const float* s = this->Samples;
-  const vtkIdType sx = 1;
-  const vtkIdType sy = dims[0];
-  const vtkIdType sz = static_cast<vtkIdType>(dims[0]) * dims[1];
-  const double inv[3] = { 1.0 / spacing[0], 1.0 / spacing[1], 1.0 / spacing[2] };
-  vtkSMPThreadLocal<double> localMax(0.0);
-  vtkSMPTools::For(0, dims[2] - 1,
-    [&](vtkIdType kb, vtkIdType ke)
-    {
-      double& best = localMax.Local();
-      for (vtkIdType k = kb; k < ke; ++k)
-      {
-        for (vtkIdType j = 0; j < dims[1] - 1; ++j)
-        {
-          const float* row = s + k * sz + j * sy;
-          for (vtkIdType i = 0; i < dims[0] - 1; ++i)
-          {
-            const float* c = row + i;
-            const float v[8] = { c[0], c[sx], c[sy], c[sx + sy], c[sz], c[sx + sz], c[sy + sz],
-              c[sx + sy + sz] };
-            const double mx = std::max({ std::abs(v[1] - v[0]), std::abs(v[3] - v[2]),
-                                std::abs(v[5] - v[4]), std::abs(v[7] - v[6]) }) *
-              inv[0];
-            const double my = std::max({ std::abs(v[2] - v[0]), std::abs(v[3] - v[1]),
-                                std::abs(v[6] - v[4]), std::abs(v[7] - v[5]) }) *
-              inv[1];
-            const double mz = std::max({ std::abs(v[4] - v[0]), std::abs(v[5] - v[1]),
-                                std::abs(v[6] - v[2]), std::abs(v[7] - v[3]) }) *
-              inv[2];
-            best = std::max(best, mx * mx + my * my + mz * mz);
-          }
-        }
-      }
-    });
-  double l2 = 0.0;
-  for (double v : localMax)
-  {
-    l2 = std::max(l2, v);
-  }
   // At least 1: outside the box the value grows like the distance to it.
-  double lipschitz = std::max(1.0, std::sqrt(l2));
+  double lipschitz = std::max(1.0, LargestGradient(this->Samples, dims, spacing));
   // g + a outside a negative boundary adds a unit gradient orthogonal to g's.
-  bool negativeBoundary = false;
-  for (vtkIdType k = 0; k < dims[2] && !negativeBoundary; ++k)
-  {
-    for (vtkIdType j = 0; j < dims[1] && !negativeBoundary; ++j)
-    {
-      const bool face = k == 0 || k == dims[2] - 1 || j == 0 || j == dims[1] - 1;
-      const vtkIdType step = face ? 1 : dims[0] - 1;
-      for (vtkIdType i = 0; i < dims[0]; i += step)
-      {
-        if (s[k * sz + j * sy + i] < 0.0f)
-        {
-          negativeBoundary = true;
-          break;
-        }
-      }
-    }
-  }
+  const bool negativeBoundary = HasNegativeBoundary(this->Samples, dims);
   if (negativeBoundary)
   {
     lipschitz = std::sqrt(lipschitz * lipschitz + 1.0);
   }
   this->MeasuredLipschitz = lipschitz;
+  this->NegativeBoundary = negativeBoundary;
   this->Valid = true;
   return true;
 }
@@ -291,10 +307,13 @@ bool vtkSDFGrid::ComputeBounds(double b[6])
   {
     return false;
   }
+  // Outside a negative boundary the value g + a falls below the distance a to the image
+  // box by at most the background.
+  const double pad = this->NegativeBoundary ? this->EffectiveBackground : 0.0;
   for (int i = 0; i < 3; ++i)
   {
-    b[2 * i] = this->Lo[i];
-    b[2 * i + 1] = this->Hi[i];
+    b[2 * i] = this->Lo[i] - pad;
+    b[2 * i + 1] = this->Hi[i] + pad;
   }
   return true;
 }

@@ -16,7 +16,12 @@
  * Lipschitz constant is measured from the data: the largest gradient of the trilinear
  * interpolant over the cells, at least 1 (and times sqrt(2) when the box boundary has
  * negative values), so sphere tracing stays a valid bound even for data that is not an
- * exact distance. ComputeBounds() is the image's bounds.
+ * exact distance. The values are the data, not divided by that constant: GetLipschitz()
+ * reports it (usually close to 1 for a level set) and a tree holding the grid reports the
+ * largest of its nodes'. ComputeBounds() is the image's bounds, grown by the background
+ * where the boundary has negative values (the surface cut open by the box continues
+ * outside it, at most that far, since g >= -Background), so that outside the box the
+ * value is at least the distance to it.
  *
  * On the GPU the values are one R32F texture (vtkSDFGLSLWriter::AddTexture) sampled
  * with linear filtering, which vtkSDFMapper uploads and binds.
@@ -129,6 +134,11 @@ protected:
   ~vtkSDFGrid() override;
 
   void ComputeDerivedValues(std::vector<float>& packed) override;
+  // A trilinear interpolation of eight samples (a texture read on the GPU).
+  int GetOwnEvaluationCost() override
+  {
+    return vtkSDFNode::GetCullingCost();
+  }
   void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
     std::string& floatBody, std::string& colorBody) override;
 
@@ -146,6 +156,7 @@ private:
   double Background = 0.0;
   double EffectiveBackground = 0.0;
   double MeasuredLipschitz = 1.0;
+  bool NegativeBoundary = false;
   bool Valid = false;
 
   // What Evaluate() reads (owned by TextureImage): the values, the point counts and the

@@ -83,6 +83,12 @@ vtkMTimeType vtkSDFImplicitFunction::GetMTime()
   return this->Function ? std::max(t, this->Function->GetMTime()) : t;
 }
 
+double vtkSDFImplicitFunction::GetLocalLipschitz()
+{
+  this->Update();
+  return this->PackedFloat(0);
+}
+
 void vtkSDFImplicitFunction::SetRegion(const double b[6])
 {
   this->SetParameter("regionMin", b[0], b[2], b[4]);

@@ -31,7 +31,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "implicitFunction"; }
-  double GetLipschitz() override { return 1.0; }
+  /** The given constant `lipschitz` that the function's value is divided by. */
+  double GetLocalLipschitz() override;
   bool ComputeBounds(double bounds[6]) override;
   vtkMTimeType GetMTime() override;
 
@@ -69,6 +70,11 @@ protected:
     std::string& floatBody, std::string& colorBody) override;
 
   void ComputeDerivedValues(std::vector<float>& packed) override;
+  // A virtual call into VTK per point (a texture read on the GPU).
+  int GetOwnEvaluationCost() override
+  {
+    return vtkSDFNode::GetCullingCost();
+  }
 
   vtkImplicitFunction* Function = nullptr;
   int GpuResolution = 64;

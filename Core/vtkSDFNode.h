@@ -2,10 +2,19 @@
  * @class   vtkSDFNode
  * @brief   Base class of every node of an SDF scene tree.
  *
- * A node is a vtkImplicitFunction whose value is a signed distance, or a bound of it
- * whose Lipschitz constant GetLipschitz() reports. Each node also knows
- * its bounding box, emits its GLSL through vtkSDFGLSLWriter and serializes to JSON
- * through vtkSDFSceneIO.
+ * A node is a vtkImplicitFunction whose value is a signed distance or a lower bound of
+ * one: negative inside, zero on the surface, positive outside, and never larger in
+ * magnitude than the distance to the surface. Bounds are local: a node whose own map or
+ * field is not an isometry (twist, bend, affine map, blobs, wrapped implicit function)
+ * divides its own value by its own Lipschitz constant over its region
+ * (GetLocalLipschitz()), so every value is 1-Lipschitz (GetLipschitz() is 1; a grid's
+ * values are its data, with the constant measured from them) and an exact object beside
+ * a twist keeps its exact distance. Each node also knows its bounding box, outside which
+ * its value is at least the distance to the box (so a union skips the children whose
+ * box is farther than its best value so far), emits its GLSL through vtkSDFGLSLWriter
+ * and serializes to JSON through vtkSDFSceneIO. vtkImplicitFunction users
+ * (vtkSampleFunction, vtkCutter, ...) therefore see a field whose zero set is the surface
+ * and which is an exact distance where the tree is exact and a bound elsewhere.
  *
  * Parameters are declared by subclasses with AddParameter(); each has one to three
  * components, each a number or a time expression in `t` (vtkFunctionParser syntax,
@@ -66,16 +75,42 @@ public:
   ///@}
 
   /**
-   * Lipschitz constant of EvaluateFunction() at the current time: 1 for exact
-   * distances, larger for bounds. Sphere tracing divides each step by it.
+   * Lipschitz constant of EvaluateFunction() at the current time, the largest of the
+   * subtree's: 1 for every node but a grid (its measured constant), since the nodes that
+   * are not isometries divide their own value by GetLocalLipschitz(). Sphere tracing,
+   * picking and the filters' skip rules divide by it and so stay valid for any node.
    */
-  virtual double GetLipschitz() = 0;
+  virtual double GetLipschitz();
 
   /**
-   * Axis-aligned box that contains the surface (the zero set) at the current time.
+   * The constant this node divides its own value by to keep it 1-Lipschitz: the slope
+   * of its own domain map or field over its region (a twist's or bend's shear, an affine
+   * map's largest singular value, blobs' field, a wrapped implicit function's given
+   * constant). 1 for exact primitives, operators, rigid and uniformly scaled transforms,
+   * round, onion, non-uniform scale (its min-factor correction needs no division) and
+   * grids. Where it is above 1 the value is a bound, not the exact distance.
+   */
+  virtual double GetLocalLipschitz() { return 1.0; }
+
+  /**
+   * Axis-aligned box that contains the surface (the zero set) at the current time, and
+   * outside which the value is at least the distance to the box: nodes whose value is a
+   * bound take the max with that distance, so a union may skip a child whose box is
+   * farther than its best value so far without changing its value.
    * Returns false when the node is unbounded (e.g. a plane).
    */
   virtual bool ComputeBounds(double bounds[6]) = 0;
+
+  /**
+   * A rough cost of one evaluation of the subtree, in evaluations of a simple primitive
+   * (about the cost of a distance to a box). Operators test the box of a child that costs
+   * at least GetCullingCost() before evaluating it; cheaper children are evaluated
+   * outright. Valid after Update().
+   */
+  int GetEvaluationCost() const { return this->EvaluationCost; }
+
+  /** The cost from which an operator tests a child's box first. */
+  static int GetCullingCost() { return 3; }
 
   /**
    * The box of the bounded part of the surface: ComputeBounds() with unions, smooth
@@ -226,6 +261,12 @@ protected:
   /** Whether any component of parameter i is an expression (of time). */
   bool IsParameterTimeDependent(int i) const;
 
+  /** The cost of this node's own work per evaluation (GetEvaluationCost() adds the children's). */
+  virtual int GetOwnEvaluationCost()
+  {
+    return 1;
+  }
+
   /** True inside ComputeFiniteBounds() (on this thread): unions skip unbounded children. */
   static bool IsComputingFiniteBounds();
 
@@ -303,6 +344,7 @@ private:
   std::vector<unsigned long> ChildTags;
   // Whether the subtree held a node with external data at the last Update().
   bool ExternalInSubtree = false;
+  int EvaluationCost = 1;
   std::recursive_mutex UpdateMutex;
 };
 

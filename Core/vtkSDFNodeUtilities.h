@@ -150,6 +150,25 @@ inline void PushRegion(std::vector<float>& packed, bool bounded, const double b[
   }
 }
 
+/**
+ * Appends the culling box of an operator's child for sdfBoxNearer(): centre (3) and half
+ * sizes (3), grown by a few float ulps so that rounding never puts the surface outside
+ * it, or a box no point leaves when the child is unbounded.
+ */
+inline void PushCullingBox(std::vector<float>& packed, bool bounded, const double b[6])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    packed.push_back(bounded ? static_cast<float>(0.5 * (b[2 * i] + b[2 * i + 1])) : 0.0f);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const double c = 0.5 * (b[2 * i] + b[2 * i + 1]);
+    const double h = 0.5 * (b[2 * i + 1] - b[2 * i]);
+    packed.push_back(bounded ? static_cast<float>(h + 1e-6 * (std::abs(c) + std::abs(h))) : 1e30f);
+  }
+}
+
 /** True when the box has positive extent on every axis. */
 inline bool BoxIsValid(const double b[6])
 {

@@ -57,7 +57,6 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override;
-  double GetLipschitz() override { return 1.0; }
   bool ComputeBounds(double bounds[6]) override;
 
   /** The shared GLSL function this primitive calls, e.g. "sdfTorus". */

@@ -14,9 +14,12 @@ using sdftrace::SharedFold;
 
 // In the order of vtkSDFSmoothBoolean::Operations.
 const vtkSDFFoldNode::Operator Operators[] = {
-  { "smoothUnion", "sdfSmoothUnion", vtkSDFFoldNode::UNION_BOUNDS, 1, -1 },
-  { "smoothIntersection", "sdfSmoothIntersection", vtkSDFFoldNode::INTERSECTION_BOUNDS, 1, -1 },
-  { "smoothDifference", "sdfSmoothDifference", vtkSDFFoldNode::FIRST_CHILD_BOUNDS, 2, 2 },
+  { "smoothUnion", "sdfSmoothUnion", vtkSDFFoldNode::UNION_BOUNDS, 1, -1,
+    vtkSDFFoldNode::MIN_CULLING },
+  { "smoothIntersection", "sdfSmoothIntersection", vtkSDFFoldNode::INTERSECTION_BOUNDS, 1, -1,
+    vtkSDFFoldNode::NO_CULLING },
+  { "smoothDifference", "sdfSmoothDifference", vtkSDFFoldNode::FIRST_CHILD_BOUNDS, 2, 2,
+    vtkSDFFoldNode::SUBTRAHEND_CULLING },
 };
 using SmoothOperators = sdftrace::FoldOperators<SharedFold<&sdfSmoothUnion, &sdfSmoothUnionC>,
   SharedFold<&sdfSmoothIntersection, &sdfSmoothIntersectionC>,

@@ -11,13 +11,14 @@
 vtkStandardNewMacro(vtkSDFTwist);
 
 // Packed layout: rate 0, axis 1-3, frame (axis -> +Y) 4-12, region min 13-15,
-// region max 16-18, Lipschitz constant 19.
+// region max 16-18, Lipschitz constant of the map 19 and its inverse 20.
 namespace
 {
 constexpr int FrameAt = 4;
 constexpr int LoAt = 13;
 constexpr int HiAt = 16;
 constexpr int LipschitzAt = 19;
+constexpr int InverseAt = 20;
 }
 
 vtkSDFTwist::vtkSDFTwist()
@@ -70,8 +71,6 @@ void vtkSDFTwist::ComputeDerivedValues(std::vector<float>& packed)
   }
   const float s = std::abs(k) * rmax;
   const float mapLipschitz = 0.5f * (s + std::sqrt(s * s + 4.0f));
-  const float childLipschitz =
-    this->Children.empty() ? 1.0f : static_cast<float>(this->Children[0]->GetLipschitz());
   for (int i = 0; i < 3; ++i)
   {
     packed.push_back(static_cast<float>(region[2 * i]));
@@ -80,10 +79,13 @@ void vtkSDFTwist::ComputeDerivedValues(std::vector<float>& packed)
   {
     packed.push_back(static_cast<float>(region[2 * i + 1]));
   }
-  packed.push_back(mapLipschitz * childLipschitz);
+  // Through the map the child's value has L times the child's constant (1 but for a
+  // grid); divided by L it has the child's again, and stays a distance bound.
+  packed.push_back(mapLipschitz);
+  packed.push_back(1.0f / mapLipschitz);
 }
 
-double vtkSDFTwist::GetLipschitz()
+double vtkSDFTwist::GetLocalLipschitz()
 {
   this->Update();
   return this->PackedFloat(LipschitzAt);
@@ -105,7 +107,7 @@ float vtkSDFTwist::MapDistance(float d, const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
   return sdfClampToRegion(
-    d, p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), this->PackedFloat(LipschitzAt));
+    d * this->PackedFloat(InverseAt), p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), 1.0f);
 }
 
 std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
@@ -125,8 +127,8 @@ std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
 
 std::string vtkSDFTwist::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
 {
-  return "sdfClampToRegion(d, p, " + w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) +
-    ", " + w->Uniform(o + LipschitzAt) + ")";
+  return "sdfClampToRegion(d * " + w->Uniform(o + InverseAt) + ", p, " + w->UniformVec3(o + LoAt) +
+    ", " + w->UniformVec3(o + HiAt) + ", 1.0f)";
 }
 
 bool vtkSDFTwist::ComputeBounds(double b[6])
@@ -143,7 +145,7 @@ bool vtkSDFTwist::ComputeBounds(double b[6])
 void vtkSDFTwist::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Lipschitz: " << this->GetLipschitz() << "\n";
+  os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -174,9 +176,9 @@ void vtkSDFTwist::MapDistances(float* __restrict d, const glm::vec3* __restrict 
   using namespace sdftrace::glsl;
   const glm::vec3 lo = this->PackedVec3(LoAt);
   const glm::vec3 hi = this->PackedVec3(HiAt);
-  const float lipschitz = this->PackedFloat(LipschitzAt);
+  const float inverse = this->PackedFloat(InverseAt);
   for (int i = 0; i < n; ++i)
   {
-    d[i] = sdfClampToRegion(d[i], p[i], lo, hi, lipschitz);
+    d[i] = sdfClampToRegion(d[i] * inverse, p[i], lo, hi, 1.0f);
   }
 }

@@ -4,10 +4,11 @@
  *          length along it (the default scene's twist has rate = sin(4t)/10).
  *
  * The twist is not an isometry: in cylindrical coordinates its Jacobian is a shear of
- * size s = |rate| * r, whose largest singular value (s + sqrt(s^2 + 4)) / 2 is the
+ * size s = |rate| * r, whose largest singular value L = (s + sqrt(s^2 + 4)) / 2 is the
  * Lipschitz constant of the domain map at radius r. r is bounded by the child's bounds,
- * and the node is clamped to that region (sdfClampToRegion), so the constant holds
- * everywhere and the value is a true distance bound.
+ * and the node is clamped to that region: value = max(child(twisted p) / L, distance to
+ * the region) (sdfClampToRegion), 1-Lipschitz everywhere, a true distance bound, and at
+ * least the distance to the region outside it. GetLocalLipschitz() is L.
  *
  * One child. Parameters: `rate` (float, radians per unit length, default 0),
  * `axis` (vec3, default [0, 1, 0]).
@@ -29,7 +30,7 @@ public:
 
   const char* GetNodeType() override { return "twist"; }
   bool ComputeBounds(double bounds[6]) override;
-  double GetLipschitz() override;
+  double GetLocalLipschitz() override;
 
   ///@{
   /** Typed access to the parameters. */
@@ -58,6 +59,10 @@ public:
   std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
   void ComputeDerivedValues(std::vector<float>& packed) override;
+  int GetOwnEvaluationCost() override
+  {
+    return vtkSDFNode::GetCullingCost();
+  }
 
 private:
   vtkSDFTwist(const vtkSDFTwist&) = delete;

@@ -5,11 +5,6 @@
 vtkSDFUnaryNode::vtkSDFUnaryNode() = default;
 vtkSDFUnaryNode::~vtkSDFUnaryNode() = default;
 
-double vtkSDFUnaryNode::GetLipschitz()
-{
-  return this->Children.empty() ? 1.0 : this->Children[0]->GetLipschitz();
-}
-
 float vtkSDFUnaryNode::Evaluate(const glm::vec3& p) const
 {
   return this->MapDistance(this->Children[0]->Evaluate(this->MapPoint(p)), p);

@@ -4,7 +4,9 @@
  *
  * value(p) = MapDistance(child(MapPoint(p)), p). Transforms and deformations map the
  * point (the inverse transform applied to the domain); rounding, onion and
- * scale map the distance. Subclasses give both maps twice, in C++ and as GLSL, from the
+ * scale map the distance, and the maps that are not isometries divide it by their own
+ * Lipschitz constant (GetLocalLipschitz()), so a 1-Lipschitz child gives a 1-Lipschitz
+ * value. Subclasses give both maps twice, in C++ and as GLSL, from the
  * same shared functions of Shaders/sdf.
  */
 #ifndef vtkSDFUnaryNode_h
@@ -33,9 +35,6 @@ public:
 
   int GetMinimumNumberOfChildren() override { return 1; }
   int GetMaximumNumberOfChildren() override { return 1; }
-
-  /** Lipschitz constant of the child (maps that change it override this). */
-  double GetLipschitz() override;
 
   /** Convenience: sets the only child. */
   void SetInput(vtkSDFNode* child) { this->SetChild(0, child); }

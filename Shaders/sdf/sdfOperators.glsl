@@ -15,7 +15,8 @@ vec4 sdfDifferenceC(vec4 a, vec4 b)
 }
 
 // Polynomial smooth minimum with blend radius k (k > 0). Its gradient is a convex
-// combination of the children's, so the Lipschitz constant is the larger of theirs.
+// combination of the children's, so the Lipschitz constant is the larger of theirs; it
+// equals min(a, b) where |a - b| >= k.
 float sdfSmoothUnion(float a, float b, float k)
 {
   float h = max(k - abs(a - b), 0.0f) / k;
@@ -61,6 +62,18 @@ vec4 sdfBlendC(vec4 a, vec4 b, float t) { return mix(a, b, t); }
 // Rounding grows the surface by r; onion turns a solid into a shell of half thickness th.
 float sdfRound(float d, float r) { return d - r; }
 float sdfOnion(float d, float th) { return abs(d) - th; }
+
+// Culling test of an operator's child whose box has centre c and half sizes h: false
+// where p lies outside the box by at least t, where the child's value, at least its
+// distance to the box there, cannot be below t (t is the value below which the child
+// would change the operator's result; with t <= 0 only a point inside the box passes).
+// sdfBox(p - c, h) < max(t, 0), compared squared: no square root.
+bool sdfBoxNearer(vec3 p, vec3 c, vec3 h, float t)
+{
+  vec3 q = abs(p - c) - h;
+  vec3 m = max(q, vec3(0.0f));
+  return t > 0.0f ? dot(m, m) < t * t : max(q.x, max(q.y, q.z)) < 0.0f;
+}
 
 // Keeps a node whose Lipschitz constant L only holds inside the box [lo, hi] a global
 // bound: d is the node evaluated at p clamped into the box; outside, L times the box

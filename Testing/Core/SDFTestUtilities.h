@@ -9,8 +9,13 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphere.h"
 
+#include "vtkSDFAffine.h"
 #include "vtkSDFBend.h"
 #include "vtkSDFBlend.h"
 #include "vtkSDFBlobs.h"
@@ -21,7 +26,9 @@
 #include "vtkSDFCone.h"
 #include "vtkSDFCylinder.h"
 #include "vtkSDFEllipsoid.h"
+#include "vtkSDFGrid.h"
 #include "vtkSDFHexPrism.h"
+#include "vtkSDFImplicitFunction.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFNodeFactory.h"
 #include "vtkSDFNonUniformScale.h"
@@ -451,6 +458,42 @@ inline vtkSmartPointer<vtkSDFBlobs> Blobs(const std::vector<dvec3>& centres, dou
   return n;
 }
 
+/** A grid of n^3 samples of the sphere's exact distance over the cube [-h, h]^3. */
+inline vtkSmartPointer<vtkSDFGrid> SphereGrid(dvec3 c, double r, double h, int n)
+{
+  auto im = vtkSmartPointer<vtkImageData>::New();
+  im->SetDimensions(n, n, n);
+  im->SetOrigin(-h, -h, -h);
+  const double spacing = 2.0 * h / (n - 1);
+  im->SetSpacing(spacing, spacing, spacing);
+  auto v = vtkSmartPointer<vtkFloatArray>::New();
+  v->SetNumberOfTuples(im->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < im->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    im->GetPoint(i, x);
+    v->SetValue(i, static_cast<float>(SphereDistance(dvec3(x[0], x[1], x[2]), c, r)));
+  }
+  im->GetPointData()->SetScalars(v);
+  auto g = Make<vtkSDFGrid>();
+  g->SetImage(im);
+  return g;
+}
+
+/** VTK's quadric sphere |p - c|^2 - r^2 as a bound over [c - h, c + h] (gradient 2|p - c|). */
+inline vtkSmartPointer<vtkSDFImplicitFunction> QuadricSphere(dvec3 c, double r, double h)
+{
+  auto f = vtkSmartPointer<vtkSphere>::New();
+  f->SetCenter(c.x, c.y, c.z);
+  f->SetRadius(r);
+  auto n = Make<vtkSDFImplicitFunction>();
+  n->SetFunction(f);
+  const double region[6] = { c.x - h, c.x + h, c.y - h, c.y + h, c.z - h, c.z + h };
+  n->SetRegion(region);
+  n->SetFunctionLipschitz(2.0 * std::sqrt(3.0) * h);
+  return n;
+}
+
 /** Any node type with the given children. */
 template <class T>
 vtkSmartPointer<T> With(std::initializer_list<vtkSDFNode*> children)
@@ -648,6 +691,15 @@ inline std::vector<Case> Catalogue()
       false);
   }
 
+  // Leaves whose value is a bound or data.
+  add(
+    "implicitFunction", [] { return QuadricSphere(dvec3(0.2, 0.1, 0), 0.9, 1.3); }, false, nullptr);
+  add(
+    "grid", [] { return SphereGrid(dvec3(0.1, 0, -0.2), 0.8, 1.2, 25); }, false);
+  // The box cuts the sphere open: negative values on its boundary.
+  add(
+    "gridCutOpen", [] { return SphereGrid(dvec3(0.0), 1.0, 0.8, 17); }, false);
+
   // Operators.
   add(
     "union",
@@ -767,6 +819,31 @@ inline std::vector<Case> Catalogue()
     },
     false);
 
+  add(
+    "affineShear",
+    []
+    {
+      auto a = With<vtkSDFAffine>({ Torus(dvec3(0.0), 1.0, 0.3) });
+      a->SetParameter("row0", 1.5, 0.8, 0);
+      a->SetParameter("row1", 0, 0.6, 0);
+      a->SetParameter("offset", 0.2, -0.1, 0.3);
+      return a;
+    },
+    false);
+  add(
+    "affineRigid",
+    []
+    {
+      // A rotation by 90 degrees about Z: exact.
+      auto a = With<vtkSDFAffine>({ Box(dvec3(0.3, 0, 0), dvec3(0.5, 1.0, 0.25)) });
+      a->SetParameter("row0", 0, 1, 0);
+      a->SetParameter("row1", -1, 0, 0);
+      return a;
+    },
+    true,
+    [](const dvec3& p)
+    { return BoxDistance(dvec3(p.y, -p.x, p.z), dvec3(0.3, 0, 0), dvec3(0.5, 1.0, 0.25)); });
+
   // Deformations.
   add(
     "twist",
@@ -863,6 +940,56 @@ inline std::vector<Case> Catalogue()
         With<vtkSDFBlend>({ t, Torus(dvec3(0.0), 1.0, 0.3) }), "factor", 0, "0.5+0.5*sin(t)");
     },
     false, nullptr, 0.9);
+  // Unions and differences whose costly children are culled where their box is far.
+  add(
+    "twistBesideBoxes",
+    []
+    {
+      auto t = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(0.4, 1.5, 0.2)) }), "rate", 1.3);
+      return With<vtkSDFBoolean>(
+        { t, Box(dvec3(2.0, 0, 0), dvec3(0.5)), Box(dvec3(-2.5, 0.5, 0), dvec3(0.3, 0.6, 0.4)) });
+    },
+    false);
+  add(
+    "blobsBesideSpheres",
+    []
+    {
+      auto b = Blobs({ { 0, 0, 0 }, { 0.5, 0.2, 0 }, { 0.1, 0.6, 0.2 } }, -0.2);
+      return With<vtkSDFBoolean>({ Sphere(dvec3(1.8, 0, 0), 0.5), b, Sphere(dvec3(-1.5, 0, 0), 0.6),
+        Param(With<vtkSDFTranslate>({ SphereGrid(dvec3(0.0), 0.5, 0.7, 9) }), "offset",
+          dvec3(0, -1.8, 0)) });
+    },
+    false);
+  add(
+    "smoothUnionOfTwists",
+    []
+    {
+      auto a = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(0.3, 1.0, 0.3)) }), "rate", 0.9);
+      auto b = Param(With<vtkSDFTranslate>({ Param(
+                       With<vtkSDFBend>({ Box(dvec3(0.0), dvec3(1.0, 0.2, 0.2)) }), "rate", 0.6) }),
+        "offset", dvec3(0.9, 0.5, 0));
+      return Param(
+        With<vtkSDFSmoothBoolean>({ Sphere(dvec3(-1.0, 0, 0), 0.4), a, b }), "radius", 0.3);
+    },
+    false);
+  add(
+    "differenceOfTwist",
+    []
+    {
+      auto t = Param(With<vtkSDFTwist>({ Box(dvec3(0.0), dvec3(0.3, 0.8, 0.3)) }), "rate", 1.0);
+      return WithOp<vtkSDFBoolean>(
+        vtkSDFBoolean::DIFFERENCE, { Box(dvec3(0.0), dvec3(1.0, 0.5, 1.0)), t });
+    },
+    false);
+  add(
+    "smoothDifferenceOfBlobs",
+    []
+    {
+      return Param(WithOp<vtkSDFSmoothBoolean>(vtkSDFSmoothBoolean::SMOOTH_DIFFERENCE,
+                     { Sphere(dvec3(0.0), 1.0), Blobs({ { 0.8, 0, 0 }, { 0.8, 0.5, 0 } }, -0.1) }),
+        "radius", 0.2);
+    },
+    false);
   add(
     "csgMix",
     []

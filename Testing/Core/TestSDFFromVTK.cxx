@@ -131,7 +131,9 @@ TEST(FromVTK, BooleanTreesAndTransforms)
   auto n = Convert(s);
   ASSERT_TRUE(vtkSDFAffine::SafeDownCast(n));
   ExpectSameSign(s, n, 3);
-  EXPECT_NEAR(n->GetLipschitz(), 2.0, 1e-5); // the largest singular value of the map
+  // The largest singular value of the map divides the value, which stays 1-Lipschitz.
+  EXPECT_NEAR(n->GetLocalLipschitz(), 2.0, 1e-5);
+  EXPECT_DOUBLE_EQ(n->GetLipschitz(), 1.0);
 
   vtkNew<vtkImplicitBoolean> magnitudes;
   magnitudes->SetOperationTypeToUnionOfMagnitudes();

@@ -231,7 +231,8 @@ TEST(SDFGLSL, InlinedConstantsAreLiteralsAndTimeStaysUniform)
   }
   const int dependent = static_cast<int>(std::count(timeDependent.begin(), timeDependent.end(), 1));
   EXPECT_GE(dependent, 2);
-  EXPECT_LT(dependent, static_cast<int>(values.size()) / 3);
+  // The union's culling boxes of the twist and the blend depend on time too.
+  EXPECT_LT(dependent, static_cast<int>(values.size()) / 2);
 
   // The sphere's radius 3 and the torus's radii as literals that read back exactly.
   EXPECT_NE(src.find("(3.0)"), std::string::npos) << src;

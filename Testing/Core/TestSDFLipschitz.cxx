@@ -1,5 +1,6 @@
-// Lipschitz tests: for every node type and for nested trees, the reported constant L
-// bounds |f(x) - f(y)| / |x - y| on random pairs inside and outside the node's bounds, and
+// Lipschitz tests: for every node type and for nested trees, the reported constant L (1 for
+// every node but grids, whose values are their data: bounds are local) bounds
+// |f(x) - f(y)| / |x - y| on random pairs inside and outside the node's bounds, and
 // |f(p)| / L is a distance bound: no surface lies within it.
 #include "SDFTestUtilities.h"
 
@@ -27,6 +28,17 @@ std::array<double, 6> SampleBox(vtkSDFNode* n, double scale = 3.0)
     return ScaledBox(cube, scale / 3.0);
   }
   return ScaledBox(b, scale, 0.5);
+}
+
+// Grids report the constant measured from their data, which their values are.
+bool HasGrid(vtkSDFNode* n)
+{
+  bool found = std::string(n->GetNodeType()) == "grid";
+  for (int i = 0; i < n->GetNumberOfChildren() && !found; ++i)
+  {
+    found = HasGrid(n->GetChild(i));
+  }
+  return found;
 }
 
 // The values are floats: besides the 1e-5 floor, allow a few float ulps of the values
@@ -166,66 +178,85 @@ TEST(SDFLipschitz, ValueOverLipschitzIsADistanceBound)
 }
 
 //------------------------------------------------------------------------------
-// The exact nodes report 1; the operators the largest child constant (blend: the mix).
+// Every value is 1-Lipschitz: the nodes that are no isometries divide their own value by
+// their own constant (GetLocalLipschitz()), which follows their parameters; the others
+// report 1 for both.
 TEST(SDFLipschitz, ReportedConstants)
 {
   for (const Case& c : Catalogue())
   {
+    NodePtr n = c.Build();
+    if (!HasGrid(n))
+    {
+      EXPECT_DOUBLE_EQ(n->GetLipschitz(), 1.0) << c.Name;
+    }
     if (c.Exact)
     {
-      EXPECT_DOUBLE_EQ(c.Build()->GetLipschitz(), 1.0) << c.Name;
+      EXPECT_DOUBLE_EQ(c.Build()->GetLocalLipschitz(), 1.0) << c.Name;
     }
   }
-  EXPECT_DOUBLE_EQ(Ellipsoid(dvec3(0.0), dvec3(3, 1, 0.2))->GetLipschitz(), 1.0);
+  EXPECT_DOUBLE_EQ(Ellipsoid(dvec3(0.0), dvec3(3, 1, 0.2))->GetLocalLipschitz(), 1.0);
   // Twist: the constant grows with |rate| and is 1 without a twist.
   auto child = RoundedBox(dvec3(0.0), dvec3(3, 20, 3), 0.5);
   auto twist = With<vtkSDFTwist>({ child });
-  EXPECT_NEAR(twist->GetLipschitz(), 1.0, 1e-6);
+  EXPECT_NEAR(twist->GetLocalLipschitz(), 1.0, 1e-6);
   double last = 1.0;
   for (double k : { 0.02, 0.05, 0.1, 0.3 })
   {
     twist->SetRate(-k); // the sign of the rate does not matter
-    const double l = twist->GetLipschitz();
+    const double l = twist->GetLocalLipschitz();
     EXPECT_GT(l, last) << k;
+    EXPECT_DOUBLE_EQ(twist->GetLipschitz(), 1.0) << k;
     twist->SetRate(k);
-    EXPECT_NEAR(twist->GetLipschitz(), l, 1e-6) << k;
+    EXPECT_NEAR(twist->GetLocalLipschitz(), l, 1e-6) << k;
     last = l;
   }
   // With the constant of the shear (s + sqrt(s^2 + 4)) / 2 at the region's largest radius
   // rho, the region is at least the child's (rho >= the child's corner radius 3.5 sqrt 2)
   // and not absurdly larger.
   twist->SetRate(0.1);
-  const double l = twist->GetLipschitz();
+  const double l = twist->GetLocalLipschitz();
   const double s = l - 1.0 / l; // inverts l = (s + sqrt(s^2 + 4)) / 2
   EXPECT_GE(s / 0.1, 3.5 * std::sqrt(2.0) - 1e-3);
   EXPECT_LE(s / 0.1, 3.5 * std::sqrt(2.0) * 2.0);
-  // A twisted child's own constant multiplies in.
+  // A twisted bound divides by the map's constant only: the child divided by its own.
   auto blobs = Blobs({ { 0, 0, 0 }, { 0.6, 0, 0 } }, -0.5);
+  EXPECT_GT(blobs->GetLocalLipschitz(), 1.2);
   auto tb = With<vtkSDFTwist>({ blobs });
-  EXPECT_NEAR(tb->GetLipschitz(), blobs->GetLipschitz(), 1e-5);
+  EXPECT_NEAR(tb->GetLocalLipschitz(), 1.0, 1e-6);
   tb->SetRate(1.0);
-  EXPECT_GT(tb->GetLipschitz(), blobs->GetLipschitz() * 1.2);
+  EXPECT_GT(tb->GetLocalLipschitz(), 1.2);
+  EXPECT_DOUBLE_EQ(tb->GetLipschitz(), 1.0);
   // Bend: 1 without a bend, larger with it.
   auto bend = With<vtkSDFBend>({ Box(dvec3(0.0), dvec3(2, 0.3, 0.3)) });
-  EXPECT_NEAR(bend->GetLipschitz(), 1.0, 1e-6);
+  EXPECT_NEAR(bend->GetLocalLipschitz(), 1.0, 1e-6);
   bend->SetRate(0.5);
-  EXPECT_GT(bend->GetLipschitz(), 1.5);
+  EXPECT_GT(bend->GetLocalLipschitz(), 1.5);
   // One blob centre: 2 r over the region, whose farthest corner is sqrt(3) times its
   // half-size from the centre; the half-size is the reach sqrt(-T) and a margin of 10 %.
   auto one = Blobs({ { 1, 2, 3 } }, -0.6);
-  EXPECT_NEAR(one->GetLipschitz(), 2.0 * std::sqrt(3.0) * 1.1 * std::sqrt(0.6), 1e-2);
-  // Operators.
+  EXPECT_NEAR(one->GetLocalLipschitz(), 2.0 * std::sqrt(3.0) * 1.1 * std::sqrt(0.6), 1e-2);
+  // Operators and the non-uniform scale divide by nothing of their own.
   auto u = With<vtkSDFBoolean>({ Sphere(dvec3(0.0), 1), blobs });
-  EXPECT_DOUBLE_EQ(u->GetLipschitz(), blobs->GetLipschitz());
+  EXPECT_DOUBLE_EQ(u->GetLocalLipschitz(), 1.0);
+  EXPECT_DOUBLE_EQ(u->GetLipschitz(), 1.0);
   auto blend = Param(With<vtkSDFBlend>({ Sphere(dvec3(0.0), 1), blobs }), "factor", 0.25);
-  EXPECT_NEAR(blend->GetLipschitz(), 0.75 + 0.25 * blobs->GetLipschitz(), 1e-6);
+  EXPECT_DOUBLE_EQ(blend->GetLipschitz(), 1.0);
   auto nus = Param(With<vtkSDFNonUniformScale>({ blobs }), "factors", dvec3(3, 1, 0.5));
-  EXPECT_DOUBLE_EQ(nus->GetLipschitz(), blobs->GetLipschitz());
+  EXPECT_DOUBLE_EQ(nus->GetLipschitz(), 1.0);
+  EXPECT_DOUBLE_EQ(nus->GetLocalLipschitz(), 1.0);
+  // An affine map: its largest singular value.
+  auto affine = Make<vtkSDFAffine>();
+  affine->SetInput(Sphere(dvec3(0.0), 1));
+  affine->SetParameter("row0", 0, 3, 0);
+  affine->SetParameter("row1", 0.5, 0, 0);
+  EXPECT_NEAR(affine->GetLocalLipschitz(), 3.0, 1e-6);
+  EXPECT_DOUBLE_EQ(affine->GetLipschitz(), 1.0);
 }
 
 //------------------------------------------------------------------------------
-// The constant follows the time: the default scene's twist rate sin(4t)/10 changes it, and the
-// empirical check holds at each time.
+// The twist's own constant follows the time: the default scene's twist rate sin(4t)/10
+// changes it, and the empirical check holds at each time.
 TEST(SDFLipschitz, TimeDependentTwist)
 {
   auto twist = Expr(
@@ -234,7 +265,8 @@ TEST(SDFLipschitz, TimeDependentTwist)
   for (double t : { 0.0, 0.2, 0.39, 0.8, 1.5 })
   {
     twist->SetTime(t);
-    constants.push_back(twist->GetLipschitz());
+    constants.push_back(twist->GetLocalLipschitz());
+    EXPECT_DOUBLE_EQ(twist->GetLipschitz(), 1.0);
   }
   EXPECT_NEAR(constants[0], 1.0, 1e-6);
   EXPECT_GT(constants[2], constants[1]); // |sin(4t)| grows up to t = pi / 8

@@ -433,7 +433,8 @@ TEST(SDFNodes, TransformsMatchTransformedClosedForms)
 
 //------------------------------------------------------------------------------
 // The twist rotates each slice of its child about the axis by rate * height, in the same
-// (right-handed) sense as vtkSDFRotate and vtkSDFBend do.
+// (right-handed) sense as vtkSDFRotate and vtkSDFBend do; the child's value is divided by
+// the twist's own constant.
 TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
 {
   const dvec3 h(0.8, 1.5, 0.3);
@@ -447,6 +448,8 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
     const dvec3 a = glm::normalize(axis);
     double region[6];
     ASSERT_TRUE(twist->ComputeBounds(region));
+    const double L = twist->GetLocalLipschitz();
+    EXPECT_GT(L, 1.5);
     Sampler s(16);
     for (int i = 0; i < 2000; ++i)
     {
@@ -454,7 +457,7 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
       const double angle = k * glm::dot(p, a) * 180.0 / Pi;
       // The child evaluated in the frame rotated back by the slice's angle.
       const dvec3 q = glm::transpose(Rotation(a, angle)) * p;
-      ASSERT_NEAR(Eval(twist, p), BoxDistance(q, dvec3(0.0), h), Tolerance(p, 1.0))
+      ASSERT_NEAR(Eval(twist, p), BoxDistance(q, dvec3(0.0), h) / L, Tolerance(p, 1.0))
         << p.x << " " << p.y << " " << p.z;
     }
     // And the slice at height 1 along the axis equals a vtkSDFRotate by k radians there.
@@ -470,7 +473,7 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
       {
         continue; // outside its region the twist is clamped to a bound
       }
-      ASSERT_NEAR(Eval(twist, p), Eval(rot, p), 2e-4);
+      ASSERT_NEAR(Eval(twist, p) * L, Eval(rot, p), 2e-4);
     }
   }
   // Rate 0 leaves the child unchanged.
@@ -493,12 +496,15 @@ TEST(SDFNodes, BendRotatesAboutZByRateTimesX)
   auto bend = Param(With<vtkSDFBend>({ Box(dvec3(0.0), h) }), "rate", k);
   double region[6];
   ASSERT_TRUE(bend->ComputeBounds(region));
+  // The child's value is divided by the bend's own constant 1 + |k| rho_max.
+  const double L = bend->GetLocalLipschitz();
+  EXPECT_GT(L, 1.0 + k * 2.0);
   Sampler s(18);
   for (int i = 0; i < 2000; ++i)
   {
     const dvec3 p = s.InBox(region);
     const dvec3 q = glm::transpose(Rotation(dvec3(0, 0, 1), k * p.x * 180.0 / Pi)) * p;
-    ASSERT_NEAR(Eval(bend, p), BoxDistance(q, dvec3(0.0), h), Tolerance(p, 1.0));
+    ASSERT_NEAR(Eval(bend, p), BoxDistance(q, dvec3(0.0), h) / L, Tolerance(p, 1.0));
   }
   // The bent bar's tip at x = 2 goes up for a positive rate (right-handed about Z).
   const dvec3 tip = Rotation(dvec3(0, 0, 1), k * 1.9 * 180.0 / Pi) * dvec3(1.9, 0, 0);
@@ -748,7 +754,7 @@ TEST(SDFTime, ExpressionsFollowTheTime)
   const double v0 = Eval(twist, p);
   EXPECT_NEAR(v0, BoxDistance(p, dvec3(0.0), dvec3(3, 20, 3)) - 0.5, 1e-5);
   const vtkMTimeType m0 = root->GetMTime();
-  const double l0 = twist->GetLipschitz();
+  const double l0 = twist->GetLocalLipschitz();
 
   // SetTime on the root reaches the twist.
   root->SetTime(0.3);
@@ -760,9 +766,10 @@ TEST(SDFTime, ExpressionsFollowTheTime)
   const double v1 = Eval(twist, p);
   EXPECT_GT(std::abs(v1 - v0), 1e-2);
   const dvec3 q = glm::transpose(Rotation(dvec3(0, 1, 0), k * p.y * 180 / Pi)) * p;
-  EXPECT_NEAR(v1, BoxDistance(q, dvec3(0.0), dvec3(3, 20, 3)) - 0.5, 1e-5);
-  // The Lipschitz constant and the union's value follow too.
-  EXPECT_GT(twist->GetLipschitz(), l0);
+  // The twist's own constant follows, and divides the child's value; the union's follows.
+  const double l1 = twist->GetLocalLipschitz();
+  EXPECT_GT(l1, l0);
+  EXPECT_NEAR(v1, (BoxDistance(q, dvec3(0.0), dvec3(3, 20, 3)) - 0.5) / l1, 1e-5);
   EXPECT_NEAR(Eval(root, p), std::min(v1, SphereDistance(p, dvec3(0, 5, 0), 3.0)), 1e-6);
 
   // The same time again changes nothing; time-independent subtrees are not modified.
@@ -855,6 +862,8 @@ TEST(SDFBlobs, OneCentreIsASphereOfRadiusSqrtMinusT)
   const double r = std::sqrt(-T);
   double b[6];
   ASSERT_TRUE(blobs->ComputeBounds(b));
+  const double L = blobs->GetLocalLipschitz();
+  EXPECT_GT(L, 2.0 * r);
   Sampler s(41);
   for (int i = 0; i < 500; ++i)
   {
@@ -862,18 +871,19 @@ TEST(SDFBlobs, OneCentreIsASphereOfRadiusSqrtMinusT)
     EXPECT_LT(Eval(blobs, c + d * (r * 0.999)), 0.0);
     EXPECT_GT(Eval(blobs, c + d * (r * 1.001)), 0.0);
     EXPECT_NEAR(Eval(blobs, c + d * r), 0.0, 1e-5);
-    // Inside its region the value is the field F itself: |p - s|^2 + T.
+    // Inside its region the value is the field F = |p - s|^2 + T divided by its constant.
     const dvec3 p = s.InBox(b);
-    EXPECT_NEAR(Eval(blobs, p), glm::dot(p - c, p - c) + T, 1e-5);
+    EXPECT_NEAR(Eval(blobs, p), (glm::dot(p - c, p - c) + T) / L, 1e-5);
   }
-  EXPECT_NEAR(Eval(blobs, c), T, 1e-6);
+  EXPECT_NEAR(Eval(blobs, c), T / L, 1e-6);
 }
 
 TEST(SDFBlobs, TwoCentresSeparateThenMelt)
 {
   auto blobs = Blobs({ { -3, 0, 0 }, { 3, 0, 0 } }, -1.0);
+  const double L = blobs->GetLocalLipschitz();
   // Far apart: two components, the midpoint is outside.
-  EXPECT_NEAR(Eval(blobs, dvec3(0.0)), 1.0 / (2.0 / 9.0) - 1.0, 1e-5);
+  EXPECT_NEAR(Eval(blobs, dvec3(0.0)), (1.0 / (2.0 / 9.0) - 1.0) / L, 1e-5);
   EXPECT_GT(Eval(blobs, dvec3(0.0)), 0.0);
   EXPECT_LT(Eval(blobs, dvec3(-3, 0, 0)), 0.0);
   EXPECT_LT(Eval(blobs, dvec3(3, 0, 0)), 0.0);
@@ -886,7 +896,7 @@ TEST(SDFBlobs, TwoCentresSeparateThenMelt)
     last = now;
   }
   EXPECT_EQ(changes, 4); // in, out, in, out along the line through both centres
-  // F = 1 / (sum_i 1 / |p - s_i|^2) + T between them.
+  // F = 1 / (sum_i 1 / |p - s_i|^2) + T between them, divided by its constant.
   Sampler s(42);
   double b[6];
   ASSERT_TRUE(blobs->ComputeBounds(b));
@@ -897,12 +907,12 @@ TEST(SDFBlobs, TwoCentresSeparateThenMelt)
         (1.0 / glm::dot(p - dvec3(-3, 0, 0), p - dvec3(-3, 0, 0)) +
           1.0 / glm::dot(p - dvec3(3, 0, 0), p - dvec3(3, 0, 0))) -
       1.0;
-    ASSERT_NEAR(Eval(blobs, p), f, 1e-5 * (1 + std::abs(f)));
+    ASSERT_NEAR(Eval(blobs, p), f / L, 1e-5 * (1 + std::abs(f)));
   }
   // Moved close: they melt into one blob, the midpoint is inside.
   blobs->SetCenter(0, -0.5, 0, 0);
   blobs->SetCenter(1, 0.5, 0, 0);
-  EXPECT_NEAR(Eval(blobs, dvec3(0.0)), 1.0 / 8.0 - 1.0, 1e-6);
+  EXPECT_NEAR(Eval(blobs, dvec3(0.0)), (1.0 / 8.0 - 1.0) / blobs->GetLocalLipschitz(), 1e-6);
   changes = 0;
   last = Eval(blobs, dvec3(-5, 0, 0)) < 0;
   for (int i = 1; i <= 1000; ++i)
@@ -931,7 +941,8 @@ TEST(SDFBlobs, TimeDependentCentreAndMoreCentres)
   EXPECT_NEAR(c[0], 0.8, 1e-12);
   const double after = Eval(blobs, dvec3(0.8, 0, 0));
   EXPECT_LT(after, before);
-  EXPECT_NEAR(after, -0.5, 1e-6); // on a centre: 1 / (1/d^2 + inf) -> 0, plus T
+  // On a centre: 1 / (1/d^2 + inf) -> 0, plus T, over the constant.
+  EXPECT_NEAR(after, -0.5 / blobs->GetLocalLipschitz(), 1e-6);
   // A threshold must be negative: the field 1 / sum is positive, so T >= 0 has no surface.
   ErrorCatcher errors(blobs);
   EXPECT_FALSE(blobs->SetParameter("threshold", 0.5));

@@ -385,10 +385,11 @@ TEST(SDFSceneIO, ExpressionsSurviveRoundTrip)
     EXPECT_NEAR(back->GetParameter("rate"), std::sin(4 * t) / 10, 1e-12);
     EXPECT_NEAR(sphere->GetParameter("radius"), 1 + 0.25 * std::sin(t), 1e-12);
     EXPECT_NEAR(sphere->GetParameter("center", 0), 2 * std::cos(t), 1e-12);
-    // On the twist axis the twist does nothing: the distance to the sphere's surface.
+    // On the twist axis the twist does nothing: the distance to the sphere's surface,
+    // divided by the twist's own Lipschitz constant (the twist's value is a bound).
     const double cx = 2 * std::cos(t);
     const double expected = std::sqrt(cx * cx + 0.25) - (1 + 0.25 * std::sin(t));
-    EXPECT_NEAR(Eval(back, 0, 0, 0), expected, 1e-5) << "t = " << t;
+    EXPECT_NEAR(Eval(back, 0, 0, 0), expected / back->GetLocalLipschitz(), 1e-5) << "t = " << t;
   }
 
   // Blobs: an expression in one centre component; two centres melt together as t
@@ -991,7 +992,9 @@ TEST(SDFDefaultScene, ParsesAndMatchesTheSeed)
   // box x - 6.5, torus x - 8, factor f = sin(0.5)/2 + 1/2.
   scene->SetTime(0.5);
   const double f = std::sin(0.5) * 0.5 + 0.5;
-  EXPECT_NEAR(Eval(sdf, 9, 0, 0), (1 - f) * 2.5 + f * 1.0, 1e-4);
+  // The twist divides its value by its own Lipschitz constant.
+  const double twistL = twist->GetLocalLipschitz();
+  EXPECT_NEAR(Eval(sdf, 9, 0, 0), ((1 - f) * 2.5 + f * 1.0) / twistL, 1e-4);
   // The twist turns the child right-handedly about Y by rate * y, so a child point
   // (x, y, z) lands at (x cos a + z sin a, y, -x sin a + z cos a) with a = rate * y. At
   // y = 10 and t = 0.5, a = 10 * sin(2)/10: there is the centre line of the column's +X
@@ -1003,8 +1006,8 @@ TEST(SDFDefaultScene, ParsesAndMatchesTheSeed)
   // child point (9, 2, 0) has box 9 - 6.5 and torus sqrt(4^2 + 2^2) - 3.
   const double a2 = 2 * std::sin(2.0) / 10;
   const double blendValue = (1 - f) * 2.5 + f * (std::sqrt(20.0) - 3);
-  EXPECT_NEAR(Eval(sdf, 9 * std::cos(a2), 2, -9 * std::sin(a2)), blendValue, 1e-4);
-  EXPECT_GT(std::fabs(Eval(sdf, 9, 2, 0) - blendValue), 1e-3);
+  EXPECT_NEAR(Eval(sdf, 9 * std::cos(a2), 2, -9 * std::sin(a2)), blendValue / twistL, 1e-4);
+  EXPECT_GT(std::fabs(Eval(sdf, 9, 2, 0) - blendValue / twistL), 1e-3);
 
   // Props: a ground plane at the column's foot and a sphere half inside the blend.
   ASSERT_EQ(scene->GetNumberOfProps(), 2);

@@ -254,15 +254,15 @@ TEST_F(OpenVDBWriter, MetadataNameAndCompression)
 //------------------------------------------------------------------------------
 TEST_F(OpenVDBWriter, BoundsOfTwistedScene)
 {
-  // A Lipschitz-corrected bound (L > 1): the skip rule divides by L, so no part of the
-  // band is lost; compare with a dense scan of the same voxels.
+  // A bound (the twist divides by a constant of its own above 1): the skip rule divides by
+  // the tree's L, so no part of the band is lost; compare with a dense scan of the same voxels.
   auto box = vtkSmartPointer<vtkSDFRoundedBox>::New();
   box->SetSize(0.3, 1.0, 0.3);
   box->SetRadius(0.05);
   auto twist = vtkSmartPointer<vtkSDFTwist>::New();
   twist->AddChild(box);
   twist->SetRate(1.5);
-  ASSERT_GT(twist->GetLipschitz(), 1.0);
+  ASSERT_GT(twist->GetLocalLipschitz(), 1.0);
   const double h = 0.04;
   const std::string path = OutputPath("twist.vdb");
   vtkNew<vtkSDFOpenVDBWriter> writer;

@@ -128,7 +128,9 @@ TEST(SDFSampler, GradientOfASphere)
 TEST(SDFSampler, NarrowBandEqualsClampedDense)
 {
   auto sdf = sdftest::DefaultSDF();
-  ASSERT_GT(sdf->GetLipschitz(), 1.0); // the twist makes it a bound: the test covers L > 1
+  // The twist (the root's second child) divides its value by a constant of its own above 1:
+  // the values are a bound, not exact distances.
+  ASSERT_GT(sdf->GetChild(1)->GetLocalLipschitz(), 1.0);
   auto dense = MakeSampler(sdf, 70, 90, 60);
   dense->ComputeGradientsOn();
   dense->Update();

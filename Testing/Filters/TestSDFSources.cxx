@@ -567,14 +567,14 @@ TEST(SDFTransformFilter, Operations)
   n = ReadOutput(t);
   EXPECT_NEAR(Eval(n, 0, 1.5, 0), -1, 1e-5);
 
-  // Twist and bend are bounds with a Lipschitz constant above 1.
+  // Twist and bend are bounds: they divide by a constant of their own above 1.
   t->SetOperationToTwist();
   t->SetTwistAxis(1, 0, 0);
   t->SetTwistRate(0.5);
   t->Update();
   n = ReadOutput(t);
   EXPECT_STREQ(n->GetNodeType(), "twist");
-  EXPECT_GT(n->GetLipschitz(), 1.0);
+  EXPECT_GT(n->GetLocalLipschitz(), 1.0);
   t->SetOperationToBend();
   t->SetBendRate(0.2);
   t->Update();

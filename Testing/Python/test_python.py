@@ -38,7 +38,7 @@ class PythonTest(unittest.TestCase):
         self.assertTrue(t.SetParameterExpression("rate", 0, "sin(4*t)"))
         t.SetTime(0.3)
         self.assertAlmostEqual(t.GetRate(), math.sin(1.2), places=6)
-        self.assertGreater(t.GetLipschitz(), 1.0)
+        self.assertGreater(t.GetLocalLipschitz(), 1.0)
         self.assertFalse(s.SetParameter("radius", -1.0))  # refused, with a VTK error
 
     def test_render_beside_mesh(self):
