@@ -44,7 +44,7 @@
   {
     float sdfD = sdfEval(sdfRayOriginMC + sdfT * sdfRayDirMC);
     // The tolerance follows the pixel footprint at this distance.
-    sdfEpsMC = (sdfPixelConst + sdfT / sdfMCPerVC * sdfPixelSlope) * sdfMCPerVC;
+    sdfEpsMC = sdfEpsAt(sdfT, sdfMCPerVC);
     sdfSteps = sdfI + 1;
     if (sdfOmega > 1.0 && abs(sdfD) + sdfFOut < sdfT - sdfTOut)
     {

@@ -19,7 +19,10 @@
 #include "vtkSDFSmoothBoolean.h"
 #include "vtkSDFTranslate.h"
 
+#include <glm/vec3.hpp>
+
 #include <cmath>
+#include <initializer_list>
 
 namespace
 {
@@ -96,8 +99,11 @@ struct Unchanged
   int Largest = 0;
 };
 
-/** Pixels bright without shading (n . l > 0.3) that shadows or occlusion darken. */
-Unchanged CompareLitSide(const Shot& on, const Shot& off)
+/**
+ * Interior pixels at least `brightest` of full brightness without shading (0.3: those
+ * with n . l > 0.3) that shadows or occlusion darken by more than `levels`.
+ */
+Unchanged CompareLitSide(const Shot& on, const Shot& off, double brightest = 0.3, int levels = 3)
 {
   Unchanged u;
   for (int j = 0; j < Size; ++j)
@@ -105,14 +111,14 @@ Unchanged CompareLitSide(const Shot& on, const Shot& off)
     for (int i = 0; i < Size; ++i)
     {
       const int plain = off.Image.At(i, j)[0];
-      if (!Interior(off, i, j) || plain < 0.3 * 255)
+      if (!Interior(off, i, j) || plain < brightest * 255)
       {
         continue;
       }
       ++u.Checked;
       const int diff = plain - on.Image.At(i, j)[0];
       u.Largest = std::max(u.Largest, diff);
-      u.Darker += diff > 3;
+      u.Darker += diff > levels;
     }
   }
   return u;
@@ -127,12 +133,20 @@ vtkSmartPointer<vtkSDFNode> RoundedBox()
   return rb;
 }
 
-vtkSmartPointer<vtkSDFNode> OneBlob()
+vtkSmartPointer<vtkSDFNode> Blobs(double threshold, std::initializer_list<glm::dvec3> centres)
 {
   auto blobs = vtkSmartPointer<vtkSDFBlobs>::New();
-  blobs->SetThreshold(-0.36);
-  blobs->AddCenter(0.0, 0.0, 0.0);
+  blobs->SetThreshold(threshold);
+  for (const glm::dvec3& c : centres)
+  {
+    blobs->AddCenter(c.x, c.y, c.z);
+  }
   return blobs;
+}
+
+vtkSmartPointer<vtkSDFNode> OneBlob()
+{
+  return Blobs(-0.36, { { 0.0, 0.0, 0.0 } });
 }
 
 vtkSmartPointer<vtkSDFNode> Ellipsoid()
@@ -187,12 +201,7 @@ double RidgeFraction(const Shot& on, const Shot& off, double step, size_t* check
 /** The blob cluster of Examples/scenes/blobs.json at time 0. */
 vtkSmartPointer<vtkSDFNode> BlobCluster()
 {
-  auto blobs = vtkSmartPointer<vtkSDFBlobs>::New();
-  blobs->SetThreshold(-1.0);
-  blobs->AddCenter(-0.6, 0.0, 0.0);
-  blobs->AddCenter(0.6, 0.0, 0.0);
-  blobs->AddCenter(0.0, 1.0, 0.0);
-  return blobs;
+  return Blobs(-1.0, { { -0.6, 0.0, 0.0 }, { 0.6, 0.0, 0.0 }, { 0.0, 1.0, 0.0 } });
 }
 
 /** The twisted column of Examples/scenes/twist.json (time 1.2), with the ball on top. */
@@ -269,18 +278,7 @@ TEST_F(SDFMapperShading, HeadlightCastsNoShadow)
   const double light[3] = { 0.0, 0.0, 1.0 };
   const Shot off = Render(blobs, false, false, eye, light, true);
   const Shot on = Render(blobs, true, false, eye, light, true);
-  size_t checked = 0, darker = 0;
-  for (int j = 0; j < Size; ++j)
-  {
-    for (int i = 0; i < Size; ++i)
-    {
-      if (Interior(off, i, j))
-      {
-        ++checked;
-        darker += off.Image.At(i, j)[0] - on.Image.At(i, j)[0] > 2;
-      }
-    }
-  }
-  EXPECT_GT(checked, 3000u);
-  EXPECT_EQ(darker, 0u) << darker << " of " << checked << " pixels darkened by a headlight";
+  const Unchanged u = CompareLitSide(on, off, 0.0, 2);
+  EXPECT_GT(u.Checked, 3000u);
+  EXPECT_EQ(u.Darker, 0u) << u.Darker << " of " << u.Checked << " pixels darkened by a headlight";
 }
