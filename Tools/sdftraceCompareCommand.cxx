@@ -29,7 +29,7 @@
 #include "vtkSDFNode.h"
 #include "vtkSDFSampler.h"
 #include "vtkSDFScene.h"
-#include "vtkSDFSceneBuilder.h"
+#include "vtkSDFSceneImporter.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
@@ -96,18 +96,18 @@ bool ParseCompareOptions(int argc, char** argv, CompareOptions& o, int& status)
 // Mesh rendering in VTK has neither soft shadows nor ambient occlusion, nor step or
 // distance colouring: compare like with like. Returns whether per-node colours are on
 // (the meshes then get them as vertex colours).
-bool MakeComparable(vtkSDFScene* scene)
+bool MakeComparable(vtkSDFMapper* mapper)
 {
-  scene->SetShadows(false);
-  scene->SetAmbientOcclusion(false);
-  if (scene->GetColoringMode() != vtkSDFScene::SOLID_COLORING &&
-    scene->GetColoringMode() != vtkSDFScene::NODE_COLORING)
+  mapper->SetShadows(false);
+  mapper->SetAmbientOcclusion(false);
+  const int mode = mapper->GetColoringMode();
+  if (mode != vtkSDFMapper::SOLID && mode != vtkSDFMapper::NODES)
   {
     std::cout << "sdftrace: compare uses solid colouring instead of '"
-              << scene->GetColoringModeAsString() << "'\n";
-    scene->SetColoringMode(vtkSDFScene::SOLID_COLORING);
+              << (mode == vtkSDFMapper::STEPS ? "steps" : "distance") << "'\n";
+    mapper->SetColoringModeToSolid();
   }
-  return scene->GetColoringMode() == vtkSDFScene::NODE_COLORING;
+  return mapper->GetColoringMode() == vtkSDFMapper::NODES;
 }
 
 // Image of the window's back buffer after a render.
@@ -206,7 +206,7 @@ private:
   ErrorCounter Errors;
   vtkNew<vtkRenderer> Ren;
   vtkNew<vtkRenderWindow> Win;
-  vtkNew<vtkSDFSceneBuilder> Builder;
+  vtkSmartPointer<vtkSDFSceneImporter> Importer;
   vtkSmartPointer<vtkMapper> SDFMapper;
   vtkSmartPointer<vtkImageData> Traced;
   double TracedMs = 0.0;
@@ -216,17 +216,16 @@ private:
 
 bool Comparison::RenderTraced()
 {
-  this->NodeColors = MakeComparable(this->Scene);
   this->Win->SetOffScreenRendering(1);
   this->Win->AddRenderer(this->Ren);
-  this->Win->SetSize(this->Options.Size[0], this->Options.Size[1]);
-  this->Builder->SetScene(this->Scene);
-  this->Errors.Watch(this->Builder);
-  this->Errors.Watch(this->Builder->GetSDFMapper());
-  if (!this->Builder->Build(this->Ren))
+  this->Importer = ImportScene(this->Scene, this->Win);
+  if (!this->Importer)
   {
     return false;
   }
+  this->Win->SetSize(this->Options.Size[0], this->Options.Size[1]);
+  this->NodeColors = MakeComparable(this->Importer->GetSDFMapper());
+  this->Errors.Watch(this->Importer->GetSDFMapper());
   this->Ren->ResetCameraClippingRange();
   this->TracedMs = TimeFrames(this->Win, this->Options.Frames);
   if (this->Errors.Count)
@@ -234,7 +233,7 @@ bool Comparison::RenderTraced()
     return false;
   }
   this->Traced = Grab(this->Win);
-  this->SDFMapper = this->Builder->GetSDFActor()->GetMapper();
+  this->SDFMapper = this->Importer->GetSDFActor()->GetMapper();
   this->SideBySide->SetAppendAxis(0);
   this->SideBySide->AddInputData(this->Traced);
   this->CSV << "resolution,path,triangles,points,mesh_bytes,grid_bytes,meshing_ms,max_error,"
@@ -290,7 +289,7 @@ bool Comparison::CompareResolution(int n)
   {
     ColorByNodes(mesh, sdf, meshMapper);
   }
-  vtkActor* actor = this->Builder->GetSDFActor();
+  vtkActor* actor = this->Importer->GetSDFActor();
   actor->SetMapper(meshMapper);
   this->Ren->ResetCameraClippingRange();
   const double meshMs = TimeFrames(this->Win, this->Options.Frames);

@@ -26,7 +26,7 @@
 #include "vtkRenderer.h"
 #include "vtkSDFMapper.h"
 #include "vtkSDFScene.h"
-#include "vtkSDFSceneBuilder.h"
+#include "vtkSDFSceneImporter.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataWriter.h"
@@ -135,38 +135,45 @@ bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
   return CheckCamera(p, o.Camera, status);
 }
 
-void ApplyRenderOptions(vtkSDFScene* scene, const RenderOptions& o)
+// The options given override what the importer set from the scene.
+void ApplyRenderOptions(vtkSDFSceneImporter* importer, vtkRenderer* ren, const RenderOptions& o)
 {
-  if (o.HaveTime)
-  {
-    scene->SetTime(o.Time);
-  }
+  vtkSDFMapper* mapper = importer->GetSDFMapper();
   if (o.Coloring >= 0)
   {
-    scene->SetColoringMode(o.Coloring);
+    mapper->SetColoringMode(o.Coloring);
   }
   if (o.HaveBounds)
   {
-    scene->SetRenderBounds(o.Bounds);
+    mapper->SetProxyBounds(o.Bounds);
   }
   if (o.Shadows >= 0)
   {
-    scene->SetShadows(o.Shadows == 1 || o.Shadows == 2 || o.Shadows == 4);
-    scene->SetShadowMaps(o.Shadows >= 3);
+    mapper->SetShadows(o.Shadows == 1 || o.Shadows == 2 || o.Shadows == 4);
+    const bool maps = o.Shadows >= 3;
+    if (maps && !vtkSDFSceneImporter::UsesShadowMaps(ren))
+    {
+      vtkSDFSceneImporter::UseShadowMaps(ren, importer->GetShadowMapResolution());
+    }
+    else if (!maps && vtkSDFSceneImporter::UsesShadowMaps(ren))
+    {
+      ren->SetPass(nullptr);
+    }
   }
   if (o.HaveAO)
   {
-    scene->SetAmbientOcclusion(o.AO);
+    mapper->SetAmbientOcclusion(o.AO);
   }
   if (o.Steps > 0)
   {
-    scene->SetMaxSteps(o.Steps);
+    mapper->SetMaximumSteps(o.Steps);
   }
 }
 
-// The builder has set the scene's camera, its parallel scale included.
-void ApplyCamera(vtkCamera* cam, vtkSDFScene* scene, const RenderOptions& o)
+// The importer has set the scene's camera, its parallel scale included.
+void ApplyCamera(vtkCamera* cam, vtkSDFSceneImporter* importer, const RenderOptions& o)
 {
+  const bool sceneParallel = cam->GetParallelProjection() != 0;
   const std::vector<double>& c = o.Camera;
   if (!c.empty())
   {
@@ -180,8 +187,7 @@ void ApplyCamera(vtkCamera* cam, vtkSDFScene* scene, const RenderOptions& o)
   if (o.Parallel)
   {
     cam->ParallelProjectionOn();
-    if (!scene->GetCameraParallelProjection() &&
-      !(scene->GetHasCamera() && scene->GetHasCameraParallelScale()))
+    if (!sceneParallel && !importer->GetCameraParallelScaleGiven())
     {
       // Frame the same region the perspective view showed at the focal distance.
       cam->SetParallelScale(cam->GetDistance() * std::tan(cam->GetViewAngle() * M_PI / 360.0));
@@ -286,30 +292,31 @@ int RenderCommand(int argc, char** argv)
   {
     return 1;
   }
-  ApplyRenderOptions(scene, o);
+  if (o.HaveTime)
+  {
+    scene->SetTime(o.Time);
+  }
 
   ErrorCounter errors;
   vtkNew<vtkRenderer> ren;
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
   win->AddRenderer(ren);
-  vtkNew<vtkSDFSceneBuilder> builder;
-  builder->SetScene(scene);
-  errors.Watch(builder);
-  errors.Watch(builder->GetSDFMapper());
-  if (!builder->Build(ren))
+  vtkSmartPointer<vtkSDFSceneImporter> importer = ImportScene(scene, win);
+  if (!importer)
   {
     return 1;
   }
+  errors.Watch(importer->GetSDFMapper());
+  ApplyRenderOptions(importer, ren, o);
   // Nothing edits the scene here: its constants can be compiled into the shader.
-  builder->GetSDFMapper()->InlineConstantsOn();
-  int size[2] = { o.Size[0], o.Size[1] };
-  if (size[0] == 0)
+  importer->GetSDFMapper()->InlineConstantsOn();
+  if (o.Size[0] != 0)
   {
-    scene->GetSize(size);
+    win->SetSize(o.Size[0], o.Size[1]);
   }
-  win->SetSize(size[0], size[1]);
-  ApplyCamera(ren->GetActiveCamera(), scene, o);
+  const int size[2] = { win->GetSize()[0], win->GetSize()[1] };
+  ApplyCamera(ren->GetActiveCamera(), importer, o);
   ren->ResetCameraClippingRange();
   win->Render();
   if (errors.Count)

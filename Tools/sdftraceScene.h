@@ -8,37 +8,58 @@
 #include "vtkNew.h"
 #include "vtkSDFDefaultScene.h"
 #include "vtkSDFScene.h"
+#include "vtkSDFSceneImporter.h"
 #include "vtkSmartPointer.h"
 
 #include <iostream>
 #include <string>
 
-/** The scene at path (the default when empty), or nullptr after printing why. */
+/**
+ * The scene at path (the default when empty), or nullptr after printing why. Every
+ * section is checked, as importing it would (vtkSDFSceneImporter::ReadScene), so each
+ * command refuses the same faulty files.
+ */
 inline vtkSmartPointer<vtkSDFScene> LoadSceneOrDefault(const std::string& path)
 {
-  vtkSmartPointer<vtkSDFScene> scene;
+  vtkNew<vtkSDFSceneImporter> importer;
+  vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
+  importer->AddObserver(vtkCommand::ErrorEvent, quiet);
   if (path.empty())
   {
-    scene.TakeReference(vtkSDFDefaultScene::CreateScene());
+    importer->SetScene(vtk::TakeSmartPointer(vtkSDFDefaultScene::CreateScene()));
   }
   else
   {
-    scene = vtkSmartPointer<vtkSDFScene>::New();
-    vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
-    scene->AddObserver(vtkCommand::ErrorEvent, quiet);
-    if (!scene->ReadFromFile(path.c_str()))
-    {
-      // vtkSDFScene::ReadFromFile's errors name the file already.
-      std::cerr << "sdftrace: " << scene->GetLastError() << "\n";
-      return nullptr;
-    }
+    importer->SetFileName(path.c_str());
   }
-  if (!scene || !scene->GetSDF())
+  if (!importer->ReadScene())
   {
-    std::cerr << "sdftrace: the scene has no SDF\n";
+    // The importer's errors name the file already.
+    std::cerr << "sdftrace: " << importer->GetLastError() << "\n";
     return nullptr;
   }
-  return scene;
+  return importer->GetScene();
+}
+
+/**
+ * An importer of scene into win, read; nullptr after printing why. Its mapper and actor
+ * are then the SDF's, and callers may change them before rendering.
+ */
+inline vtkSmartPointer<vtkSDFSceneImporter> ImportScene(vtkSDFScene* scene, vtkRenderWindow* win)
+{
+  auto importer = vtkSmartPointer<vtkSDFSceneImporter>::New();
+  vtkNew<vtkCallbackCommand> quiet; // the error is printed once below
+  importer->AddObserver(vtkCommand::ErrorEvent, quiet);
+  importer->SetScene(scene);
+  importer->SetRenderWindow(win);
+  importer->Read();
+  if (*importer->GetLastError())
+  {
+    std::cerr << "sdftrace: " << importer->GetLastError() << "\n";
+    return nullptr;
+  }
+  importer->RemoveAllObservers();
+  return importer;
 }
 
 #endif

@@ -9,7 +9,7 @@
 // 0..S (points, Velocity, Radius, Id), and particles.pvd listing them at the SDF's times
 // T0 + k DT, so the series lines up with the scene's SDF source in ParaView (which shows
 // the SDF at the scene's time); with --frames N also frame_<step>.png every N steps: the
-// scene as `sdftrace render` draws it (vtkSDFSceneBuilder) plus the balls as sphere
+// scene as `sdftrace render` draws it (vtkSDFSceneImporter) plus the balls as sphere
 // impostors (vtkOpenGLSphereMapper), both depth-tested in one renderer. Runs of more
 // than 100 steps report their progress on stderr. Files are written to a temporary name,
 // checked to the last byte and renamed (sdftraceIO.h); a step whose balls are no longer
@@ -29,6 +29,7 @@
 #include "vtkNew.h"
 #include "vtkOpenGLSphereMapper.h"
 #include "vtkPNGWriter.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -42,7 +43,7 @@
 #include "vtkSDFParticleFilter.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFScene.h"
-#include "vtkSDFSceneBuilder.h"
+#include "vtkSDFSceneImporter.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -158,15 +159,20 @@ vtkSmartPointer<vtkSDFNode> BuildCollider(vtkSDFScene* scene, bool ground, int& 
   }
   auto both = vtkSmartPointer<vtkSDFBoolean>::New();
   both->AddChild(sdf);
-  for (int i = 0; i < scene->GetNumberOfProps(); ++i)
+  // The plane props as the importer makes them (the scene is checked already).
+  vtkNew<vtkSDFSceneImporter> props;
+  props->SetScene(scene);
+  props->ReadScene();
+  for (int i = 0; i < props->GetNumberOfPropActors(); ++i)
   {
-    if (scene->GetPropType(i) != vtkSDFScene::PLANE_PROP)
+    vtkPlaneSource* source = vtkPlaneSource::SafeDownCast(props->GetPropSource(i));
+    if (!source)
     {
       continue;
     }
     double c[3], n[3];
-    scene->GetPropCenter(i, c);
-    scene->GetPropNormal(i, n);
+    source->GetCenter(c);
+    source->GetNormal(n);
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (!(len > 0.0))
     {
@@ -247,19 +253,16 @@ public:
   {
     this->Win->SetOffScreenRendering(1);
     this->Win->AddRenderer(this->Ren);
-    this->Builder->SetScene(scene);
-    errors.Watch(this->Builder);
-    errors.Watch(this->Builder->GetSDFMapper());
-    if (!this->Builder->Build(this->Ren))
+    this->Importer = ImportScene(scene, this->Win);
+    if (!this->Importer)
     {
       return false;
     }
-    int size[2] = { o.Size[0], o.Size[1] };
-    if (size[0] == 0)
+    errors.Watch(this->Importer->GetSDFMapper());
+    if (o.Size[0] != 0)
     {
-      scene->GetSize(size);
+      this->Win->SetSize(o.Size[0], o.Size[1]);
     }
-    this->Win->SetSize(size[0], size[1]);
     this->BallMapper->SetInputConnection(filter->GetOutputPort());
     this->BallMapper->SetScaleArray("Radius");
     this->BallMapper->ScalarVisibilityOff();
@@ -279,7 +282,7 @@ public:
   /** The frame at scene time t to path. */
   bool Write(double t, const std::string& path, ErrorCounter& errors)
   {
-    this->Builder->SetTime(t);
+    this->Importer->UpdateTimeStep(t);
     this->Ren->ResetCameraClippingRange();
     this->Win->Render();
     if (errors.Count)
@@ -297,7 +300,7 @@ public:
 private:
   vtkNew<vtkRenderer> Ren;
   vtkNew<vtkRenderWindow> Win;
-  vtkNew<vtkSDFSceneBuilder> Builder;
+  vtkSmartPointer<vtkSDFSceneImporter> Importer;
   vtkNew<vtkActor> Balls;
   vtkNew<vtkOpenGLSphereMapper> BallMapper;
 };

@@ -8,9 +8,8 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSDFDefaultScene.h"
-#include "vtkSDFMapper.h"
 #include "vtkSDFScene.h"
-#include "vtkSDFSceneBuilder.h"
+#include "vtkSDFSceneImporter.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkWindowToImageFilter.h"
@@ -23,18 +22,24 @@ int main(int argc, char* argv[])
   const char* out = argc > 1 ? argv[1] : "DefaultScene.png";
   vtkSmartPointer<vtkSDFScene> scene;
   scene.TakeReference(vtkSDFDefaultScene::CreateScene());
-  if (argc > 2)
-  {
-    scene->SetTime(std::atof(argv[2]));
-  }
 
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkSDFSceneBuilder> builder;
-  builder->SetScene(scene);
-  if (!builder->Build(renderer))
+  // The scene's SDF actor, props, lights, camera and background, into the window's
+  // renderer (created by the importer, as any vtkImporter does).
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  vtkNew<vtkSDFSceneImporter> importer;
+  importer->SetScene(scene);
+  importer->SetRenderWindow(window);
+  importer->Read();
+  if (*importer->GetLastError())
   {
     return EXIT_FAILURE;
   }
+  if (argc > 2)
+  {
+    importer->UpdateTimeStep(std::atof(argv[2]));
+  }
+  vtkRenderer* renderer = importer->GetRenderer();
 
   // One more ordinary mesh, pushed into the column: the depth test sorts it out.
   vtkNew<vtkSphereSource> ball;
@@ -49,9 +54,6 @@ int main(int argc, char* argv[])
   ballActor->GetProperty()->SetColor(0.95, 0.9, 0.3);
   renderer->AddActor(ballActor);
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->AddRenderer(renderer);
   window->SetSize(400, 300);
   window->Render();
 

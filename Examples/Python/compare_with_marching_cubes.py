@@ -49,32 +49,30 @@ def main():
     args = parser.parse_args()
     resolutions = [int(r) for r in args.resolutions.split(",")]
 
-    if args.scene:
-        scene = sdftrace.vtkSDFScene()
-        if not scene.ReadFromFile(args.scene):
-            sys.exit("cannot read %s: %s" % (args.scene, scene.GetLastError()))
-    else:
-        scene = sdftrace.vtkSDFDefaultScene.CreateScene()
-    # A VTK mesh gets neither soft shadows nor ambient occlusion: compare like with like.
-    scene.SetShadows(False)
-    scene.SetAmbientOcclusion(False)
-    scene.SetColoringMode(sdftrace.vtkSDFScene.SOLID_COLORING)
-    sdf = scene.GetSDF()
-
     ren = vtkRenderer()
     win = vtkRenderWindow()
     win.SetOffScreenRendering(1)
     win.AddRenderer(ren)
+    importer = sdftrace.vtkSDFSceneImporter()
+    if args.scene:
+        importer.SetFileName(args.scene)
+    else:
+        importer.SetScene(sdftrace.vtkSDFDefaultScene.CreateScene())
+    importer.SetRenderWindow(win)
+    importer.Read()
+    if importer.GetLastError():
+        sys.exit("cannot import the scene: %s" % importer.GetLastError())
     win.SetSize(*args.size)
-    builder = sdftrace.vtkSDFSceneBuilder()
-    builder.SetScene(scene)
-    if not builder.Build(ren):
-        sys.exit("the scene could not be built")
+    sdf = importer.GetScene().GetSDF()
+    actor = importer.GetSDFActor()
+    sdf_mapper = actor.GetMapper()
+    # A VTK mesh gets neither soft shadows nor ambient occlusion: compare like with like.
+    sdf_mapper.SetShadows(False)
+    sdf_mapper.SetAmbientOcclusion(False)
+    sdf_mapper.SetColoringModeToSolid()
     ren.ResetCameraClippingRange()
     traced_ms = frame_ms(win)
     traced = grab(win)
-    actor = builder.GetSDFActor()
-    sdf_mapper = actor.GetMapper()
 
     rows = ["resolution,triangles,mesh_kib,meshing_ms,max_error,rms_error,traced_frame_ms,"
             "mesh_frame_ms,mean_image_difference"]

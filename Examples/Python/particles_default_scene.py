@@ -36,10 +36,12 @@ ren = vtkRenderer()
 win = vtkRenderWindow()
 win.SetOffScreenRendering(1)
 win.AddRenderer(ren)
-builder = sdftrace.vtkSDFSceneBuilder()
-builder.SetScene(scene)
-if not builder.Build(ren):
-    sys.exit("could not build the scene")
+importer = sdftrace.vtkSDFSceneImporter()   # the scene's actors, lights and camera
+importer.SetScene(scene)
+importer.SetRenderWindow(win)
+importer.Read()
+if importer.GetLastError():
+    sys.exit("could not import the scene: " + importer.GetLastError())
 win.SetSize(640, 480)
 
 balls = sdftrace.vtkSDFParticleFilter()
@@ -64,11 +66,12 @@ actor.GetProperty().SetColor(0.85, 0.88, 0.95)
 actor.GetProperty().SetSpecular(0.4)
 ren.AddActor(actor)
 
+t0 = scene.GetTime()
 for step in range(0, 181, 60):
     t = step * balls.GetTimeStep()
     if not balls.UpdateTimeStep(t):
         sys.exit("the simulation failed at step %d" % step)
-    builder.SetTime(scene.GetTime() + t)   # the SDF's animation follows the balls'
+    importer.UpdateTimeStep(t0 + t)   # the SDF's animation follows the balls'
     ren.ResetCameraClippingRange()
     win.Render()
     grab = vtkWindowToImageFilter()

@@ -1,6 +1,6 @@
-// Tests of the JSON scene format: vtkSDFSceneIO (node trees), vtkSDFScene (whole scenes)
-// and vtkSDFDefaultScene (the embedded default scene). Expected values are worked out by
-// hand from the closed-form distances where they are simple.
+// Tests of the JSON scene format: vtkSDFSceneIO (node trees), vtkSDFScene (whole scenes:
+// trees, time and sections) and vtkSDFDefaultScene (the embedded default scene). Expected values
+// are worked out by hand from the closed-form distances where they are simple.
 #include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
@@ -561,86 +561,15 @@ const BadInput BadScenes[] = {
   { R"J({"sdf": {"type": "sphere", "radius": 1e999}})J",
     "invalid JSON: number overflow parsing '1e999'" },
   { "", "invalid JSON at byte 1" },
-  // scene sections
+  // scene keys, time, and the colour SDF: the world sections are the importer's
+  // (Testing/Rendering/TestSDFSceneImporter.cxx)
   { R"J([1])J", "(root): expected a scene object, got an array" },
   { R"J({"time": 1})J", "/sdf: missing: a scene needs an \"sdf\" node" },
   { R"J({"sdf": {"type": "sphere"}, "camra": {}})J", "/camra: unknown scene key 'camra'" },
   { R"J({"sdf": {"type": "sphere"}, "time": "soon"})J",
     "/time: expected a finite number, got a string" },
-  { R"J({"sdf": {"type": "sphere"}, "camera": {"viewAngle": 200}})J",
-    "/camera/viewAngle: must be an angle in (0, 180) degrees, got 200" },
-  { R"J({"sdf": {"type": "sphere"}, "camera": {"position": [0, 0, 0]}})J",
-    "/camera/focalPoint: must differ from the camera position" },
-  { R"J({"sdf": {"type": "sphere"}, "camera": {"viewUp": [0, 0, 0]}})J",
-    "/camera/viewUp: must not be the zero vector" },
-  { R"J({"sdf": {"type": "sphere"}, "camera": {"parallel": 1}})J",
-    "/camera/parallel: expected true or false, got a number" },
-  { R"J({"sdf": {"type": "sphere"}, "camera": {"zoom": 2}})J",
-    "/camera/zoom: unknown key 'zoom' for a camera" },
-  { R"J({"sdf": {"type": "sphere"}, "camera": [1]})J",
-    "/camera: expected a camera object, got an array" },
-  { R"J({"sdf": {"type": "sphere"}, "lights": {}})J",
-    "/lights: expected an array of lights, got an object" },
-  { R"J({"sdf": {"type": "sphere"}, "lights": [{"type": "headlight"}, {"type": "spot"}]})J",
-    "/lights/1/type: unknown light type 'spot' (expected headlight, camera or scene)" },
-  { R"J({"sdf": {"type": "sphere"}, "lights": [{"intensity": -1}]})J",
-    "/lights/0/intensity: must be a non-negative number, got -1" },
-  { R"J({"sdf": {"type": "sphere"}, "lights": [{"coneAngle": 0}]})J",
-    "/lights/0/coneAngle: must be an angle in (0, 180] degrees, got 0" },
-  { R"J({"sdf": {"type": "sphere"}, "lights": [{"position": [1, 2, 3], "focalPoint": [1, 2, 3]}]})J",
-    "/lights/0/focalPoint: must differ from the light position" },
-  { R"J({"sdf": {"type": "sphere"}, "lights": [{"color": [1, 1, 1, 1]}]})J",
-    "/lights/0/color: expected an array of 3 numbers, got 4 items" },
-  { R"J({"sdf": {"type": "sphere"}, "material": {"specular": 2}})J",
-    "/material/specular: must be a number in [0, 1], got 2" },
-  { R"J({"sdf": {"type": "sphere"}, "material": {"specularPower": 200}})J",
-    "/material/specularPower: must be a number in [0, 128], got 200" },
-  { R"J({"sdf": {"type": "sphere"}, "material": {"shininess": 2}})J",
-    "/material/shininess: unknown key 'shininess' for a material" },
-  { R"J({"sdf": {"type": "sphere"}, "coloring": {"mode": "rainbow"}})J",
-    "/coloring/mode: unknown coloring mode 'rainbow' (expected solid, nodes, steps or distance)" },
-  { R"J({"sdf": {"type": "sphere"}, "coloring": {"mode": "distance"}})J",
-    "/coloring/colorSDF: \"distance\" coloring needs a colorSDF node" },
   { R"J({"sdf": {"type": "sphere"}, "coloring": {"mode": "distance", "colorSDF": {"type": "sphere", "radius": 0}}})J",
     "/coloring/colorSDF/radius: must be a positive number, got 0" },
-  { R"J({"sdf": {"type": "sphere"}, "coloring": {"scalarRange": [1, 0]}})J",
-    "/coloring/scalarRange: the minimum must be below the maximum, got [1, 0]" },
-  { R"J({"sdf": {"type": "sphere"}, "render": {"size": [800]}})J",
-    "/render/size: expected an array of 2 integers [width, height], got 1 items" },
-  { R"J({"sdf": {"type": "sphere"}, "render": {"size": [800, 60.5]}})J",
-    "/render/size/1: must be an integer >= 1, got 60.5" },
-  { R"J({"sdf": {"type": "sphere"}, "render": {"maxSteps": 0}})J",
-    "/render/maxSteps: must be an integer >= 1, got 0" },
-  { R"J({"sdf": {"type": "sphere"}, "render": {"shadows": "yes"}})J",
-    "/render/shadows: expected true, false, \"off\", \"soft\", \"map\" or \"both\", got \"yes\"" },
-  { R"J({"sdf": {"type": "sphere"}, "camera": {"position": [0, 0, 5], "focalPoint": [0, 0, 0], "viewUp": [0, 0, 2]}})J",
-    "/camera/viewUp: must not be parallel to the view direction (focalPoint - position)" },
-  { R"J({"sdf": {"type": "sphere"}, "render": {"shadows": 1}})J",
-    "/render/shadows: expected true, false, \"off\", \"soft\", \"map\" or \"both\", got a number" },
-  { R"J({"sdf": {"type": "sphere"}, "render": {"bounds": [0, 1, 0, 1, 2, 1]}})J",
-    "/render/bounds: must be [xmin, xmax, ymin, ymax, zmin, zmax] with each min below its max" },
-  { R"J({"sdf": {"type": "sphere"}, "render": {"background": [0, 0, -1]}})J",
-    "/render/background/2: must be a number in [0, 1], got -1" },
-  { R"J({"sdf": {"type": "sphere"}, "props": {}})J",
-    "/props: expected an array of props, got an object" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"radius": 1}]})J",
-    "/props/0: missing prop \"type\"" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "torus"}]})J",
-    "/props/0/type: unknown prop type 'torus' (expected plane, sphere, cube, cylinder or file)" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "sphere"}, {"type": "cube", "radius": 1}]})J",
-    "/props/1/radius: unknown key 'radius' for a cube prop" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "plane", "size": [1, 2, 3]}]})J",
-    "/props/0/size: expected an array of 2 numbers, got 3 items" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "cube", "size": [1, 0, 3]}]})J",
-    "/props/0/size/1: must be a positive number, got 0" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "sphere", "resolution": 2}]})J",
-    "/props/0/resolution: must be an integer >= 3, got 2" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "file"}]})J",
-    "/props/0/path: missing: a file prop needs a path" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "file", "path": ""}]})J",
-    "/props/0/path: expected a file name" },
-  { R"J({"sdf": {"type": "sphere"}, "props": [{"type": "cylinder", "opacity": 1.5}]})J",
-    "/props/0/opacity: must be a number in [0, 1], got 1.5" },
 };
 }
 
@@ -757,161 +686,79 @@ TEST(SDFScene, FailedReadLeavesTheSceneUnchanged)
     "render": {"maxSteps": 99}})J"))
     << scene->GetLastError();
   vtkSDFNode* sdf = scene->GetSDF();
-  EXPECT_FALSE(scene->ReadFromString(R"J({"sdf": {"type": "box"}, "render": {"maxSteps": -5}})J"));
+  EXPECT_FALSE(scene->ReadFromString(R"J({"sdf": {"type": "box", "size": [1, -2, 1]}})J"));
   EXPECT_EQ(scene->GetSDF(), sdf);
-  EXPECT_EQ(scene->GetMaxSteps(), 99);
+  EXPECT_EQ(scene->GetSection("render"), R"J({"maxSteps":99})J");
   EXPECT_EQ(scene->GetTime(), 3.0);
   EXPECT_STRNE(scene->GetLastError(), "");
   ASSERT_TRUE(scene->ReadFromString(R"J({"sdf": {"type": "box"}})J"));
   EXPECT_STREQ(scene->GetLastError(), "");
   EXPECT_STREQ(scene->GetSDF()->GetNodeType(), "box");
-  // Missing sections take their defaults.
-  EXPECT_EQ(scene->GetMaxSteps(), 256);
+  // Missing sections are missing; the time takes its default.
+  EXPECT_EQ(scene->GetSection("render"), "");
   EXPECT_EQ(scene->GetTime(), 0.0);
-  EXPECT_FALSE(scene->GetHasCamera());
-  EXPECT_EQ(scene->GetNumberOfLights(), 0);
 }
 
 //------------------------------------------------------------------------------
-TEST(SDFScene, RoundTripEverySetting)
+// The scene keeps the trees, the time and the world sections; writing gives the trees as
+// they are now and the sections as read (the importer's test checks what they mean).
+TEST(SDFScene, RoundTripEverySection)
 {
   const char* json = R"J({
     "sdf": {"type": "sphere", "radius": "2+sin(t)", "color": [0.5, 0.25, 1]},
     "time": 1.25,
     "camera": {"position": [1, 2, 30], "focalPoint": [0, 1, 0], "viewUp": [0, 0, 1],
       "viewAngle": 40, "parallel": true, "parallelScale": 12.5},
-    "lights": [
-      {"type": "headlight", "color": [1, 0.9, 0.8], "intensity": 0.5},
-      {"type": "camera", "position": [1, 1, 1], "focalPoint": [0, 0, 0], "color": [1, 1, 1],
-        "intensity": 0.25, "positional": true, "coneAngle": 45},
-      {"type": "scene", "position": [0, 50, 0], "focalPoint": [0, 0, 0.5], "color": [0.2, 0.3, 0.4],
-        "intensity": 2, "positional": false, "coneAngle": 180}
-    ],
-    "material": {"color": [0.1, 0.2, 0.3], "ambient": 0.15, "diffuse": 0.7, "specular": 0.4,
-      "specularPower": 64, "opacity": 0.8},
+    "lights": [{"type": "headlight", "color": [1, 0.9, 0.8], "intensity": 0.5}],
+    "material": {"color": [0.1, 0.2, 0.3], "specularPower": 64},
     "coloring": {"mode": "distance", "colorSDF": {"type": "plane", "offset": -1},
       "scalarRange": [-2, 5.5]},
-    "render": {"size": [1024, 768], "background": [0, 0.1, 0.2], "shadows": true,
-      "ambientOcclusion": true, "maxSteps": 512, "lightKit": true},
-    "props": [
-      {"type": "plane", "center": [0, -3, 0], "normal": [0, 1, 0.5], "size": [40, 30],
-        "resolution": 4, "color": [0.6, 0.6, 0.6], "opacity": 1},
-      {"type": "sphere", "center": [3, 0, 0], "radius": 1.5, "resolution": 24,
-        "color": [1, 0, 0], "opacity": 0.5},
-      {"type": "cube", "center": [-3, 0, 0], "size": [1, 2, 3], "color": [0, 1, 0], "opacity": 1},
-      {"type": "cylinder", "center": [0, 0, 3], "radius": 0.5, "height": 4, "normal": [1, 0, 0],
-        "resolution": 16, "color": [0, 0, 1], "opacity": 1},
-      {"type": "file", "path": "meshes/bunny.vtp", "color": [1, 1, 0], "opacity": 0.25}
-    ]
+    "render": {"size": [1024, 768], "shadows": "both", "bounds": [-1, 1, -2, 2, -3, 3]},
+    "props": [{"type": "file", "path": "meshes/bunny.vtp", "color": [1, 1, 0], "opacity": 0.25}]
 })J";
   vtkNew<vtkSDFScene> scene;
   ASSERT_TRUE(scene->ReadFromString(json)) << scene->GetLastError();
   EXPECT_EQ(scene->GetTime(), 1.25);
   EXPECT_EQ(scene->GetSDF()->GetTime(), 1.25);
   EXPECT_NEAR(scene->GetSDF()->GetParameter("radius"), 2 + std::sin(1.25), 1e-12);
-  EXPECT_TRUE(scene->GetHasCamera());
-  EXPECT_EQ(scene->GetCameraPosition()[2], 30.0);
-  EXPECT_EQ(scene->GetCameraViewUp()[2], 1.0);
-  EXPECT_EQ(scene->GetCameraViewAngle(), 40.0);
-  EXPECT_TRUE(scene->GetCameraParallelProjection());
-  EXPECT_EQ(scene->GetCameraParallelScale(), 12.5);
-  ASSERT_EQ(scene->GetNumberOfLights(), 3);
-  EXPECT_EQ(scene->GetLightType(0), vtkSDFScene::HEADLIGHT);
-  EXPECT_EQ(scene->GetLightType(1), vtkSDFScene::CAMERA_LIGHT);
-  EXPECT_EQ(scene->GetLightType(2), vtkSDFScene::SCENE_LIGHT);
-  EXPECT_EQ(scene->GetLightIntensity(0), 0.5);
-  EXPECT_TRUE(scene->GetLightPositional(1));
-  EXPECT_EQ(scene->GetLightConeAngle(1), 45.0);
-  double v[3];
-  scene->GetLightFocalPoint(2, v);
-  EXPECT_EQ(v[2], 0.5);
-  scene->GetLightColor(2, v);
-  EXPECT_EQ(v[1], 0.3);
-  EXPECT_EQ(scene->GetMaterialColor()[2], 0.3);
-  EXPECT_EQ(scene->GetAmbient(), 0.15);
-  EXPECT_EQ(scene->GetDiffuse(), 0.7);
-  EXPECT_EQ(scene->GetSpecular(), 0.4);
-  EXPECT_EQ(scene->GetSpecularPower(), 64.0);
-  EXPECT_EQ(scene->GetOpacity(), 0.8);
-  EXPECT_EQ(scene->GetColoringMode(), vtkSDFScene::DISTANCE_COLORING);
   ASSERT_TRUE(scene->GetColorSDF());
   EXPECT_STREQ(scene->GetColorSDF()->GetNodeType(), "plane");
   EXPECT_EQ(scene->GetColorSDF()->GetTime(), 1.25);
-  EXPECT_EQ(scene->GetScalarRange()[0], -2.0);
-  EXPECT_EQ(scene->GetSize()[0], 1024);
-  EXPECT_EQ(scene->GetSize()[1], 768);
-  EXPECT_EQ(scene->GetBackground()[2], 0.2);
-  EXPECT_TRUE(scene->GetShadows());
-  EXPECT_TRUE(scene->GetAmbientOcclusion());
-  EXPECT_TRUE(scene->GetLightKit());
-  EXPECT_EQ(scene->GetMaxSteps(), 512);
-  ASSERT_EQ(scene->GetNumberOfProps(), 5);
-  EXPECT_EQ(scene->GetPropType(0), vtkSDFScene::PLANE_PROP);
-  scene->GetPropSize(0, v);
-  EXPECT_EQ(v[0], 40.0);
-  EXPECT_EQ(v[1], 30.0);
-  scene->GetPropNormal(0, v);
-  EXPECT_EQ(v[2], 0.5);
-  EXPECT_EQ(scene->GetPropResolution(0), 4);
-  EXPECT_EQ(scene->GetPropRadius(1), 1.5);
-  EXPECT_EQ(scene->GetPropOpacity(1), 0.5);
-  scene->GetPropSize(2, v);
-  EXPECT_EQ(v[2], 3.0);
-  EXPECT_EQ(scene->GetPropHeight(3), 4.0);
-  EXPECT_EQ(scene->GetPropType(4), vtkSDFScene::FILE_PROP);
-  EXPECT_STREQ(scene->GetPropPath(4), "meshes/bunny.vtp");
-  EXPECT_STREQ(vtkSDFScene::GetPropTypeAsString(scene->GetPropType(3)), "cylinder");
-  EXPECT_STREQ(scene->GetColoringModeAsString(), "distance");
+  EXPECT_EQ(scene->GetSection("camera"),
+    R"J({"position":[1,2,30],"focalPoint":[0,1,0],"viewUp":[0,0,1],"viewAngle":40,"parallel":true,"parallelScale":12.5})J");
+  EXPECT_EQ(scene->GetSection("render"),
+    R"J({"size":[1024,768],"shadows":"both","bounds":[-1,1,-2,2,-3,3]})J");
+  // The coloring section gives its colour SDF as the tree writes it.
+  EXPECT_NE(scene->GetSection("coloring").find(R"J("colorSDF":{"type":"plane","normal")J"),
+    std::string::npos)
+    << scene->GetSection("coloring");
+  EXPECT_EQ(scene->GetSection("nonsense"), "");
 
   const std::string text = scene->WriteToString();
   vtkNew<vtkSDFScene> back;
   ASSERT_TRUE(back->ReadFromString(text)) << back->GetLastError() << "\n" << text;
   EXPECT_EQ(back->WriteToString(), text);
   EXPECT_NE(text.find(R"J("radius": "2+sin(t)")J"), std::string::npos) << text;
+  for (const char* name : { "camera", "lights", "material", "coloring", "render", "props" })
+  {
+    EXPECT_EQ(back->GetSection(name), scene->GetSection(name)) << name;
+  }
+  // Sections are written in the format's order, after the tree and the time.
+  EXPECT_LT(text.find("\"sdf\""), text.find("\"time\""));
+  EXPECT_LT(text.find("\"time\""), text.find("\"camera\""));
+  EXPECT_LT(text.find("\"material\""), text.find("\"props\""));
 
-  // ShallowCopy shares the trees and copies the rest; SetTime reaches both trees.
-  vtkNew<vtkSDFScene> copy;
-  copy->ShallowCopy(back);
-  EXPECT_EQ(copy->GetSDF(), back->GetSDF());
-  EXPECT_EQ(copy->WriteToString(), text);
-  copy->SetTime(2.0);
+  // SetTime reaches both trees, and what is written follows.
+  back->SetTime(2.0);
   EXPECT_EQ(back->GetSDF()->GetTime(), 2.0);
   EXPECT_EQ(back->GetColorSDF()->GetTime(), 2.0);
-  EXPECT_NEAR(Eval(copy->GetSDF(), 0, 0, 0), -(2 + std::sin(2.0)), 1e-5);
-}
-
-// "shadows" takes the booleans it always did (soft shadows) and the modes with shadow
-// maps; "bounds" is the box to trace. Both survive writing and reading back.
-TEST(SDFScene, ShadowModesAndBoundsRoundTrip)
-{
-  struct Mode
-  {
-    const char* Text;
-    bool Soft;
-    bool Maps;
-  };
-  const Mode modes[] = { { "false", false, false }, { "true", true, false },
-    { "\"off\"", false, false }, { "\"soft\"", true, false }, { "\"map\"", false, true },
-    { "\"both\"", true, true } };
-  for (const Mode& m : modes)
-  {
-    vtkNew<vtkSDFScene> scene;
-    ASSERT_TRUE(scene->ReadFromString(std::string(R"J({"sdf": {"type": "plane"}, "render": )J") +
-      R"J({"bounds": [-1, 1, -2, 2, -3, 3], "shadows": )J" + m.Text + "}}"))
-      << m.Text;
-    EXPECT_EQ(scene->GetShadows(), m.Soft) << m.Text;
-    EXPECT_EQ(scene->GetShadowMaps(), m.Maps) << m.Text;
-    vtkNew<vtkSDFScene> again;
-    ASSERT_TRUE(again->ReadFromString(scene->WriteToString())) << scene->WriteToString();
-    EXPECT_EQ(again->GetShadows(), m.Soft) << m.Text;
-    EXPECT_EQ(again->GetShadowMaps(), m.Maps) << m.Text;
-    const double* b = again->GetRenderBounds();
-    EXPECT_TRUE(b[0] == -1 && b[1] == 1 && b[2] == -2 && b[3] == 2 && b[4] == -3 && b[5] == 3);
-  }
+  EXPECT_NEAR(Eval(back->GetSDF(), 0, 0, 0), -(2 + std::sin(2.0)), 1e-5);
+  EXPECT_NE(back->WriteToString().find("\"time\": 2,"), std::string::npos);
 }
 
 TEST(SDFScene, BuiltInCode)
 {
+  OutputCapture output;
   vtkNew<vtkSDFScene> scene;
   std::string error;
   NodePtr sphere = Read(R"J({"type": "sphere", "radius": "1+t"})J", error);
@@ -920,25 +767,43 @@ TEST(SDFScene, BuiltInCode)
   scene->SetSDF(sphere);
   EXPECT_EQ(sphere->GetTime(), 1.0); // the scene's time is imposed on its tree
   EXPECT_NEAR(Eval(sphere, 0, 0, 0), -2.0, 1e-6);
-  const int light = scene->AddLight(vtkSDFScene::HEADLIGHT);
-  scene->SetLightIntensity(light, 0.75);
-  const int prop = scene->AddProp(vtkSDFScene::SPHERE_PROP);
-  scene->SetPropRadius(prop, 2.0);
-  EXPECT_EQ(scene->GetPropResolution(prop), 32);
-  scene->SetHasCamera(true);
-  scene->SetCameraPosition(0, 0, 10);
+  EXPECT_TRUE(scene->SetSection("lights", R"J([{"type": "headlight", "intensity": 0.75}])J"));
+  EXPECT_TRUE(scene->SetSection("camera", R"J({"position": [0, 0, 10]})J"));
+  // A coloring section's colorSDF becomes the colour SDF, at the scene's time.
+  EXPECT_TRUE(scene->SetSection(
+    "coloring", R"J({"mode": "distance", "colorSDF": {"type": "sphere", "radius": "2*t"}})J"));
+  ASSERT_TRUE(scene->GetColorSDF());
+  EXPECT_EQ(scene->GetColorSDF()->GetParameter("radius"), 2.0);
   vtkNew<vtkSDFScene> back;
   ASSERT_TRUE(back->ReadFromString(scene->WriteToString())) << back->GetLastError();
-  EXPECT_EQ(back->GetLightIntensity(0), 0.75);
-  EXPECT_EQ(back->GetPropRadius(0), 2.0);
-  EXPECT_EQ(back->GetCameraPosition()[2], 10.0);
+  EXPECT_EQ(back->GetSection("lights"), R"J([{"type":"headlight","intensity":0.75}])J");
+  EXPECT_EQ(back->GetSection("camera"), R"J({"position":[0,0,10]})J");
   EXPECT_EQ(back->GetTime(), 1.0);
-  // Bad indices are reported, not undefined behaviour.
-  OutputCapture output;
-  EXPECT_EQ(scene->GetLightIntensity(5), 0.0);
-  scene->SetPropRadius(-1, 1.0);
-  EXPECT_EQ(scene->AddLight(42), -1);
+  ASSERT_TRUE(back->GetColorSDF());
+  EXPECT_STREQ(back->GetColorSDF()->GetParameterExpression("radius", 0), "2*t");
+  EXPECT_EQ(output.Count(), 0) << output.Last();
+
+  // Bad names, bad JSON and bad colour SDFs are refused with the pointer, the scene kept.
+  EXPECT_FALSE(scene->SetSection("camra", "{}"));
+  EXPECT_NE(
+    std::string(scene->GetLastError()).find("'camra' is not a scene section"), std::string::npos)
+    << scene->GetLastError();
+  EXPECT_FALSE(scene->SetSection("camera", "{\"position\": [0, 0,"));
+  EXPECT_EQ(std::string(scene->GetLastError()).compare(0, 27, "/camera: invalid JSON at by"), 0)
+    << scene->GetLastError();
+  EXPECT_FALSE(scene->SetSection("coloring", R"J({"colorSDF": {"type": "sphre"}})J"));
+  EXPECT_EQ(std::string(scene->GetLastError()),
+    "/coloring/colorSDF: unknown node type 'sphre' (did you mean 'sphere'?)");
+  EXPECT_EQ(scene->GetSection("camera"), R"J({"position":[0,0,10]})J");
+  ASSERT_TRUE(scene->GetColorSDF());
+  EXPECT_STREQ(scene->GetColorSDF()->GetNodeType(), "sphere");
   EXPECT_EQ(output.Count(), 3);
+  // "" removes a section; removing the coloring removes its colour SDF.
+  EXPECT_TRUE(scene->SetSection("coloring", ""));
+  EXPECT_EQ(scene->GetColorSDF(), nullptr);
+  EXPECT_EQ(scene->WriteToString().find("coloring"), std::string::npos);
+  EXPECT_TRUE(vtkSDFScene::IsSectionName("props"));
+  EXPECT_FALSE(vtkSDFScene::IsSectionName("sdf"));
 }
 
 //------------------------------------------------------------------------------
@@ -1009,79 +874,10 @@ TEST(SDFDefaultScene, ParsesAndMatchesTheSeed)
   EXPECT_NEAR(Eval(sdf, 9 * std::cos(a2), 2, -9 * std::sin(a2)), blendValue / twistL, 1e-4);
   EXPECT_GT(std::fabs(Eval(sdf, 9, 2, 0) - blendValue / twistL), 1e-3);
 
-  // Props: a ground plane at the column's foot and a sphere half inside the blend.
-  ASSERT_EQ(scene->GetNumberOfProps(), 2);
-  EXPECT_EQ(scene->GetPropType(0), vtkSDFScene::PLANE_PROP);
-  double c[3], s[3];
-  scene->GetPropCenter(0, c);
-  scene->GetPropSize(0, s);
-  EXPECT_EQ(c[1], -20.5);
-  EXPECT_EQ(s[0], 80.0);
-  EXPECT_EQ(s[1], 80.0);
-  EXPECT_NEAR(Eval(sdf, 0, -20.5, 0), 0.0, 1e-4); // the column stands on it
-  EXPECT_EQ(scene->GetPropType(1), vtkSDFScene::SPHERE_PROP);
-  scene->GetPropCenter(1, c);
-  EXPECT_NEAR(scene->GetPropRadius(1), 2.5, 1e-12);
-  EXPECT_NEAR(Eval(sdf, c[0], c[1], c[2]), 0.0, 0.05); // its centre on the blend's surface
-
-  // Camera, lights and render settings.
-  EXPECT_TRUE(scene->GetHasCamera());
-  EXPECT_EQ(scene->GetCameraViewAngle(), 30.0);
-  EXPECT_TRUE(scene->GetLightKit());
-  ASSERT_GE(scene->GetNumberOfLights(), 1);
-  EXPECT_EQ(scene->GetLightType(0), vtkSDFScene::SCENE_LIGHT);
-  double lp[3];
-  scene->GetLightPosition(0, lp);
-  EXPECT_GT(lp[1], 20.5); // above the scene
-  EXPECT_TRUE(scene->GetShadows());
-  EXPECT_TRUE(scene->GetAmbientOcclusion());
-  EXPECT_EQ(scene->GetSize()[0], 800);
-  EXPECT_EQ(scene->GetSize()[1], 600);
-  EXPECT_EQ(scene->GetMaxSteps(), 256);
-  EXPECT_EQ(scene->GetColoringMode(), vtkSDFScene::NODE_COLORING);
-
-  // The camera sees the whole column and the blend: every corner of the column and
-  // points around the torus lie within the view angle (vertical, 30 degrees) and the
-  // horizontal angle of an 800 x 600 image.
-  const double* eye = scene->GetCameraPosition();
-  const double* focal = scene->GetCameraFocalPoint();
-  const double* up = scene->GetCameraViewUp();
-  auto normalize = [](double v[3])
-  {
-    const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    v[0] /= l;
-    v[1] /= l;
-    v[2] /= l;
-  };
-  double d[3] = { focal[0] - eye[0], focal[1] - eye[1], focal[2] - eye[2] };
-  normalize(d);
-  double right[3] = { d[1] * up[2] - d[2] * up[1], d[2] * up[0] - d[0] * up[2],
-    d[0] * up[1] - d[1] * up[0] };
-  normalize(right);
-  const double vertical[3] = { right[1] * d[2] - right[2] * d[1], right[2] * d[0] - right[0] * d[2],
-    right[0] * d[1] - right[1] * d[0] };
-  const double pi = 3.14159265358979323846;
-  const double tanV = std::tan(scene->GetCameraViewAngle() / 2 * pi / 180);
-  const double tanH = tanV * scene->GetSize()[0] / scene->GetSize()[1];
-  std::vector<std::array<double, 3>> points;
-  for (double x : { -3.5, 3.5 })
-    for (double y : { -20.5, 20.5 })
-      for (double z : { -3.5, 3.5 })
-        points.push_back({ x, y, z });
-  for (int i = 0; i < 24; ++i)
-  {
-    points.push_back({ 8 * std::cos(i * pi / 12), 3.5, 8 * std::sin(i * pi / 12) });
-    points.push_back({ 8 * std::cos(i * pi / 12), -3.5, 8 * std::sin(i * pi / 12) });
-  }
-  for (const auto& p : points)
-  {
-    const double q[3] = { p[0] - eye[0], p[1] - eye[1], p[2] - eye[2] };
-    const double depth = q[0] * d[0] + q[1] * d[1] + q[2] * d[2];
-    const double h = q[0] * right[0] + q[1] * right[1] + q[2] * right[2];
-    const double v = q[0] * vertical[0] + q[1] * vertical[1] + q[2] * vertical[2];
-    EXPECT_LT(std::fabs(v) / depth, tanV) << p[0] << " " << p[1] << " " << p[2];
-    EXPECT_LT(std::fabs(h) / depth, tanH) << p[0] << " " << p[1] << " " << p[2];
-  }
+  // Its ground plane (a prop) is where the column stands; the props, camera and lights
+  // are the importer's (Testing/Rendering/TestSDFSceneImporter.cxx).
+  EXPECT_NE(scene->GetSection("props").find(R"J("center":[0,-20.5,0])J"), std::string::npos);
+  EXPECT_NEAR(Eval(sdf, 0, -20.5, 0), 0.0, 1e-4);
 
   // Writing the default scene gives its text back.
   EXPECT_EQ(scene->WriteToString(), vtkSDFDefaultScene::GetJSON());
@@ -1165,32 +961,31 @@ TEST(SDFScene, WriteToFileIsAtomic)
 }
 
 //------------------------------------------------------------------------------
-TEST(SDFScene, RelativePropPathsFollowTheSceneFile)
+TEST(SDFScene, RelativePathsFollowTheSceneFile)
 {
   const fs::path dir = TempDir("paths");
   fs::create_directories(dir / "sub");
   std::ofstream(dir / "sub" / "scene.json") << R"J({"sdf": {"type": "sphere"}, "props": [
-    {"type": "file", "path": "meshes/bunny.vtp"},
-    {"type": "file", "path": "../up.stl"},
-    {"type": "file", "path": "/abs/olute.obj"}]})J";
+    {"type": "file", "path": "meshes/bunny.vtp"}]})J";
   vtkNew<vtkSDFScene> scene;
   ASSERT_TRUE(scene->ReadFromFile((dir / "sub" / "scene.json").string().c_str()))
     << scene->GetLastError();
   const fs::path base = fs::absolute(dir / "sub").lexically_normal();
   EXPECT_EQ(fs::path(scene->GetBaseDirectory()), base);
-  EXPECT_STREQ(scene->GetPropPath(0), "meshes/bunny.vtp");
-  EXPECT_EQ(
-    fs::path(scene->GetPropFullPath(0)), (base / "meshes" / "bunny.vtp").lexically_normal());
-  EXPECT_EQ(fs::path(scene->GetPropFullPath(1)), (base / ".." / "up.stl").lexically_normal());
-  EXPECT_EQ(scene->GetPropFullPath(2), "/abs/olute.obj");
+  EXPECT_EQ(fs::path(scene->GetFullPath("meshes/bunny.vtp")),
+    (base / "meshes" / "bunny.vtp").lexically_normal());
+  EXPECT_EQ(fs::path(scene->GetFullPath("../up.stl")), (base / ".." / "up.stl").lexically_normal());
+  EXPECT_EQ(scene->GetFullPath("/abs/olute.obj"), "/abs/olute.obj");
+  EXPECT_EQ(scene->GetFullPath(""), "");
   // Written back as given, relative.
   EXPECT_NE(scene->WriteToString().find(R"J("path": "meshes/bunny.vtp")J"), std::string::npos);
   // From a string, relative paths stay relative to the base directory set by the caller.
   vtkNew<vtkSDFScene> fromString;
   ASSERT_TRUE(fromString->ReadFromString(scene->WriteToString()));
-  EXPECT_EQ(fromString->GetPropFullPath(0), "meshes/bunny.vtp");
+  EXPECT_EQ(fromString->GetFullPath("meshes/bunny.vtp"), "meshes/bunny.vtp");
   fromString->SetBaseDirectory("/data");
-  EXPECT_EQ(fs::path(fromString->GetPropFullPath(0)), fs::path("/data/meshes/bunny.vtp"));
+  EXPECT_EQ(
+    fs::path(fromString->GetFullPath("meshes/bunny.vtp")), fs::path("/data/meshes/bunny.vtp"));
 }
 
 //------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 """The sdftrace Python package: build a scene, render it offscreen beside a polydata
-actor, check the depth against geometry, and run the scene IO and filters."""
+actor, check the depth against geometry, import and export scene files, and run the
+scene IO and filters."""
 import math
 import os
 import unittest
@@ -83,11 +84,57 @@ class PythonTest(unittest.TestCase):
         path = os.path.join(os.environ["SDFTRACE_SCENES_DIR"], "csg.json")
         self.assertTrue(scene.ReadFromFile(path), scene.GetLastError())
         self.assertIsNotNone(scene.GetSDF())
+        self.assertIn('"position":[3.5,2.8,4.5]', scene.GetSection("camera"))
         default = sdftrace.vtkSDFDefaultScene.CreateScene()
         self.assertIsNotNone(default.GetSDF())
         bad = sdftrace.vtkSDFScene()
         self.assertFalse(bad.ReadFromString('{"sdf": {"type": "sphre"}}'))
         self.assertIn("/sdf", bad.GetLastError())
+
+    def test_import_export(self):
+        """A scene file into a render window (vtkImporter) and back (vtkExporter)."""
+        import json
+        import tempfile
+        path = os.path.join(os.environ["SDFTRACE_SCENES_DIR"], "csg.json")
+        with open(path) as f:
+            given = json.load(f)
+        win = vtkRenderWindow()
+        win.SetOffScreenRendering(1)
+        importer = sdftrace.vtkSDFSceneImporter()
+        importer.SetFileName(path)
+        importer.SetRenderWindow(win)
+        importer.Read()
+        self.assertEqual(importer.GetLastError(), "")
+        ren = importer.GetRenderer()
+        cam = ren.GetActiveCamera()
+        self.assertEqual(cam.GetPosition(), tuple(given["camera"]["position"]))
+        self.assertEqual(list(win.GetSize()), given["render"]["size"])
+        self.assertEqual(ren.GetActors().GetNumberOfItems(), 1 + len(given["props"]))
+        self.assertEqual(importer.GetSDFMapper().GetColoringMode(), sdftrace.vtkSDFMapper.NODES)
+        importer.UpdateTimeStep(2.0)
+        self.assertEqual(importer.GetScene().GetSDF().GetTime(), 2.0)
+        win.SetSize(64, 48)
+        win.Render()
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "csg.json")
+            exporter = sdftrace.vtkSDFSceneExporter()
+            exporter.SetRenderWindow(win)
+            exporter.SetFileName(out)
+            exporter.Write()
+            self.assertEqual(exporter.GetLastError(), "")
+            with open(out) as f:
+                written = json.load(f)
+        self.assertEqual(written["time"], 2.0)
+        self.assertEqual(written["render"]["size"], [64, 48])
+        for section in ("camera", "material", "coloring", "props"):
+            self.assertEqual(written[section], given[section], section)
+        # A fault in a world section names its JSON pointer.
+        bad = sdftrace.vtkSDFSceneImporter()
+        scene = sdftrace.vtkSDFScene()
+        self.assertTrue(scene.ReadFromString('{"sdf": {"type": "sphere"}, "camera": {"zoom": 2}}'))
+        bad.SetScene(scene)
+        self.assertFalse(bad.ReadScene())
+        self.assertIn("/camera/zoom: unknown key", bad.GetLastError())
 
     def test_filters(self):
         require(self, "Filters", "vtkSDFSampler")

@@ -28,6 +28,7 @@ foreach (_test
     TestSDFMapperCellPicker # vtkCellPicker and vtkPointPicker never see the proxy box
     TestSDFMapperShading   # soft shadows and ambient occlusion: none on convex objects
     TestSDFMapperColoring  # distance colouring, time, the scene through the input
+    TestSDFSceneImporter   # scene files into a render window and back (importer, exporter)
     TestSDFPicker)         # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
     LIBRARIES ${_sdftrace_render_libs} LABELS rendering)
