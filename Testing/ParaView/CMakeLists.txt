@@ -24,7 +24,7 @@ set(_pv_args
   --baselines "${SDFTRACE_TEST_DATA_DIR}"
   --out "${_pv_dir}")
 
-# The VTK path's frames of the same scene (vtkSDFSceneBuilder + vtkSDFMapper, through
+# The VTK path's frames of the same scene (vtkSDFSceneImporter + vtkSDFMapper, through
 # the command-line tool), which the ParaView frames must match.
 add_test(NAME sdftrace.paraview.reference
   COMMAND "${CMAKE_COMMAND}"
