@@ -509,6 +509,33 @@ void vtkSDFSceneImporter::ImportProperties(vtkRenderer* ren)
   {
     UseShadowMaps(ren, this->ShadowMapResolution);
   }
+  if (this->HasTranslucentActor())
+  {
+    UseDepthPeeling(ren);
+  }
+}
+
+bool vtkSDFSceneImporter::HasTranslucentActor()
+{
+  bool translucent = this->SDFActor && this->SDFActor->GetProperty()->GetOpacity() < 1.0;
+  for (const Internals::Prop& prop : this->Internal->Props)
+  {
+    translucent = translucent || prop.Actor->GetProperty()->GetOpacity() < 1.0;
+  }
+  return translucent;
+}
+
+void vtkSDFSceneImporter::UseDepthPeeling(vtkRenderer* ren)
+{
+  // Dual depth peeling sorts every layer (the order-independent default only weights
+  // them); VTK 9.2 peels only in a window without multisampling.
+  ren->SetUseDepthPeeling(1);
+  ren->SetMaximumNumberOfPeels(8);
+  ren->SetOcclusionRatio(0.0);
+  if (ren->GetRenderWindow())
+  {
+    ren->GetRenderWindow()->SetMultiSamples(0);
+  }
 }
 
 void vtkSDFSceneImporter::ImportEnd()

@@ -123,6 +123,14 @@ public:
   /** Whether ren renders through the passes UseShadowMaps() sets. */
   static bool UsesShadowMaps(vtkRenderer* ren);
 
+  /**
+   * Composes translucent actors by dual depth peeling (SetUseDepthPeeling(1), up to 8
+   * peels, no occlusion cut-off) and turns the render window's multisampling off, which
+   * VTK 9.2's peeling needs. Read() calls it when the SDF actor or a prop has an opacity
+   * below 1.
+   */
+  static void UseDepthPeeling(vtkRenderer* ren);
+
   ///@{
   /**
    * The scene's time: UpdateTimeStep(t) sets it on the imported trees and the SDF
@@ -159,6 +167,7 @@ protected:
   bool ReadLights(const std::string& text);
   bool ReadProps(const std::string& text);
   bool LoadPropFiles();
+  bool HasTranslucentActor();
 
   std::string FileName;
   std::string InputString;

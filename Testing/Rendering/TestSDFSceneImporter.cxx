@@ -512,6 +512,38 @@ TEST_F(SDFSceneImporter, ShadowModesAndBoundsRoundTrip)
   }
 }
 
+// A translucent actor turns dual depth peeling on (and multisampling off, which VTK 9.2's
+// peeling needs): a flat red sphere of opacity 0.5 over black shows its front and back
+// layers, 0.5 + 0.5 x 0.5 = 0.75 of red at its centre. An opaque scene keeps the window's
+// multisampling and VTK's default translucency.
+TEST_F(SDFSceneImporter, TranslucentScenesArePeeled)
+{
+  for (const double opacity : { 0.5, 1.0 })
+  {
+    auto win = MakeWindow(100, 100);
+    win->SetMultiSamples(8);
+    vtkNew<vtkSDFSceneImporter> importer;
+    importer->SetInputString(
+      (R"J({"sdf": {"type": "sphere"}, "render": {"size": [100, 100],)J"
+       R"J( "background": [0, 0, 0]}, "material": {"color": [1, 0, 0], "ambient": 1,)J"
+       R"J( "diffuse": 0, "opacity": )J" +
+        std::to_string(opacity) + "}}")
+        .c_str());
+    importer->SetRenderWindow(win);
+    importer->Read();
+    ASSERT_STREQ(importer->GetLastError(), "");
+    vtkRenderer* ren = importer->GetRenderer();
+    const bool translucent = opacity < 1.0;
+    EXPECT_EQ(ren->GetUseDepthPeeling(), translucent ? 1 : 0);
+    EXPECT_EQ(win->GetMultiSamples(), translucent ? 0 : 8);
+    win->Render();
+    const RGBImage img = GrabRGB(win);
+    const unsigned char* centre = img.At(50, 50);
+    EXPECT_NEAR(centre[0], translucent ? 0.75 * 255 : 255, 3) << "opacity " << opacity;
+    EXPECT_EQ(centre[1], 0);
+  }
+}
+
 //------------------------------------------------------------------------------
 // The default scene's camera, lights, props and settings, as imported.
 TEST_F(SDFSceneImporter, DefaultSceneFramesItsScene)
