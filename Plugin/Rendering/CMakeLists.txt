@@ -19,6 +19,7 @@ set(private_headers
 sdftrace_embed_shaders(shader FILES
   "${PROJECT_SOURCE_DIR}/Shaders/trace/sdfTraceDec.glsl"
   "${PROJECT_SOURCE_DIR}/Shaders/trace/sdfTraceImpl.glsl"
+  "${PROJECT_SOURCE_DIR}/Shaders/trace/sdfCoverageImpl.glsl"
   "${PROJECT_SOURCE_DIR}/Shaders/trace/sdfShadeImpl.glsl")
 
 vtk_module_add_module(SDFTrace::Rendering

@@ -32,6 +32,7 @@
 #include "vtkStringArray.h"
 #include "vtk_glew.h"
 
+#include "sdfCoverageImpl.h"
 #include "sdfShadeImpl.h"
 #include "sdfTraceDec.h"
 #include "sdfTraceImpl.h"
@@ -529,12 +530,21 @@ void vtkSDFMapper::ReplaceShaderValues(
   // discard.
   vtkShaderProgram::Substitute(FS, "//VTK::UniformFlow::Impl", "");
 
+  // Multisample coverage writes gl_SampleMask, core in GLSL 4.00 and an extension of the
+  // GLSL 1.50 VTK compiles; without it the fragment covers its pixel's samples as before.
+  vtkShaderProgram::Substitute(FS, "//VTK::System::Dec",
+    "//VTK::System::Dec\n"
+    "#ifdef GL_ARB_sample_shading\n"
+    "#extension GL_ARB_sample_shading : enable\n"
+    "#define SDF_SAMPLE_MASK\n"
+    "#endif\n");
   std::string dec = sdfTraceDec;
   vtkShaderProgram::Substitute(dec, "//SDF::Scene::Dec", this->SceneSource);
   vtkShaderProgram::Substitute(FS, "//VTK::Normal::Dec", dec);
   // The translucency passes' layer selection follows the tracer (vtkSDFRenderPasses).
-  vtkShaderProgram::Substitute(
-    FS, "//VTK::Depth::Impl", std::string(sdfTraceImpl) + "\n  //SDF::Layer::Impl\n");
+  std::string trace = sdfTraceImpl;
+  vtkShaderProgram::Substitute(trace, "//SDF::Coverage::Impl", sdfCoverageImpl);
+  vtkShaderProgram::Substitute(FS, "//VTK::Depth::Impl", trace + "\n  //SDF::Layer::Impl\n");
   vtkShaderProgram::Substitute(FS, "//VTK::Normal::Impl", sdfShadeImpl);
   vtkShaderProgram::Substitute(FS, "//VTK::Light::Impl", "//VTK::Light::Impl\n  //SDF::AO::Impl\n");
   // Coincident-topology offsets would overwrite the traced depth.
@@ -625,8 +635,41 @@ void vtkSDFMapper::SetCameraShaderParameters(
   }
   program->SetUniformf("sdfPixelConst", static_cast<float>(pixelConst * this->PixelTolerance));
   program->SetUniformf("sdfPixelSlope", static_cast<float>(pixelSlope * this->PixelTolerance));
+  program->SetUniformf("sdfPixelTolerance", static_cast<float>(this->PixelTolerance));
+  this->SetCoverageParameters(program, vcdc, w, h, x, y);
   program->SetUniformf("sdfNear", static_cast<float>(cam->GetClippingRange()[0]));
   program->SetUniformf("sdfFar", static_cast<float>(cam->GetClippingRange()[1]));
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFMapper::SetCoverageParameters(
+  vtkShaderProgram* program, vtkMatrix4x4* vcdc, int w, int h, int x, int y)
+{
+  if (!program->IsUniformUsed("sdfSampleCount"))
+  {
+    return;
+  }
+  // The samples of the framebuffer drawn into now: the render window's multisampled one
+  // in the opaque pass, a single-sample one in shadow-map, selection and peeling passes.
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  samples = this->MultisampleCoverage ? std::min<GLint>(samples, 16) : 0;
+  float offsets[16][2] = {};
+  for (GLint i = 0; i < samples; ++i)
+  {
+    GLfloat position[2] = { 0.5f, 0.5f };
+    glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), position);
+    offsets[i][0] = position[0] - 0.5f;
+    offsets[i][1] = position[1] - 0.5f;
+  }
+  program->SetUniformi("sdfSampleCount", samples);
+  program->SetUniform2fv("sdfSampleOffsets", 16, offsets);
+  vtkNew<vtkMatrix4x4> dcvc;
+  vtkMatrix4x4::Invert(vcdc, dcvc);
+  program->SetUniformMatrix("sdfDCVC", dcvc);
+  const float viewport[4] = { static_cast<float>(x), static_cast<float>(y), static_cast<float>(w),
+    static_cast<float>(h) };
+  program->SetUniform4f("sdfViewport", viewport);
 }
 
 //------------------------------------------------------------------------------
@@ -720,6 +763,7 @@ void vtkSDFMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Time: " << this->Time << "\n";
   os << indent << "MaximumSteps: " << this->MaximumSteps << "\n";
   os << indent << "PixelTolerance: " << this->PixelTolerance << "\n";
+  os << indent << "MultisampleCoverage: " << this->MultisampleCoverage << "\n";
   os << indent << "Shadows: " << this->Shadows << " (softness " << this->ShadowSoftness << ")\n";
   os << indent << "InlineConstants: " << this->InlineConstants << "\n";
   os << indent << "AmbientOcclusion: " << this->AmbientOcclusion << " (scale "

@@ -67,6 +67,7 @@ class vtkSDFGLSLWriter;
 class vtkSDFSceneTextures;
 class vtkPolyData;
 class vtkMatrix4x4;
+class vtkShaderProgram;
 
 class SDFTRACERENDERING_EXPORT vtkSDFMapper : public vtkOpenGLPolyDataMapper
 {
@@ -112,6 +113,23 @@ public:
   /** Hit tolerance as a fraction of the pixel footprint (default 0.5). */
   vtkSetClampMacro(PixelTolerance, double, 1e-4, 10.0);
   vtkGetMacro(PixelTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Antialiased silhouettes in a multisampled framebuffer (a render window's
+   * SetMultiSamples(n), VTK's default of 8): near a silhouette a ray is traced through
+   * each sample position and the fragment covers the samples whose rays hit, as the
+   * rasterizer covers a mesh's; the depth written is the pixel centre's hit (a sample's
+   * where the centre misses). Pixels away from silhouettes cost four more evaluations of
+   * the SDF and the normal; silhouettes cost one ray per sample. Default on; without a
+   * multisampled framebuffer (shadow maps, selection, depth peeling) it does nothing.
+   * Within one actor, a surface seen beside a nearer one in the same pixel takes the
+   * nearer one's colour on its samples.
+   */
+  vtkSetMacro(MultisampleCoverage, bool);
+  vtkGetMacro(MultisampleCoverage, bool);
+  vtkBooleanMacro(MultisampleCoverage, bool);
   ///@}
 
   ///@{
@@ -236,6 +254,9 @@ protected:
   /** For an unbounded SDF: the proxy quad and the box from the camera's frustum. */
   void UpdateViewProxy(vtkRenderer* ren, vtkActor* actor);
   bool CheckOpenGL(vtkRenderer* ren);
+  /** The framebuffer's sample positions and the inverse projection, for coverage. */
+  void SetCoverageParameters(
+    vtkShaderProgram* program, vtkMatrix4x4* vcdc, int w, int h, int x, int y);
   /**
    * What the shader is built for: the trees' structure keys, and with InlineConstants the
    * values written into it as literals (those that do not depend on time).
@@ -254,6 +275,7 @@ protected:
   double EffectiveTime = 0.0;
   int MaximumSteps = 256;
   double PixelTolerance = 0.5;
+  bool MultisampleCoverage = true;
   bool Shadows = false;
   double ShadowSoftness = 8.0;
   bool AmbientOcclusion = false;

@@ -32,6 +32,11 @@ uniform vec3 sdfLUT[64];
 uniform vec2 sdfColorRange;
 uniform int sdfLayerFromBack;  // translucency layer: counted from the front (0) or back (1)
 uniform int sdfLayerIndex;     // translucency layer: its rank in that order
+uniform int sdfSampleCount;    // samples per pixel of the framebuffer drawn into (0: one)
+uniform vec2 sdfSampleOffsets[16]; // their positions from the pixel centre, in pixels
+uniform mat4 sdfDCVC;          // display (clip) to view coordinates
+uniform vec4 sdfViewport;      // the renderer's viewport: x, y, width, height (pixels)
+uniform float sdfPixelTolerance; // the hit tolerance in pixel footprints
 
 float sdfEval(vec3 p)
 {
@@ -157,6 +162,149 @@ float sdfShadowVC(vec3 hitMC, vec3 normalMC, float epsMC, vec3 toLightVC, float 
 float sdfEpsAt(float t, float mcPerVC)
 {
   return (sdfPixelConst + t / mcPerVC * sdfPixelSlope) * mcPerVC;
+}
+
+// Sphere tracing of the ray sdfO + t sdfDir (model coordinates) from sdfT to sdfTEnd: the
+// loop of sdfTraceImpl.glsl, a function so that multisample coverage traces more rays with
+// the same rule. True on a hit, with sdfT where the loop stopped, the steps taken, the
+// tolerance there and the bracket of the crossing (see below); sdfClosest is the smallest
+// value over tolerance seen on the way (the closest approach, in tolerances).
+bool sdfMarch(vec3 sdfO, vec3 sdfDir, inout float sdfT, float sdfTEnd, float sdfMCPerVC,
+  out float sdfTOut, out float sdfFOut, out float sdfTIn, out float sdfFIn, out int sdfSteps,
+  out float sdfEpsMC, out float sdfClosest)
+{
+  sdfSteps = 0;
+  bool sdfHit = false;
+  sdfEpsMC = 0.0;
+  sdfClosest = 1e30;
+  // A hit is where the value changes sign along the ray: sdfTOut (value sdfFOut > 0)
+  // and sdfTIn (value sdfFIn <= 0) bracket the crossing once sdfTIn >= 0. A ray that
+  // only passes within the tolerance of the surface (a silhouette it does not cross)
+  // goes on, so silhouettes lie where the surface is, not half a pixel outside it.
+  sdfTOut = sdfT;
+  sdfFOut = 1.0;
+  sdfTIn = -1.0;
+  sdfFIn = 0.0;
+  // Over-relaxed steps (enhanced sphere tracing, Keinert et al. 2014): far from the
+  // surface a step of sdfOmega times the value, kept only if the spheres at its two ends
+  // still overlap; otherwise it is undone and plain steps follow.
+  float sdfOmega = 1.3;
+  // A uniform bound keeps the compiler from unrolling the loop.
+  for (int sdfI = 0; sdfI < sdfMaxSteps; ++sdfI)
+  {
+    float sdfD = sdfEval(sdfO + sdfT * sdfDir);
+    // The tolerance follows the pixel footprint at this distance.
+    sdfEpsMC = sdfEpsAt(sdfT, sdfMCPerVC);
+    sdfSteps = sdfI + 1;
+    if (sdfOmega > 1.0 && abs(sdfD) + sdfFOut < sdfT - sdfTOut)
+    {
+      sdfOmega = 1.0;
+      sdfT = sdfTOut + sdfFOut;
+      continue;
+    }
+    sdfClosest = min(sdfClosest, sdfD / sdfEpsMC);
+    if (sdfD <= 0.0)
+    {
+      // Inside at the first point: the near plane or the box cuts the solid.
+      sdfTIn = sdfI == 0 ? -1.0 : sdfT;
+      sdfFIn = sdfD;
+      sdfHit = true;
+      break;
+    }
+    // A surface that touches the ray without a sign change (a zero-thickness shell).
+    if (sdfD < 1e-3 * sdfEpsMC)
+    {
+      sdfHit = true;
+      break;
+    }
+    sdfTOut = sdfT;
+    sdfFOut = sdfD;
+    float sdfNext = sdfT + sdfOmega * sdfD;
+    if (sdfD < sdfEpsMC)
+    {
+      sdfOmega = 1.0;
+      // Near the surface: probe one tolerance ahead, and where the value falls, at the
+      // secant's crossing when that lies within two more tolerances (a grazing ray along
+      // a face). A sign change within those few tolerances is the hit; a ray brushing a
+      // silhouette finds none and goes on by a sphere step from the last point probed,
+      // or from the secant point when the two spheres certify the gap between.
+      float sdfTB = sdfT + sdfEpsMC;
+      float sdfB = sdfEval(sdfO + sdfTB * sdfDir);
+      if (sdfB <= 0.0)
+      {
+        sdfTIn = sdfTB;
+        sdfFIn = sdfB;
+        sdfHit = true;
+        break;
+      }
+      if (sdfD + sdfB < sdfEpsMC)
+      {
+        // The two spheres leave a gap, where a chord shorter than the tolerance may lie
+        // (a ray clipping an edge): look at its middle and, where still open, quarters.
+        float sdfH = 0.25 * sdfEpsMC;
+        float sdfFM = sdfEval(sdfO + (sdfT + 2.0 * sdfH) * sdfDir);
+        bool sdfLeft = sdfD + sdfFM < 2.0 * sdfH;
+        float sdfF1 = sdfLeft ? sdfEval(sdfO + (sdfT + sdfH) * sdfDir) : 1.0;
+        float sdfF3 = sdfF1 > 0.0 && sdfFM > 0.0 && sdfFM + sdfB < 2.0 * sdfH
+          ? sdfEval(sdfO + (sdfT + 3.0 * sdfH) * sdfDir)
+          : 1.0;
+        if (sdfF1 <= 0.0 || sdfFM <= 0.0 || sdfF3 <= 0.0)
+        {
+          float sdfK = sdfF1 <= 0.0 ? 1.0 : (sdfFM <= 0.0 ? 2.0 : 3.0);
+          sdfTIn = sdfT + sdfK * sdfH;
+          sdfFIn = sdfK == 1.0 ? sdfF1 : (sdfK == 2.0 ? sdfFM : sdfF3);
+          sdfTOut = sdfK == 3.0 ? sdfT + 2.0 * sdfH : (sdfK == 2.0 && sdfLeft ? sdfT + sdfH : sdfT);
+          sdfFOut = sdfK == 3.0 ? sdfFM : (sdfK == 2.0 && sdfLeft ? sdfF1 : sdfD);
+          sdfHit = true;
+          break;
+        }
+      }
+      sdfNext = sdfTB + sdfB;
+      float sdfFall = (sdfD - sdfB) / sdfEpsMC;
+      float sdfTC = sdfT + sdfD / max(sdfFall, 1e-30);
+      if (sdfFall > 0.0 && sdfTC <= sdfTB + 2.0 * sdfEpsMC)
+      {
+        float sdfC = sdfEval(sdfO + sdfTC * sdfDir);
+        if (sdfC <= 0.0)
+        {
+          sdfTOut = sdfTB;
+          sdfFOut = sdfB;
+          sdfTIn = sdfTC;
+          sdfFIn = sdfC;
+          sdfHit = true;
+          break;
+        }
+        if (sdfB + sdfC >= sdfTC - sdfTB)
+        {
+          sdfNext = max(sdfNext, sdfTC + sdfC);
+        }
+      }
+    }
+    // A relaxed step past the exit is not checked: take the plain one there.
+    sdfT = sdfNext > sdfTEnd ? sdfT + sdfD : sdfNext;
+    if (sdfT > sdfTEnd)
+    {
+      break;
+    }
+  }
+  return sdfHit;
+}
+
+// The camera ray through this fragment's pixel centre moved by offset (pixels), in model
+// coordinates: origin o, unit direction d and model units per view unit; returns its
+// direction in view coordinates.
+vec3 sdfSampleRay(vec2 offset, bool parallel, out vec3 o, out vec3 d, out float mcPerVC)
+{
+  vec2 ndc = 2.0 * (gl_FragCoord.xy + offset - sdfViewport.xy) / sdfViewport.zw - 1.0;
+  vec4 p = sdfDCVC * vec4(ndc, -1.0, 1.0);
+  p /= p.w;
+  vec3 oVC = parallel ? vec3(p.xy, 0.0) : vec3(0.0);
+  vec3 dVC = parallel ? vec3(0.0, 0.0, -1.0) : normalize(p.xyz);
+  o = (sdfVCMC * vec4(oVC, 1.0)).xyz;
+  vec3 d4 = (sdfVCMC * vec4(dVC, 0.0)).xyz;
+  mcPerVC = length(d4);
+  d = d4 / mcPerVC;
+  return dVC;
 }
 
 // Window depth of a model-coordinate point, as gl_FragDepth holds it.

@@ -20,122 +20,18 @@
   float sdfT = max(sdfBox.x, sdfNear / max(-sdfRayDirVC.z, 1e-6) * sdfMCPerVC);
   float sdfTStart = sdfT;
   sdfBox.y = min(sdfBox.y, sdfFar / max(-sdfRayDirVC.z, 1e-6) * sdfMCPerVC);
-  if (sdfT > sdfBox.y)
-  {
-    discard;
-  }
   int sdfSteps = 0;
-  bool sdfHit = false;
   float sdfEpsMC = 0.0;
-  // A hit is where the value changes sign along the ray: sdfTOut (value sdfFOut > 0)
-  // and sdfTIn (value sdfFIn <= 0) bracket the crossing once sdfTIn >= 0. A ray that
-  // only passes within the tolerance of the surface (a silhouette it does not cross)
-  // goes on, so silhouettes lie where the surface is, not half a pixel outside it.
   float sdfTOut = sdfT;
   float sdfFOut = 1.0;
   float sdfTIn = -1.0;
   float sdfFIn = 0.0;
-  // Over-relaxed steps (enhanced sphere tracing, Keinert et al. 2014): far from the
-  // surface a step of sdfOmega times the value, kept only if the spheres at its two ends
-  // still overlap; otherwise it is undone and plain steps follow.
-  float sdfOmega = 1.3;
-  // A uniform bound keeps the compiler from unrolling the loop.
-  for (int sdfI = 0; sdfI < sdfMaxSteps; ++sdfI)
-  {
-    float sdfD = sdfEval(sdfRayOriginMC + sdfT * sdfRayDirMC);
-    // The tolerance follows the pixel footprint at this distance.
-    sdfEpsMC = sdfEpsAt(sdfT, sdfMCPerVC);
-    sdfSteps = sdfI + 1;
-    if (sdfOmega > 1.0 && abs(sdfD) + sdfFOut < sdfT - sdfTOut)
-    {
-      sdfOmega = 1.0;
-      sdfT = sdfTOut + sdfFOut;
-      continue;
-    }
-    if (sdfD <= 0.0)
-    {
-      // Inside at the first point: the near plane or the box cuts the solid.
-      sdfTIn = sdfI == 0 ? -1.0 : sdfT;
-      sdfFIn = sdfD;
-      sdfHit = true;
-      break;
-    }
-    // A surface that touches the ray without a sign change (a zero-thickness shell).
-    if (sdfD < 1e-3 * sdfEpsMC)
-    {
-      sdfHit = true;
-      break;
-    }
-    sdfTOut = sdfT;
-    sdfFOut = sdfD;
-    float sdfNext = sdfT + sdfOmega * sdfD;
-    if (sdfD < sdfEpsMC)
-    {
-      sdfOmega = 1.0;
-      // Near the surface: probe one tolerance ahead, and where the value falls, at the
-      // secant's crossing when that lies within two more tolerances (a grazing ray along
-      // a face). A sign change within those few tolerances is the hit; a ray brushing a
-      // silhouette finds none and goes on by a sphere step from the last point probed,
-      // or from the secant point when the two spheres certify the gap between.
-      float sdfTB = sdfT + sdfEpsMC;
-      float sdfB = sdfEval(sdfRayOriginMC + sdfTB * sdfRayDirMC);
-      if (sdfB <= 0.0)
-      {
-        sdfTIn = sdfTB;
-        sdfFIn = sdfB;
-        sdfHit = true;
-        break;
-      }
-      if (sdfD + sdfB < sdfEpsMC)
-      {
-        // The two spheres leave a gap, where a chord shorter than the tolerance may lie
-        // (a ray clipping an edge): look at its middle and, where still open, quarters.
-        float sdfH = 0.25 * sdfEpsMC;
-        float sdfFM = sdfEval(sdfRayOriginMC + (sdfT + 2.0 * sdfH) * sdfRayDirMC);
-        bool sdfLeft = sdfD + sdfFM < 2.0 * sdfH;
-        float sdfF1 = sdfLeft ? sdfEval(sdfRayOriginMC + (sdfT + sdfH) * sdfRayDirMC) : 1.0;
-        float sdfF3 = sdfF1 > 0.0 && sdfFM > 0.0 && sdfFM + sdfB < 2.0 * sdfH
-          ? sdfEval(sdfRayOriginMC + (sdfT + 3.0 * sdfH) * sdfRayDirMC)
-          : 1.0;
-        if (sdfF1 <= 0.0 || sdfFM <= 0.0 || sdfF3 <= 0.0)
-        {
-          float sdfK = sdfF1 <= 0.0 ? 1.0 : (sdfFM <= 0.0 ? 2.0 : 3.0);
-          sdfTIn = sdfT + sdfK * sdfH;
-          sdfFIn = sdfK == 1.0 ? sdfF1 : (sdfK == 2.0 ? sdfFM : sdfF3);
-          sdfTOut = sdfK == 3.0 ? sdfT + 2.0 * sdfH : (sdfK == 2.0 && sdfLeft ? sdfT + sdfH : sdfT);
-          sdfFOut = sdfK == 3.0 ? sdfFM : (sdfK == 2.0 && sdfLeft ? sdfF1 : sdfD);
-          sdfHit = true;
-          break;
-        }
-      }
-      sdfNext = sdfTB + sdfB;
-      float sdfFall = (sdfD - sdfB) / sdfEpsMC;
-      float sdfTC = sdfT + sdfD / max(sdfFall, 1e-30);
-      if (sdfFall > 0.0 && sdfTC <= sdfTB + 2.0 * sdfEpsMC)
-      {
-        float sdfC = sdfEval(sdfRayOriginMC + sdfTC * sdfRayDirMC);
-        if (sdfC <= 0.0)
-        {
-          sdfTOut = sdfTB;
-          sdfFOut = sdfB;
-          sdfTIn = sdfTC;
-          sdfFIn = sdfC;
-          sdfHit = true;
-          break;
-        }
-        if (sdfB + sdfC >= sdfTC - sdfTB)
-        {
-          sdfNext = max(sdfNext, sdfTC + sdfC);
-        }
-      }
-    }
-    // A relaxed step past the exit is not checked: take the plain one there.
-    sdfT = sdfNext > sdfBox.y ? sdfT + sdfD : sdfNext;
-    if (sdfT > sdfBox.y)
-    {
-      break;
-    }
-  }
+  // A centre outside the box, on a fragment of it, lies at the box's silhouette (closest 0).
+  float sdfClosest = 0.0;
+  bool sdfHit = sdfT <= sdfBox.y &&
+    sdfMarch(sdfRayOriginMC, sdfRayDirMC, sdfT, sdfBox.y, sdfMCPerVC, sdfTOut, sdfFOut, sdfTIn,
+      sdfFIn, sdfSteps, sdfEpsMC, sdfClosest);
+  //SDF::Coverage::Impl
   if (!sdfHit)
   {
     discard;

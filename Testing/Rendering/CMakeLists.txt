@@ -24,6 +24,7 @@ foreach (_test
     TestSDFMapperUnbounded # planes and unions with them, without ProxyBounds
     TestSDFMapperShadowMap # vtkShadowMapPass with SDF and mesh casters and receivers
     TestSDFMapperPasses    # vtkSSAOPass, vtkToneMappingPass and FXAA with SDF actors
+    TestSDFMapperMultisample # silhouettes cover samples as a mesh's do
     TestSDFMapperTranslucency # depth peeling and order-independent translucency
     TestSDFMapperCellPicker # vtkCellPicker and vtkPointPicker never see the proxy box
     TestSDFMapperShading   # soft shadows and ambient occlusion: none on convex objects

@@ -204,6 +204,16 @@ TEST_F(SDFMapperBaseline, NodeColours)
   CheckBaseline(win, "SDFMapperNodes");
 }
 
+// The same scene in a window with VTK's default multisampling: antialiased silhouettes
+// (TestSDFMapperMultisample checks their coverage against a mesh's and a disc's area).
+TEST_F(SDFMapperBaseline, NodeColoursMultisampled)
+{
+  auto win = NodesScene();
+  win->SetMultiSamples(8);
+  win->Render();
+  CheckBaseline(win, "SDFMapperNodesMultisampled");
+}
+
 TEST_F(SDFMapperBaseline, StepHeatMap)
 {
   auto win = StepsScene();

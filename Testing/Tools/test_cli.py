@@ -123,8 +123,15 @@ class RenderTest(unittest.TestCase):
         self.assertGreater(covered.mean(), 0.2)
         self.assertLess(covered.mean(), 0.95)
         self.assertTrue(((depth >= 0.0) & (depth <= 1.0)).all())
-        # Where nothing was drawn the image shows the scene's background colour.
-        bg = rgb[~covered]  # both images start at the bottom row
+        # Where nothing was drawn the image shows the scene's background colour; the pixels
+        # beside a silhouette are blended with it (the window is multisampled).
+        near = np.zeros_like(covered)
+        padded = np.pad(covered, 1)
+        for dj in range(3):
+            for di in range(3):
+                near |= padded[dj:dj + covered.shape[0], di:di + covered.shape[1]]
+        bg = rgb[~near]  # both images start at the bottom row
+        self.assertGreater(bg.shape[0], 0.05 * covered.size)
         self.assertLess(bg.std(axis=0).max(), 1.0)
 
     def test_time_changes_the_twist(self):
