@@ -360,6 +360,11 @@ int main(int argc, char** argv)
   mapper->SetShadows(false);
   mapper->SetAmbientOcclusion(false);
   const Timing plainMs = TimeFrames(win, frames);
+  // The window is multisampled (VTK's default): one ray per pixel instead of per sample at
+  // silhouettes.
+  mapper->SetMultisampleCoverage(false);
+  const Timing oneRayMs = TimeFrames(win, frames);
+  mapper->SetMultisampleCoverage(true);
   vtkSDFSceneImporter::UseShadowMaps(ren);
   const Timing mapMs = TimeFrames(win, frames);
   ren->GetPass()->ReleaseGraphicsResources(win);
@@ -464,12 +469,15 @@ int main(int argc, char** argv)
   row("sphere tracing, shadow maps only", mapMs);
   row("sphere tracing, plain", plainMs);
   row("sphere tracing, plain, InlineConstants", inlinedMs);
+  row("sphere tracing, plain, MultisampleCoverage off", oneRayMs);
   std::printf(
     "| marching cubes %d^3 (vtkSampleFunction + vtkFlyingEdges3D) | %.1f | %.1f | - | - | "
     "%lld | %.0f |\n",
     grid, meshMs.Wall, meshMs.Cpu, static_cast<long long>(triangles), meshBuildMs);
   std::printf("\nratio plain sphere tracing / mesh frame time: %.2f (CPU %.2f)\n",
     plainMs.Wall / meshMs.Wall, plainMs.Cpu / meshMs.Cpu);
+  std::printf("ratio multisample coverage on / off (plain): %.2f (CPU %.2f)\n",
+    plainMs.Wall / oneRayMs.Wall, plainMs.Cpu / oneRayMs.Cpu);
   std::printf("ratio with shadow maps / without (plain): %.2f (CPU %.2f); re-baked every frame / "
               "soft shadows only: %.2f (CPU %.2f)\n",
     mapMs.Wall / plainMs.Wall, mapMs.Cpu / plainMs.Cpu, bakedMs.Wall / softMs.Wall,
