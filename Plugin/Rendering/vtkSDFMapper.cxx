@@ -410,6 +410,9 @@ void vtkSDFMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
 {
   this->CurrentInput = this->Proxy;
   this->Superclass::RenderPieceStart(ren, actor);
+  // A point selection draws a mesh's vertices as points; the proxy's corners are not the
+  // surface, so the proxy is traced as in every other pass and selected by its pixels.
+  this->PointPicking = false;
 }
 
 //------------------------------------------------------------------------------

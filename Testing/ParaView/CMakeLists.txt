@@ -64,8 +64,15 @@ add_test(NAME sdftrace.paraview.level_set
   COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
     "${CMAKE_CURRENT_SOURCE_DIR}/test_level_set.py" ${_pv_args})
 
+# The SDF Surface in ParaView's view: cell and point selection by its traced pixels,
+# translucency under depth peeling, eye-dome lighting and multisampling against meshes.
+add_test(NAME sdftrace.paraview.integration
+  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_integration.py" ${_pv_args})
+
 set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
   sdftrace.paraview.state sdftrace.paraview.pipeline sdftrace.paraview.level_set
+  sdftrace.paraview.integration
   PROPERTIES LABELS "paraview" TIMEOUT 300)
 
 # Two ranks composited by IceT equal the one-rank baseline.

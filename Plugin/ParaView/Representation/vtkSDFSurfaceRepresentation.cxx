@@ -39,6 +39,17 @@ void ForBoth(vtkMapper* a, vtkMapper* b, F f)
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFSurfaceRepresentation::SetArrayIdNames(const char* pointArray, const char* cellArray)
+{
+  ForBoth(this->Mapper, this->LODMapper,
+    [&](vtkSDFSurfaceMapper* m)
+    {
+      m->SetPointIdArrayName(pointArray ? pointArray : "vtkOriginalPointIds");
+      m->SetCellIdArrayName(cellArray ? cellArray : "vtkOriginalCellIds");
+    });
+}
+
+//------------------------------------------------------------------------------
 void vtkSDFSurfaceRepresentation::SetSDFColoring(int mode)
 {
   ForBoth(this->Mapper, this->LODMapper, [&](vtkSDFSurfaceMapper* m) { m->SetColoringMode(mode); });
@@ -91,7 +102,8 @@ bool vtkSDFSurfaceRepresentation::GetSDFShadows()
 //------------------------------------------------------------------------------
 void vtkSDFSurfaceRepresentation::SetSDFInlineConstants(bool on)
 {
-  ForBoth(this->Mapper, this->LODMapper, [&](vtkSDFSurfaceMapper* m) { m->SetInlineConstants(on); });
+  ForBoth(
+    this->Mapper, this->LODMapper, [&](vtkSDFSurfaceMapper* m) { m->SetInlineConstants(on); });
   this->Modified();
 }
 

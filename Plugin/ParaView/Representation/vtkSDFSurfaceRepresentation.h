@@ -64,6 +64,13 @@ public:
   void SetSDFColorRange(double lo, double hi);
   ///@}
 
+  /**
+   * The id arrays a selection reports, set on this representation's mappers (the
+   * superclass assumes its own composite mapper). Selections name the proxy box's cells
+   * and points: they tell which SDF is selected, not where on its surface.
+   */
+  void SetArrayIdNames(const char* pointArray, const char* cellArray) override;
+
   /** The mapper drawing the full-resolution frame. */
   vtkSDFSurfaceMapper* GetSDFMapper();
 
