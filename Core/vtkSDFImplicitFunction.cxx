@@ -8,6 +8,9 @@
 #include "vtkSDFNodeUtilities.h"
 #include "vtkSDFShared.h"
 
+#include <algorithm>
+#include <cmath>
+
 vtkStandardNewMacro(vtkSDFImplicitFunction);
 vtkCxxSetObjectMacro(vtkSDFImplicitFunction, Function, vtkImplicitFunction);
 
@@ -16,7 +19,7 @@ vtkCxxSetObjectMacro(vtkSDFImplicitFunction, Function, vtkImplicitFunction);
 
 vtkSDFImplicitFunction::vtkSDFImplicitFunction()
 {
-  this->AddParameter("lipschitz", 1.0, POSITIVE);
+  this->AddParameter("lipschitz", 0.0, NON_NEGATIVE);
   this->AddParameter("regionMin", -1, -1, -1, ANY);
   this->AddParameter("regionMax", 1, 1, 1, ANY);
 }
@@ -45,10 +48,41 @@ void vtkSDFImplicitFunction::ComputeDerivedValues(std::vector<float>& packed)
   {
     packed.push_back(0.5f / n);
   }
+  this->MeasuredSlope = 0.0;
   if (!this->Function)
   {
+    packed[0] = packed[0] > 0.0f ? packed[0] : 1.0f;
     return;
   }
+  vtkNew<vtkFloatArray> values;
+  this->SampleFunction(lo, hi, values);
+  this->MeasuredSlope = this->MeasureSlope(values);
+  if (packed[0] <= 0.0f)
+  {
+    // Unset: the steepest slope sampled, with a margin for what lies between samples.
+    packed[0] =
+      static_cast<float>(this->MeasuredSlope > 0.0 ? LipschitzMargin() * this->MeasuredSlope : 1.0);
+  }
+  else if (this->MeasuredSlope > packed[0] * 1.001)
+  {
+    vtkWarningMacro(<< "implicitFunction: the function changes by up to " << this->MeasuredSlope
+                    << " per unit length in its region, more than the given Lipschitz constant "
+                    << packed[0]
+                    << ": the tracer may step through its surface. Give at least that, or "
+                       "leave lipschitz unset (0) to have it estimated.");
+  }
+  const float inv = 1.0f / packed[0];
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    values->SetValue(i, values->GetValue(i) * inv);
+  }
+  this->GpuGrid->GetPointData()->SetScalars(values);
+}
+
+void vtkSDFImplicitFunction::SampleFunction(
+  const glm::vec3& lo, const glm::vec3& hi, vtkFloatArray* values)
+{
+  const int n = this->GpuResolution;
   if (!this->GpuGrid)
   {
     this->GpuGrid = vtkImageData::New();
@@ -57,24 +91,53 @@ void vtkSDFImplicitFunction::ComputeDerivedValues(std::vector<float>& packed)
   this->GpuGrid->SetOrigin(lo.x, lo.y, lo.z);
   this->GpuGrid->SetSpacing(
     (hi.x - lo.x) / (n - 1), (hi.y - lo.y) / (n - 1), (hi.z - lo.z) / (n - 1));
-  vtkNew<vtkFloatArray> values;
   values->SetName("Distance");
   values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
-  const double inv = 1.0 / packed[0];
+  for (vtkIdType id = 0; id < values->GetNumberOfTuples(); ++id)
+  {
+    double x[3];
+    this->GpuGrid->GetPoint(id, x);
+    values->SetValue(id, static_cast<float>(this->Function->FunctionValue(x)));
+  }
+}
+
+double vtkSDFImplicitFunction::MeasureSlope(vtkFloatArray* values)
+{
+  // The steepest of the function's gradients at the samples (its own FunctionGradient,
+  // and central differences for functions whose gradient is missing or wrong, such as
+  // vtkSuperquadric's) and of the differences between neighbouring samples.
+  const int n = this->GpuResolution;
+  const double* h = this->GpuGrid->GetSpacing();
+  double slope = 0.0;
   vtkIdType id = 0;
   for (int k = 0; k < n; ++k)
   {
     for (int j = 0; j < n; ++j)
     {
-      for (int i = 0; i < n; ++i)
+      for (int i = 0; i < n; ++i, ++id)
       {
         double x[3];
+        double g[3];
         this->GpuGrid->GetPoint(id, x);
-        values->SetValue(id++, static_cast<float>(this->Function->FunctionValue(x) * inv));
+        this->Function->FunctionGradient(x, g);
+        const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        slope = std::isfinite(gn) ? std::max(slope, gn) : slope;
+        const double fd = this->DifferenceGradient(x, 1e-3 * std::min({ h[0], h[1], h[2] }));
+        slope = std::isfinite(fd) ? std::max(slope, fd) : slope;
+        const int index[3] = { i, j, k };
+        const vtkIdType stride[3] = { 1, n, static_cast<vtkIdType>(n) * n };
+        for (int a = 0; a < 3; ++a)
+        {
+          if (index[a] + 1 < n && h[a] > 0.0)
+          {
+            const double d = std::abs(values->GetValue(id + stride[a]) - values->GetValue(id));
+            slope = std::isfinite(d) ? std::max(slope, d / h[a]) : slope;
+          }
+        }
       }
     }
   }
-  this->GpuGrid->GetPointData()->SetScalars(values);
+  return slope;
 }
 
 vtkMTimeType vtkSDFImplicitFunction::GetMTime()
@@ -87,6 +150,22 @@ double vtkSDFImplicitFunction::GetLocalLipschitz()
 {
   this->Update();
   return this->PackedFloat(0);
+}
+
+double vtkSDFImplicitFunction::DifferenceGradient(const double x[3], double step)
+{
+  double g2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    double lo[3] = { x[0], x[1], x[2] };
+    double hi[3] = { x[0], x[1], x[2] };
+    lo[a] -= step;
+    hi[a] += step;
+    const double d =
+      (this->Function->FunctionValue(hi) - this->Function->FunctionValue(lo)) / (2.0 * step);
+    g2 += d * d;
+  }
+  return std::sqrt(g2);
 }
 
 void vtkSDFImplicitFunction::SetRegion(const double b[6])

@@ -1,15 +1,25 @@
 /**
  * @class   vtkSDFImplicitFunction
- * @brief   Makes any vtkImplicitFunction a distance bound: f / L with a user-given
- *          Lipschitz constant L, over a user-given region.
+ * @brief   Makes any vtkImplicitFunction a distance bound: f / L with a Lipschitz
+ *          constant L, given or estimated, over a user-given region.
  *
- * The user promises |f(x) - f(y)| <= L |x - y| inside the region [RegionMin, RegionMax]
- * and that the surface lies inside it. The node evaluates f at the point clamped into
+ * L must satisfy |f(x) - f(y)| <= L |x - y| inside the region [RegionMin, RegionMax], and
+ * the surface must lie inside the region. The node evaluates f at the point clamped into
  * the region, divided by L, and takes the max with the distance to the region's box:
  * both terms are 1-Lipschitz everywhere, so the value is a true distance bound with
  * Lipschitz constant 1 and the same zero set.
  *
- * No children. Parameters: `lipschitz` (float, positive, default 1), `regionMin`,
+ * Choosing L: leave `lipschitz` unset (0, the default) and the node estimates it when it
+ * updates, as LipschitzMargin() (1.25) times the steepest slope it samples on the
+ * GpuResolution^3 grid over the region (the function's FunctionGradient and central
+ * differences at every sample, and the differences between neighbouring samples;
+ * GetMeasuredSlope()). A given
+ * constant below that slope draws a warning: the tracer may step through the surface.
+ * A larger L is safe but slow, since steps shrink as value / L: keep the region tight
+ * around the surface, where the gradient of most implicit functions (quadrics,
+ * superquadrics) is smallest.
+ *
+ * No children. Parameters: `lipschitz` (float, >= 0, default 0: estimate), `regionMin`,
  * `regionMax` (vec3). Input: SetFunction(vtkImplicitFunction*). The CPU evaluates the
  * function itself; the GPU cannot run arbitrary C++, so the tracer reads the same bound
  * sampled on a GpuResolution^3 grid over the region from a 3D texture (trilinear).
@@ -21,6 +31,7 @@
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
 
+class vtkFloatArray;
 class vtkImageData;
 
 class SDFTRACECORE_EXPORT vtkSDFImplicitFunction : public vtkSDFNode
@@ -31,7 +42,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "implicitFunction"; }
-  /** The given constant `lipschitz` that the function's value is divided by. */
+  /** The constant the function's value is divided by: `lipschitz`, or the estimate. */
   double GetLocalLipschitz() override;
   bool ComputeBounds(double bounds[6]) override;
   vtkMTimeType GetMTime() override;
@@ -47,6 +58,15 @@ public:
   void SetFunctionLipschitz(double v) { this->SetParameter("lipschitz", v); }
   void SetRegion(const double b[6]);
   ///@}
+
+  /** The steepest slope of the function sampled at the last update (0 without one). */
+  double GetMeasuredSlope()
+  {
+    this->Update();
+    return this->MeasuredSlope;
+  }
+  /** What an estimated constant adds to the measured slope, for what lies between samples. */
+  static double LipschitzMargin() { return 1.25; }
 
   ///@{
   /** Samples per axis of the grid the GPU reads (default 64, at least 2). */
@@ -76,7 +96,12 @@ protected:
     return vtkSDFNode::GetCullingCost();
   }
 
+  void SampleFunction(const glm::vec3& lo, const glm::vec3& hi, vtkFloatArray* values);
+  double MeasureSlope(vtkFloatArray* values);
+  double DifferenceGradient(const double x[3], double step);
+
   vtkImplicitFunction* Function = nullptr;
+  double MeasuredSlope = 0.0;
   int GpuResolution = 64;
   vtkImageData* GpuGrid = nullptr;
 

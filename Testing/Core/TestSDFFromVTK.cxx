@@ -5,6 +5,8 @@
 #include "vtkSDFNode.h"
 
 #include "vtkBox.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkCylinder.h"
 #include "vtkImplicitBoolean.h"
 #include "vtkMath.h"
@@ -13,11 +15,13 @@
 #include "vtkPlane.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphere.h"
+#include "vtkSuperquadric.h"
 #include "vtkTransform.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace
 {
@@ -173,4 +177,114 @@ TEST(ImplicitFunction, QuadricBecomesDistanceBound)
   }
   double far[3] = { 5, 0, 0 };
   EXPECT_NEAR(n->FunctionValue(far), 3.0, 1e-5); // outside the region: the box distance
+}
+
+namespace
+{
+// Largest slope |f(p) - f(q)| / |p - q| over random close pairs in [-h, h]^3 (no use of
+// the function's own gradient, which vtkSuperquadric does not give).
+double SampledMaxGradient(vtkImplicitFunction* f, double h)
+{
+  vtkNew<vtkMinimalStandardRandomSequence> rng;
+  rng->SetSeed(11);
+  double m = 0.0;
+  // Random points, and the first 8 at the corners, where these functions are steepest.
+  for (int i = 0; i < 200000; ++i)
+  {
+    double p[3];
+    double q[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = i < 8 ? ((i >> a) & 1 ? h : -h) : rng->GetNextRangeValue(-h, h);
+      q[a] = std::min(h, std::max(-h, p[a] + rng->GetNextRangeValue(-1e-4, 1e-4)));
+    }
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+    m = d > 0.0 ? std::max(m, std::abs(f->FunctionValue(p) - f->FunctionValue(q)) / d) : m;
+  }
+  return m;
+}
+
+struct WarningCounter
+{
+  explicit WarningCounter(vtkObject* o)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void* text)
+      {
+        auto* me = static_cast<WarningCounter*>(self);
+        ++me->Count;
+        me->Last = static_cast<const char*>(text);
+      });
+    o->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+  vtkNew<vtkCallbackCommand> Callback;
+  int Count = 0;
+  std::string Last;
+};
+}
+
+// Without a given constant the adapter estimates one: at least the steepest gradient over
+// the region (found by dense random sampling) and at most the margin above it; the value
+// is then a distance bound (1-Lipschitz over random pairs) with the function's zero set.
+TEST(ImplicitFunction, LipschitzConstantIsEstimated)
+{
+  vtkNew<vtkSphere> quadric; // |x|^2 - 1: |grad| = 2|x|, at most 4 sqrt(3) in [-2, 2]^3
+  quadric->SetRadius(1);
+  vtkNew<vtkSuperquadric> superquadric; // a rounded cube, steep towards the corners
+  superquadric->SetPhiRoundness(0.3);
+  superquadric->SetThetaRoundness(0.3);
+  for (vtkImplicitFunction* f :
+    { static_cast<vtkImplicitFunction*>(quadric), static_cast<vtkImplicitFunction*>(superquadric) })
+  {
+    vtkNew<vtkSDFImplicitFunction> n;
+    n->SetFunction(f);
+    const double region[6] = { -2, 2, -2, 2, -2, 2 };
+    n->SetRegion(region);
+    const double steepest = SampledMaxGradient(f, 2.0);
+    const double L = n->GetLocalLipschitz();
+    EXPECT_GE(L, steepest) << f->GetClassName();
+    // Not needlessly larger (random pairs see a little less than the corners give).
+    EXPECT_LE(L, 1.5 * vtkSDFImplicitFunction::LipschitzMargin() * steepest) << f->GetClassName();
+    vtkNew<vtkMinimalStandardRandomSequence> rng;
+    rng->SetSeed(5);
+    for (int i = 0; i < 20000; ++i)
+    {
+      double p[3];
+      double q[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = rng->GetNextRangeValue(-2.5, 2.5);
+        q[a] = p[a] + rng->GetNextRangeValue(-0.05, 0.05);
+      }
+      const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+      ASSERT_LE(std::abs(n->FunctionValue(p) - n->FunctionValue(q)), d * (1.0 + 1e-4) + 1e-6)
+        << f->GetClassName();
+      ASSERT_EQ(n->FunctionValue(p) < 0, f->FunctionValue(p) < 0) << f->GetClassName();
+    }
+  }
+  vtkNew<vtkSDFImplicitFunction> none;
+  EXPECT_DOUBLE_EQ(none->GetLocalLipschitz(), 1.0); // nothing to measure
+}
+
+// A given constant below the function's slope is kept, with a warning naming the slope;
+// one above it draws none.
+TEST(ImplicitFunction, TooSmallConstantWarns)
+{
+  vtkNew<vtkSphere> quadric;
+  quadric->SetRadius(1);
+  vtkNew<vtkSDFImplicitFunction> n;
+  WarningCounter warnings(n);
+  n->SetFunction(quadric);
+  const double region[6] = { -2, 2, -2, 2, -2, 2 };
+  n->SetRegion(region);
+  n->SetFunctionLipschitz(2.0);
+  EXPECT_DOUBLE_EQ(n->GetLocalLipschitz(), 2.0);
+  EXPECT_EQ(warnings.Count, 1);
+  EXPECT_NE(warnings.Last.find("more than the given Lipschitz constant 2"), std::string::npos)
+    << warnings.Last;
+  EXPECT_NEAR(n->GetMeasuredSlope(), 4.0 * std::sqrt(3.0), 1e-3);
+  n->SetFunctionLipschitz(8.0);
+  EXPECT_DOUBLE_EQ(n->GetLocalLipschitz(), 8.0);
+  EXPECT_EQ(warnings.Count, 1);
 }

@@ -8,6 +8,8 @@ set(_sdftrace_render_libs
   VTK::FiltersSources
   VTK::IOImage
   VTK::ImagingCore
+  VTK::ImagingHybrid
+  VTK::FiltersCore
   VTK::TestingRendering
   VTK::InteractionStyle)
 

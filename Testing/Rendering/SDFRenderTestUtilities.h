@@ -154,6 +154,20 @@ inline void WritePNG(const RGBImage& img, const std::string& name)
   writer->Write();
 }
 
+/** Pixels covered in one image and background in the other. */
+inline size_t CoverageDifference(const RGBImage& a, const RGBImage& b)
+{
+  size_t n = 0;
+  for (int j = 0; j < a.Height; ++j)
+  {
+    for (int i = 0; i < a.Width; ++i)
+    {
+      n += a.IsBackground(i, j) != b.IsBackground(i, j) ? 1 : 0;
+    }
+  }
+  return n;
+}
+
 /**
  * Per-pixel comparison of two images of the same size, by the largest channel difference.
  * Interior pixels are those whose 3x3 neighbourhood is all background or all foreground

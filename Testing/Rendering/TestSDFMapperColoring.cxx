@@ -4,17 +4,21 @@
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkContourFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkLookupTable.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkQuadric.h"
 #include "vtkSDFImplicitFunction.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkSDFSphere.h"
+#include "vtkSampleFunction.h"
 #include "vtkSphere.h"
 #include "vtkStringArray.h"
+#include "vtkSuperquadric.h"
 
 #include <cmath>
 
@@ -47,6 +51,19 @@ double PixelCoordinate(int i)
 size_t Covered(const RGBImage& img)
 {
   return img.CountNonBackground();
+}
+
+/** sdf traced in a flat colour through ParallelView(). */
+RGBImage TraceFlat(vtkSDFNode* sdf)
+{
+  auto win = MakeWindow(Size, Size);
+  auto ren = AddRenderer(win);
+  auto actor = SDFActor(sdf);
+  FlatMaterial(actor->GetProperty(), 1, 1, 0);
+  ren->AddActor(actor);
+  ParallelView(ren);
+  win->Render();
+  return GrabRGB(win);
 }
 
 // A pixel is covered where its centre's ray crosses the surface: a silhouette of radius r
@@ -189,15 +206,81 @@ TEST_F(SDFMapperColoring, ImplicitFunctionAdapterTraces)
   const double region[6] = { -1.4, 1.4, -1.4, 1.4, -1.4, 1.4 };
   adapter->SetRegion(region);
   adapter->SetFunctionLipschitz(2.0 * 1.4 * std::sqrt(3.0)); // |grad| = 2|x| in the box
-  auto win = MakeWindow(Size, Size);
-  auto ren = AddRenderer(win);
-  auto actor = SDFActor(adapter);
-  FlatMaterial(actor->GetProperty(), 1, 1, 0);
-  ren->AddActor(actor);
-  ParallelView(ren);
-  win->Render();
-  const double area = Covered(GrabRGB(win)) * std::pow(2.0 * Scale / Size, 2);
+  const double area = Covered(TraceFlat(adapter)) * std::pow(2.0 * Scale / Size, 2);
   // Trilinear interpolation of the 64^3 samples moves the zero set by a fraction of a
   // grid step (0.044 here); allow 3% of the area.
   EXPECT_NEAR(area, SilhouetteArea(1.0), 0.03 * SilhouetteArea(1.0));
+}
+
+namespace
+{
+/** The silhouette of f's zero set in [-1.4, 1.4]^3: traced through the adapter with its
+ * defaults (an estimated constant, a 64^3 grid for the GPU, 256 steps), and of the
+ * marching-cubes mesh of f (160^3 samples). */
+struct Silhouettes
+{
+  RGBImage Traced;
+  RGBImage Mesh;
+  double Lipschitz = 0.0;
+};
+
+Silhouettes TraceAndMesh(vtkImplicitFunction* f)
+{
+  const double region[6] = { -1.4, 1.4, -1.4, 1.4, -1.4, 1.4 };
+  Silhouettes out;
+  vtkNew<vtkSDFImplicitFunction> adapter;
+  adapter->SetFunction(f);
+  adapter->SetRegion(region);
+  out.Traced = TraceFlat(adapter);
+  out.Lipschitz = adapter->GetLocalLipschitz();
+  auto win = MakeWindow(Size, Size);
+  auto ren = AddRenderer(win);
+  ParallelView(ren);
+
+  vtkNew<vtkSampleFunction> sample;
+  sample->SetImplicitFunction(f);
+  sample->SetModelBounds(region);
+  sample->SetSampleDimensions(160, 160, 160);
+  sample->ComputeNormalsOff();
+  vtkNew<vtkContourFilter> contour;
+  contour->SetInputConnection(sample->GetOutputPort());
+  contour->SetValue(0, 0.0);
+  vtkNew<vtkPolyDataMapper> meshMapper;
+  meshMapper->SetInputConnection(contour->GetOutputPort());
+  meshMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> mesh;
+  mesh->SetMapper(meshMapper);
+  FlatMaterial(mesh->GetProperty(), 1, 1, 0);
+  ren->AddActor(mesh);
+  win->Render();
+  out.Mesh = GrabRGB(win);
+  return out;
+}
+
+}
+
+// Implicit functions that are far from distances, with the constant the adapter estimates:
+// each renders at its true size, the silhouette of its marching-cubes mesh (no more pixels
+// differ than a one-pixel band along the outline would hold).
+TEST_F(SDFMapperColoring, ImplicitFunctionsRenderAtTheirTrueSize)
+{
+  vtkNew<vtkSuperquadric> superquadric; // a rounded cube, gradient up to ~10^3 at the corners
+  superquadric->SetScale(1.0, 1.0, 1.0);
+  superquadric->SetSize(1.0);
+  superquadric->SetPhiRoundness(0.3);
+  superquadric->SetThetaRoundness(0.3);
+  vtkNew<vtkQuadric> ellipsoid; // x^2 + 2.5 y^2 + 1.5 z^2 + 0.4 xy - 1
+  ellipsoid->SetCoefficients(1.0, 2.5, 1.5, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0);
+  for (vtkImplicitFunction* f : { static_cast<vtkImplicitFunction*>(superquadric),
+         static_cast<vtkImplicitFunction*>(ellipsoid) })
+  {
+    const Silhouettes s = TraceAndMesh(f);
+    const size_t covered = Covered(s.Mesh);
+    ASSERT_GT(covered, 2000u) << f->GetClassName();
+    // The outline's pixels: a perimeter of about 4 sqrt(covered) for these convex shapes.
+    const double band = 4.0 * std::sqrt(static_cast<double>(covered));
+    EXPECT_LT(CoverageDifference(s.Traced, s.Mesh), 0.5 * band)
+      << f->GetClassName() << ": traced " << Covered(s.Traced) << ", mesh " << covered
+      << " pixels, estimated Lipschitz constant " << s.Lipschitz;
+  }
 }

@@ -91,20 +91,6 @@ double MeanAround(const RGBImage& img, const double d[2])
   return sum / n;
 }
 
-/** Pixels covered in one image and background in the other. */
-size_t CoverageDifference(const RGBImage& a, const RGBImage& b)
-{
-  size_t n = 0;
-  for (int j = 0; j < a.Height; ++j)
-  {
-    for (int i = 0; i < a.Width; ++i)
-    {
-      n += a.IsBackground(i, j) != b.IsBackground(i, j) ? 1 : 0;
-    }
-  }
-  return n;
-}
-
 TEST_F(SDFMapperPasses, SSAODarkensTheSDFContactLikeTheMeshContact)
 {
   const Frame plain = Render(nullptr);
