@@ -52,10 +52,16 @@ configure_file(vtkSDFPrimitiveTable.h.in
   "${CMAKE_CURRENT_BINARY_DIR}/vtkSDFPrimitiveTable.h" @ONLY)
 
 set(private_headers
+  vtkSDFErrorCatcher.h
   vtkSDFFoldDefinition.h
+  vtkSDFJSON.h
+  vtkSDFNodeJSONKind.h
+  vtkSDFNodeReader.h
   vtkSDFNodeUtilities.h
+  vtkSDFNodeWriter.h
   vtkSDFPrimitiveDefinition.h
   vtkSDFShared.h
+  vtkSDFText.h
   "${CMAKE_CURRENT_BINARY_DIR}/vtkSDFPrimitiveTable.h")
 
 sdftrace_embed_shaders(shader FILES
@@ -69,10 +75,18 @@ configure_file("${PROJECT_SOURCE_DIR}/Examples/scenes/default.json"
   "${CMAKE_CURRENT_BINARY_DIR}/sdftraceDefaultScene.json" COPYONLY)
 sdftrace_embed_shaders(scene FILES "${CMAKE_CURRENT_BINARY_DIR}/sdftraceDefaultScene.json")
 
-# vtkSDFNode's evaluation, bounds and Lipschitz constant live in a .cxx of their own.
+# vtkSDFNode's evaluation, bounds and Lipschitz constant live in a .cxx of their own; the
+# JSON of node trees is read and written by the helpers behind vtkSDFSceneIO.
+set(private_sources
+  vtkSDFErrorCatcher.cxx
+  vtkSDFJSON.cxx
+  vtkSDFNodeEvaluation.cxx
+  vtkSDFNodeReader.cxx
+  vtkSDFNodeWriter.cxx
+  vtkSDFText.cxx)
 vtk_module_add_module(SDFTrace::Core
   CLASSES ${classes}
-  SOURCES vtkSDFNodeEvaluation.cxx ${shader_sources} ${scene_sources}
+  SOURCES ${private_sources} ${shader_sources} ${scene_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers} ${scene_headers})
 # GLM is public (vtkSDFNode.h takes glm vectors): consumers find it through
 # SDFTraceConfig.cmake. nlohmann/json is private, header only.

@@ -2,12 +2,16 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeJSONKind.h"
+#include "vtkSDFNodeReader.h"
 #include "vtkSDFNodeUtilities.h"
+#include "vtkSDFNodeWriter.h"
 #include "vtkSDFShared.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 vtkStandardNewMacro(vtkSDFBlobs);
 
@@ -169,4 +173,74 @@ void vtkSDFBlobs::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict
   {
     d[i] = this->vtkSDFBlobs::Evaluate(p[i]);
   }
+}
+
+//------------------------------------------------------------------------------
+// JSON: the centres are parameters center0, center1, ...; in JSON they form "centers".
+namespace
+{
+using sdftrace::NodeJSONKind;
+using sdftrace::json::Json;
+
+bool IsCenterName(const char* name)
+{
+  const std::string s = name;
+  return s.size() > 6 && s.compare(0, 6, "center") == 0 &&
+    std::all_of(s.begin() + 6, s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+NodeJSONKind::KeyResult ReadCenters(sdftrace::NodeReader& reader, vtkSDFNode* node,
+  const std::string& key, const Json& j, const std::string& path)
+{
+  if (key != "centers")
+  {
+    return NodeJSONKind::DECLINED;
+  }
+  if (!j.is_array())
+  {
+    reader.Fail(path, "expected an array of centres [x, y, z], got " + sdftrace::json::TypeName(j));
+    return NodeJSONKind::FAILED;
+  }
+  if (j.empty())
+  {
+    reader.Fail(path, "blobs needs at least one centre");
+    return NodeJSONKind::FAILED;
+  }
+  auto* blobs = static_cast<vtkSDFBlobs*>(node);
+  for (size_t i = 0; i < j.size(); ++i)
+  {
+    const int index = blobs->AddCenter(0.0, 0.0, 0.0);
+    if (!reader.ReadParameter(
+          blobs, "center" + std::to_string(index), j[i], sdftrace::json::Item(path, i)))
+    {
+      return NodeJSONKind::FAILED;
+    }
+  }
+  return NodeJSONKind::READ;
+}
+
+bool RequireCenters(
+  sdftrace::NodeReader& reader, vtkSDFNode* node, const Json&, const std::string& path)
+{
+  return static_cast<vtkSDFBlobs*>(node)->GetNumberOfCenters() > 0 ||
+    reader.Fail(sdftrace::json::Member(path, "centers"), "blobs needs at least one centre");
+}
+
+void WriteCenters(vtkSDFNode* node, Json& object)
+{
+  auto* blobs = static_cast<vtkSDFBlobs*>(node);
+  Json centers = Json::array();
+  for (int i = 0; i < blobs->GetNumberOfCenters(); ++i)
+  {
+    centers.push_back(sdftrace::ParameterJson(node, ("center" + std::to_string(i)).c_str(), 3));
+  }
+  object["centers"] = centers;
+}
+}
+
+const sdftrace::NodeJSONKind& sdftrace::BlobsJSONKind()
+{
+  static const NodeJSONKind kind{ { "centers" }, &ReadCenters, &RequireCenters, false,
+    &IsCenterName, &WriteCenters };
+  return kind;
 }

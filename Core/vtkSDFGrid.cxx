@@ -10,6 +10,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeJSONKind.h"
+#include "vtkSDFNodeReader.h"
+#include "vtkSDFText.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
@@ -469,4 +472,61 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
   this->SetArrayName(nullptr);
   this->SetBackground(std::max(0.0, g->GetTuple1(9)));
   return true;
+}
+
+//------------------------------------------------------------------------------
+// JSON: `{"type": "grid", "field": "SDFGrid0"}`; the values are the field arrays named so.
+namespace
+{
+using sdftrace::NodeJSONKind;
+using sdftrace::json::Json;
+
+// A grid has no parameters, colour or children in JSON: every other key is unknown.
+NodeJSONKind::KeyResult ReadGridKey(sdftrace::NodeReader& reader, vtkSDFNode*,
+  const std::string& key, const Json&, const std::string& path)
+{
+  if (key == "field")
+  {
+    return NodeJSONKind::READ; // checked by ReadGridField, once every key is known
+  }
+  reader.Fail(path, "unknown parameter '" + sdftrace::Excerpt(key) + "' for grid");
+  return NodeJSONKind::FAILED;
+}
+
+bool ReadGridField(
+  sdftrace::NodeReader& reader, vtkSDFNode* node, const Json& object, const std::string& path)
+{
+  auto field = object.find("field");
+  if (field == object.end() || !field->is_string() || field->get<std::string>().empty())
+  {
+    return reader.Fail(
+      sdftrace::json::Member(path, "field"), "grid needs a \"field\" string naming its arrays");
+  }
+  if (!reader.GetArrays())
+  {
+    return reader.Fail(
+      path, "a grid node can only be read with the field data that holds its values");
+  }
+  auto* grid = static_cast<vtkSDFGrid*>(node);
+  grid->SetFieldName(field->get<std::string>().c_str());
+  std::string error;
+  return grid->ReadFieldArrays(reader.GetArrays(), error) ||
+    reader.Fail(sdftrace::json::Member(path, "field"), error);
+}
+
+void WriteGridField(vtkSDFNode* node, Json& object)
+{
+  auto* grid = static_cast<vtkSDFGrid*>(node);
+  if (grid->GetFieldName() && *grid->GetFieldName())
+  {
+    object["field"] = grid->GetFieldName();
+  }
+}
+}
+
+const sdftrace::NodeJSONKind& sdftrace::GridJSONKind()
+{
+  static const NodeJSONKind kind{ { "field" }, &ReadGridKey, &ReadGridField, false, nullptr,
+    &WriteGridField };
+  return kind;
 }

@@ -4,12 +4,14 @@
 #include "vtkCommand.h"
 #include "vtkFunctionParser.h"
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFText.h"
 #include "vtkSmartPointer.h"
 
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -353,6 +355,14 @@ bool vtkSDFNode::SetParameterExpression(const char* name, int component, const c
     vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << " has no component " << component);
     return false;
   }
+  const size_t length = std::strlen(expression);
+  if (length > static_cast<size_t>(sdftrace::MaximumExpressionLength))
+  {
+    vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << ": '" << sdftrace::Excerpt(expression)
+                  << "' has " << length << " characters, more than the "
+                  << sdftrace::MaximumExpressionLength << " an expression may have");
+    return false;
+  }
   auto parser = vtkSmartPointer<vtkFunctionParser>::New();
   vtkNew<vtkCallbackCommand> silence;
   silence->SetCallback(SilenceParser);
@@ -362,7 +372,7 @@ bool vtkSDFNode::SetParameterExpression(const char* name, int component, const c
   parser->SetScalarVariableValue("t", this->Time);
   if (!parser->IsScalarResult())
   {
-    vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << ": '" << expression
+    vtkErrorMacro(<< this->GetNodeType() << "." << p.Name << ": '" << sdftrace::Excerpt(expression)
                   << "' is not a scalar expression in t");
     return false;
   }
@@ -493,9 +503,9 @@ void vtkSDFNode::EvaluateExpressions()
         // rather than handing NaN or a negative radius to the tracer.
         if (p->ParserErrors[c] > 0)
         {
-          vtkErrorMacro(<< this->GetNodeType() << "." << p->Name << ": '" << p->Expressions[c]
-                        << "' cannot be evaluated at t = " << this->Time << "; keeping "
-                        << p->Values[c]);
+          vtkErrorMacro(<< this->GetNodeType() << "." << p->Name << ": '"
+                        << sdftrace::Excerpt(p->Expressions[c]) << "' cannot be evaluated at t = "
+                        << this->Time << "; keeping " << p->Values[c]);
         }
         else if (std::isfinite(v) && v != p->Values[c])
         {

@@ -1,16 +1,18 @@
 #include "vtkSDFScene.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkSDFJSON.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFNodeReader.h"
 #include "vtkSDFSceneIO.h"
+#include "vtkSDFText.h"
 #include "vtkSmartPointer.h"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,75 +22,53 @@ vtkStandardNewMacro(vtkSDFScene);
 
 namespace
 {
-using Json = nlohmann::ordered_json;
+using sdftrace::json::Json;
+using sdftrace::json::Member;
+using sdftrace::json::TypeName;
 
 // The world sections in the order a scene file lists them.
 const char* const SectionNames[] = { "camera", "lights", "material", "coloring", "render",
   "props" };
 
-std::string Member(const std::string& path, const std::string& key)
+// Reads the scene file at path whole, refusing one over `cap` bytes before reading it (a
+// regular file) or after reading one byte past it (a device or pipe, e.g. /dev/zero).
+// Empty on success, else the reason.
+std::string ReadText(const char* path, std::uintmax_t cap, std::string& text)
 {
-  std::string out = path + "/";
-  for (char c : key)
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
   {
-    out += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+    return "is a directory, not a scene file";
   }
-  return out;
-}
-
-std::string TypeName(const Json& j)
-{
-  return j.is_boolean() ? "a boolean"
-    : j.is_null()       ? "null"
-    : j.is_object()     ? "an object"
-    : j.is_array()      ? "an array"
-    : j.is_string()     ? "a string"
-                        : "a number";
-}
-
-// Integral values are written without a fraction, as vtkSDFSceneIO does.
-Json NumberJson(double v)
-{
-  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9007199254740992.0)
+  const std::string limit = "the " + std::to_string(cap) + " bytes (" + std::to_string(cap >> 20) +
+    " MiB) a scene file may have";
+  const std::uintmax_t size = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
+  if (!ec && size > cap)
   {
-    return Json(static_cast<std::int64_t>(v));
+    return std::to_string(size) + " bytes, more than " + limit;
   }
-  return Json(v);
-}
-
-// nlohmann's messages start with "[json.exception.<kind>.<id>] ".
-std::string JsonMessage(const std::exception& e)
-{
-  const std::string what = e.what();
-  const size_t start = what.find("] ");
-  return start == std::string::npos ? what : what.substr(start + 2);
-}
-
-// Parses text; false and a message naming the byte of a syntax fault.
-bool ParseJson(const std::string& text, Json& out, std::string& error)
-{
-  try
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
   {
-    out = Json::parse(text);
-    return true;
+    return "cannot read the scene file";
   }
-  catch (const Json::parse_error& e)
+  text.clear();
+  char buffer[65536];
+  while (in && text.size() <= cap)
   {
-    error = "invalid JSON at byte " + std::to_string(e.byte) + ": " + JsonMessage(e);
+    in.read(buffer, sizeof(buffer));
+    text.append(buffer, static_cast<size_t>(in.gcount()));
   }
-  catch (const Json::exception& e)
+  if (in.bad())
   {
-    error = "invalid JSON: " + JsonMessage(e);
+    return "cannot read the scene file";
   }
-  return false;
-}
-
-vtkSmartPointer<vtkSDFNode> ReadTree(
-  const Json& j, const std::string& path, double time, std::string& error)
-{
-  vtkSmartPointer<vtkSDFNode> node;
-  node.TakeReference(vtkSDFSceneIO::ReadNode(j.dump(), error, path, time));
-  return node; // on failure error is already prefixed with the node's path
+  if (text.size() > cap)
+  {
+    return "more than " + limit;
+  }
+  return text.empty() ? "the file is empty" : std::string();
 }
 
 // What a scene document holds once read: the parts Core knows and the sections as given.
@@ -109,7 +89,7 @@ bool ReadColorSDF(
   {
     return true;
   }
-  node = ReadTree(coloring["colorSDF"], "/coloring/colorSDF", time, error);
+  node = sdftrace::ReadNodeTree(coloring["colorSDF"], "/coloring/colorSDF", time, nullptr, error);
   return node != nullptr;
 }
 
@@ -124,7 +104,7 @@ bool ReadDocument(const Json& root, Document& doc, std::string& error)
   {
     if (it.key() != "sdf" && it.key() != "time" && !vtkSDFScene::IsSectionName(it.key().c_str()))
     {
-      error = Member("", it.key()) + ": unknown scene key '" + it.key() +
+      error = Member("", it.key()) + ": unknown scene key '" + sdftrace::Excerpt(it.key()) +
         "' (expected sdf, time, camera, lights, material, coloring, render or props)";
       return false;
     }
@@ -144,7 +124,7 @@ bool ReadDocument(const Json& root, Document& doc, std::string& error)
     error = "/sdf: missing: a scene needs an \"sdf\" node";
     return false;
   }
-  doc.SDF = ReadTree(root["sdf"], "/sdf", doc.Time, error);
+  doc.SDF = sdftrace::ReadNodeTree(root["sdf"], "/sdf", doc.Time, nullptr, error);
   if (!doc.SDF)
   {
     return false;
@@ -164,7 +144,7 @@ bool ReadDocument(const Json& root, Document& doc, std::string& error)
 bool ParseScene(const std::string& text, Document& doc, std::string& error)
 {
   Json root;
-  if (!ParseJson(text, root, error))
+  if (!sdftrace::json::Parse(text, root, error))
   {
     return false;
   }
@@ -242,8 +222,10 @@ vtkSDFScene::~vtkSDFScene()
 //------------------------------------------------------------------------------
 bool vtkSDFScene::Fail(const std::string& message)
 {
-  this->Internal->LastError = message;
-  vtkErrorMacro(<< message);
+  // File names and JSON syntax errors may quote bytes that are not UTF-8; Python would
+  // then get bytes instead of a str.
+  this->Internal->LastError = sdftrace::ValidUTF8(message);
+  vtkErrorMacro(<< this->Internal->LastError);
   return false;
 }
 
@@ -278,25 +260,17 @@ bool vtkSDFScene::ReadFromFile(const char* path)
   {
     return this->Fail("ReadFromFile: no file name given");
   }
+  std::string text;
+  const std::string unread =
+    ReadText(path, static_cast<std::uintmax_t>(vtkSDFScene::GetMaximumFileSize()), text);
+  if (!unread.empty())
+  {
+    return this->Fail(std::string(path) + ": " + unread);
+  }
   std::error_code ec;
-  if (fs::is_directory(path, ec))
-  {
-    return this->Fail(std::string(path) + ": is a directory, not a scene file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (!in || !(text << in.rdbuf()))
-  {
-    // An empty file also lands here (nothing was extracted); report it as such.
-    if (in && in.peek() == std::ifstream::traits_type::eof())
-    {
-      return this->Fail(std::string(path) + ": the file is empty");
-    }
-    return this->Fail(std::string(path) + ": cannot read the scene file");
-  }
   Document doc;
   std::string error;
-  if (!ParseScene(text.str(), doc, error))
+  if (!ParseScene(text, doc, error))
   {
     return this->Fail(std::string(path) + ": " + error);
   }
@@ -319,7 +293,7 @@ std::string vtkSDFScene::WriteToString()
   {
     root["sdf"] = Json::parse(vtkSDFSceneIO::WriteNode(this->SDF));
   }
-  root["time"] = NumberJson(this->Time);
+  root["time"] = sdftrace::json::NumberJson(this->Time);
   for (const char* name : SectionNames)
   {
     const bool coloring = std::strcmp(name, "coloring") == 0;
@@ -409,7 +383,7 @@ bool vtkSDFScene::SetSection(const char* name, const std::string& json)
   Json section;
   std::string error;
   vtkSmartPointer<vtkSDFNode> colorSDF;
-  if (!ParseJson(json, section, error))
+  if (!sdftrace::json::Parse(json, section, error))
   {
     return this->Fail(Member("", name) + ": " + error);
   }

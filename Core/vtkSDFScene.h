@@ -16,8 +16,9 @@
  *
  * Reading checks the document, the scene keys, "time", "sdf" and "coloring"'s
  * "colorSDF". Errors name the JSON pointer of the fault (`/sdf/children/1/radius: must be
- * a positive number, got -1`); they go to vtkErrorMacro and to GetLastError(). A failed
- * read leaves the scene as it was.
+ * a positive number, got -1`), quote at most the first 60 characters of a value and are
+ * valid UTF-8 (bytes that are not are written as \xNN); they go to vtkErrorMacro and to
+ * GetLastError(). A failed read leaves the scene as it was.
  *
  * Example: Examples/scenes/default.json (vtkSDFDefaultScene)
  */
@@ -42,11 +43,17 @@ public:
   ///@{
   /**
    * Reads a scene; false on failure (see GetLastError()), the scene unchanged.
-   * ReadFromFile() also sets BaseDirectory to the file's directory.
+   * ReadFromFile() also sets BaseDirectory to the file's directory. A file larger than
+   * GetMaximumFileSize() is refused without being read (a device or pipe such as
+   * /dev/zero after one byte past it), and text nested deeper than 1024 brackets is
+   * refused before it is parsed.
    */
   bool ReadFromString(const std::string& json);
   bool ReadFromFile(const char* path);
   ///@}
+
+  /** Largest scene file ReadFromFile() reads: 64 MiB. */
+  static vtkTypeInt64 GetMaximumFileSize() { return vtkTypeInt64(64) << 20; }
 
   ///@{
   /** Writes the scene as JSON; WriteToFile() replaces the file atomically. */

@@ -91,6 +91,20 @@ class PythonTest(unittest.TestCase):
         self.assertFalse(bad.ReadFromString('{"sdf": {"type": "sphre"}}'))
         self.assertIn("/sdf", bad.GetLastError())
 
+    def test_scene_error_is_str(self):
+        """A file that is not UTF-8 gives an error str (its bytes as \\xNN), not bytes."""
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "latin1.json")
+            with open(path, "wb") as f:
+                f.write(b'{"sdf": {"type": "sph\xe9re"}}')
+            scene = sdftrace.vtkSDFScene()
+            self.assertFalse(scene.ReadFromFile(path))
+            error = scene.GetLastError()
+        self.assertIsInstance(error, str)
+        self.assertIn(path + ": invalid JSON at byte 23", error)
+        self.assertIn("last read: '\"sph\\xE9r'", error)
+
     def test_import_export(self):
         """A scene file into a render window (vtkImporter) and back (vtkExporter)."""
         import json
