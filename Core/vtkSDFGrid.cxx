@@ -430,15 +430,18 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
   const std::string geometryName = name + GetGeometrySuffix();
   vtkDataArray* values = fd ? fd->GetArray(name.c_str()) : nullptr;
   vtkDataArray* g = fd ? fd->GetArray(geometryName.c_str()) : nullptr;
+  // Messages quote a long name as its excerpt.
+  const std::string quoted = "grid field '" + sdftrace::Excerpt(name) + "': ";
+  const std::string quotedGeometry = sdftrace::Excerpt(geometryName);
   if (name.empty() || !values || !g)
   {
-    error = "grid field '" + name + "': the data carries no arrays '" + name + "' and '" +
-      geometryName + "'";
+    error = quoted + "the data carries no arrays '" + sdftrace::Excerpt(name) + "' and '" +
+      quotedGeometry + "'";
     return false;
   }
   if (g->GetNumberOfComponents() != 1 || g->GetNumberOfTuples() != 10)
   {
-    error = "grid field '" + name + "': '" + geometryName +
+    error = quoted + "'" + quotedGeometry +
       "' must hold 10 values (dimensions, origin, spacing, background)";
     return false;
   }
@@ -449,7 +452,7 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
     const double d = g->GetTuple1(i);
     if (!(d >= 2.0 && d <= VTK_INT_MAX) || d != std::floor(d))
     {
-      error = "grid field '" + name + "': the dimensions must be integers of at least 2";
+      error = quoted + "the dimensions must be integers of at least 2";
       return false;
     }
     dims[i] = static_cast<int>(d);
@@ -459,8 +462,8 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
   const double n = static_cast<double>(dims[0]) * dims[1] * dims[2];
   if (values->GetNumberOfComponents() != 1 || static_cast<double>(values->GetNumberOfTuples()) != n)
   {
-    error = "grid field '" + name + "': expected " + std::to_string(static_cast<long long>(n)) +
-      " single-component values";
+    error =
+      quoted + "expected " + std::to_string(static_cast<long long>(n)) + " single-component values";
     return false;
   }
   vtkNew<vtkImageData> image;

@@ -366,7 +366,7 @@ bool vtkSDFScene::SetSection(const char* name, const std::string& json)
 {
   if (!IsSectionName(name))
   {
-    return this->Fail(std::string("SetSection: '") + (name ? name : "(null)") +
+    return this->Fail(std::string("SetSection: '") + (name ? sdftrace::Excerpt(name) : "(null)") +
       "' is not a scene section (camera, lights, material, coloring, render or props)");
   }
   const bool coloring = std::strcmp(name, "coloring") == 0;

@@ -183,6 +183,12 @@ TEST(SDFSceneLimits, LongValuesAreQuotedShort)
     EXPECT_NE(error.find(c.Expected), std::string::npos)
       << "expected: " << c.Expected << "\ngot:      " << error.substr(0, 400);
   }
+  vtkNew<vtkSDFScene> scene;
+  ErrorCatcher sceneErrors(scene);
+  EXPECT_FALSE(scene->SetSection(megabyte.c_str(), "{}"));
+  EXPECT_EQ(std::string(scene->GetLastError()),
+    "SetSection: '" + excerpt +
+      "' is not a scene section (camera, lights, material, coloring, render or props)");
   // Expressions set through the API are quoted short too.
   vtkNew<vtkSDFSphere> sphere;
   ErrorCatcher errors(sphere);
@@ -347,6 +353,13 @@ TEST(SDFSceneLimits, GridJSONNamesItsFieldArrays)
   }
   EXPECT_FALSE(Read(json, error));
   EXPECT_EQ(error, "/sdf: a grid node can only be read with the field data that holds its values");
+  // A long field name is quoted short.
+  const std::string megabyte(1 << 20, 'f');
+  EXPECT_FALSE(Read("{\"type\": \"grid\", \"field\": \"" + megabyte + "\"}", error, arrays));
+  EXPECT_LT(error.size(), 400u) << error.substr(0, 400);
+  EXPECT_EQ(
+    error.compare(0, 98, "/sdf/field: grid field '" + std::string(60, 'f') + "...': the data"), 0)
+    << error.substr(0, 400);
 }
 
 // Blobs' "centers" are the blobs' own JSON, listed in "did you mean" hints.
