@@ -9,7 +9,7 @@
  * (NumberJson()), and Parse(), which refuses text nested deeper than MaximumNesting before
  * nlohmann/json sees it: its parser and destructor keep their own stacks (a million nested
  * arrays parse), but copying, comparing and printing a value recurse once per level and
- * overflow the stack at about 100,000.
+ * overflow an 8 MiB stack at about 100,000 levels.
  */
 #ifndef vtkSDFJSON_h
 #define vtkSDFJSON_h

@@ -245,9 +245,10 @@ TEST(SDFSceneLimits, LongExpressionsAreRefusedQuickly)
 }
 
 //------------------------------------------------------------------------------
-// nlohmann/json parses and frees any nesting without recursion, but copying and printing
-// a value recurse per level: whole scenes (which keep and print their sections) refuse
-// text nested deeper than 1024 levels; a node read alone takes any nesting.
+// nlohmann/json parses and frees a million nested arrays without recursion, but copying
+// and printing a value recurse per level: whole scenes (which keep and print their
+// sections) refuse text nested deeper than 1024 levels; a node read alone takes any
+// nesting.
 TEST(SDFSceneLimits, DeepJSONNestingIsAnError)
 {
   const int depth = 200000;
