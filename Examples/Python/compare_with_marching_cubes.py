@@ -59,6 +59,8 @@ def main():
     else:
         importer.SetScene(sdftrace.vtkSDFDefaultScene.CreateScene())
     importer.SetRenderWindow(win)
+    # The error (which names the file) is reported once, below, not also by VTK.
+    importer.AddObserver("ErrorEvent", lambda caller, event: None)
     importer.Read()
     if importer.GetLastError():
         sys.exit("cannot import the scene: %s" % importer.GetLastError())

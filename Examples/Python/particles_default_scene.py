@@ -39,6 +39,7 @@ win.AddRenderer(ren)
 importer = sdftrace.vtkSDFSceneImporter()   # the scene's actors, lights and camera
 importer.SetScene(scene)
 importer.SetRenderWindow(win)
+importer.AddObserver("ErrorEvent", lambda caller, event: None)  # reported once, below
 importer.Read()
 if importer.GetLastError():
     sys.exit("could not import the scene: " + importer.GetLastError())

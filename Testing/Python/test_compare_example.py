@@ -1,6 +1,6 @@
 """Runs Examples/Python/compare_with_marching_cubes.py at three resolutions and checks its
 table: finer meshes have more triangles, a smaller distance error and a rendering closer
-to the sphere-traced one."""
+to the sphere-traced one; a faulty scene file is reported once."""
 import csv
 import os
 import subprocess
@@ -27,4 +27,17 @@ assert worst[2] < worst[0], worst
 # The mesh's rendering approaches the sphere-traced one, and the finest is close to it.
 assert difference[2] < difference[0], difference
 assert difference[2] < 0.02, difference
+
+# A faulty scene file: a non-zero exit whose message names the file once (VTK's own
+# error line would name it a second time).
+with tempfile.TemporaryDirectory() as tmp:
+    bad = os.path.join(tmp, "bad.json")
+    with open(bad, "w") as f:
+        f.write('{"sdf": {"type": "sphere", "radius": -1}}')
+    res = subprocess.run([sys.executable, example, bad, "--resolutions", "8",
+                          "--out", os.path.join(tmp, "never.csv")],
+                         capture_output=True, text=True)
+assert res.returncode != 0, res
+assert "/sdf/radius: must be a positive number, got -1" in res.stderr, res.stderr
+assert res.stderr.count(bad) == 1, res.stderr
 print("compare example:", triangles, rms, difference)
