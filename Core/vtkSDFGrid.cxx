@@ -10,6 +10,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeJSONKind.h"
+#include "vtkSDFNodeReader.h"
+#include "vtkSDFText.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
@@ -427,15 +430,18 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
   const std::string geometryName = name + GetGeometrySuffix();
   vtkDataArray* values = fd ? fd->GetArray(name.c_str()) : nullptr;
   vtkDataArray* g = fd ? fd->GetArray(geometryName.c_str()) : nullptr;
+  // Messages quote a long name as its excerpt.
+  const std::string quoted = "grid field '" + sdftrace::Excerpt(name) + "': ";
+  const std::string quotedGeometry = sdftrace::Excerpt(geometryName);
   if (name.empty() || !values || !g)
   {
-    error = "grid field '" + name + "': the data carries no arrays '" + name + "' and '" +
-      geometryName + "'";
+    error = quoted + "the data carries no arrays '" + sdftrace::Excerpt(name) + "' and '" +
+      quotedGeometry + "'";
     return false;
   }
   if (g->GetNumberOfComponents() != 1 || g->GetNumberOfTuples() != 10)
   {
-    error = "grid field '" + name + "': '" + geometryName +
+    error = quoted + "'" + quotedGeometry +
       "' must hold 10 values (dimensions, origin, spacing, background)";
     return false;
   }
@@ -446,7 +452,7 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
     const double d = g->GetTuple1(i);
     if (!(d >= 2.0 && d <= VTK_INT_MAX) || d != std::floor(d))
     {
-      error = "grid field '" + name + "': the dimensions must be integers of at least 2";
+      error = quoted + "the dimensions must be integers of at least 2";
       return false;
     }
     dims[i] = static_cast<int>(d);
@@ -456,8 +462,8 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
   const double n = static_cast<double>(dims[0]) * dims[1] * dims[2];
   if (values->GetNumberOfComponents() != 1 || static_cast<double>(values->GetNumberOfTuples()) != n)
   {
-    error = "grid field '" + name + "': expected " + std::to_string(static_cast<long long>(n)) +
-      " single-component values";
+    error =
+      quoted + "expected " + std::to_string(static_cast<long long>(n)) + " single-component values";
     return false;
   }
   vtkNew<vtkImageData> image;
@@ -469,4 +475,61 @@ bool vtkSDFGrid::ReadFieldArrays(vtkFieldData* fd, std::string& error)
   this->SetArrayName(nullptr);
   this->SetBackground(std::max(0.0, g->GetTuple1(9)));
   return true;
+}
+
+//------------------------------------------------------------------------------
+// JSON: `{"type": "grid", "field": "SDFGrid0"}`; the values are the field arrays named so.
+namespace
+{
+using sdftrace::NodeJSONKind;
+using sdftrace::json::Json;
+
+// A grid has no parameters, colour or children in JSON: every other key is unknown.
+NodeJSONKind::KeyResult ReadGridKey(sdftrace::NodeReader& reader, vtkSDFNode*,
+  const std::string& key, const Json&, const std::string& path)
+{
+  if (key == "field")
+  {
+    return NodeJSONKind::READ; // checked by ReadGridField, once every key is known
+  }
+  reader.Fail(path, "unknown parameter '" + sdftrace::Excerpt(key) + "' for grid");
+  return NodeJSONKind::FAILED;
+}
+
+bool ReadGridField(
+  sdftrace::NodeReader& reader, vtkSDFNode* node, const Json& object, const std::string& path)
+{
+  auto field = object.find("field");
+  if (field == object.end() || !field->is_string() || field->get<std::string>().empty())
+  {
+    return reader.Fail(
+      sdftrace::json::Member(path, "field"), "grid needs a \"field\" string naming its arrays");
+  }
+  if (!reader.GetArrays())
+  {
+    return reader.Fail(
+      path, "a grid node can only be read with the field data that holds its values");
+  }
+  auto* grid = static_cast<vtkSDFGrid*>(node);
+  grid->SetFieldName(field->get<std::string>().c_str());
+  std::string error;
+  return grid->ReadFieldArrays(reader.GetArrays(), error) ||
+    reader.Fail(sdftrace::json::Member(path, "field"), error);
+}
+
+void WriteGridField(vtkSDFNode* node, Json& object)
+{
+  auto* grid = static_cast<vtkSDFGrid*>(node);
+  if (grid->GetFieldName() && *grid->GetFieldName())
+  {
+    object["field"] = grid->GetFieldName();
+  }
+}
+}
+
+const sdftrace::NodeJSONKind& sdftrace::GridJSONKind()
+{
+  static const NodeJSONKind kind{ { "field" }, &ReadGridKey, &ReadGridField, false, nullptr,
+    &WriteGridField };
+  return kind;
 }
