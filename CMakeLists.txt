@@ -85,21 +85,12 @@ endif ()
 if (SDFTRACE_ENABLE_PARTICLES)
   list(APPEND sdftrace_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Particles/vtk.module")
 endif ()
-# The plugin's modules (Plugin/ParaView/CMakeLists.txt scans them). The pipeline module
-# has a second file without the particle filter: a module file cannot make a dependency
-# conditional, and that class derives from SDFTrace::Particles' vtkSDFParticleFilter.
+# The plugin's module (Plugin/ParaView/CMakeLists.txt scans it): the representation. The
+# plugin's sources, filters and writer are the Filters and Particles classes themselves.
 set(sdftrace_paraview_module_files)
 if (SDFTRACE_ENABLE_PARAVIEW)
-  set(_sdftrace_pv "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView")
   list(APPEND sdftrace_paraview_module_files
-    "${_sdftrace_pv}/Representation/sdftrace-paraview.module")
-  if (SDFTRACE_ENABLE_PARTICLES)
-    list(APPEND sdftrace_paraview_module_files
-      "${_sdftrace_pv}/Pipeline/sdftrace-paraview-pipeline.module")
-  else ()
-    list(APPEND sdftrace_paraview_module_files
-      "${_sdftrace_pv}/Pipeline/sdftrace-paraview-pipeline-no-particles.module")
-  endif ()
+    "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/Representation/sdftrace-paraview.module")
 endif ()
 # The sdftrace tool (Tools/) is no module: the VTK modules it links, by the parts it has.
 set(sdftrace_tools_vtk_components RenderingOpenGL2 InteractionStyle IOImage IOXML)

@@ -22,6 +22,7 @@ set(classes
   vtkSDFBlobs
   vtkSDFBoolean
   vtkSDFDefaultScene
+  vtkSDFFieldData
   vtkSDFFoldNode
   vtkSDFFromImplicitFunction
   vtkSDFGLSLWriter

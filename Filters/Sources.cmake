@@ -3,7 +3,6 @@
 # node tree's JSON in its field data, vtkSDFFieldData), CSG and transform filters on it.
 list(APPEND sampling_classes
   vtkSDFCombine
-  vtkSDFFieldData
   vtkSDFLevelSetFilter
   vtkSDFPrimitiveSource
   vtkSDFSceneSource

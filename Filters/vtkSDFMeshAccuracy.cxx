@@ -15,6 +15,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFPipelineInput.h"
 #include "vtkSDFSamplingUtilities.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -80,10 +81,49 @@ void AddValue(vtkFieldData* fd, const char* name, double v)
   a->InsertNextValue(v);
   fd->AddArray(a);
 }
+
+// The mesh's own point normals when it has them, else polygon-averaged ones; no
+// splitting, so that normal i belongs to point i. Null when they cannot be computed.
+vtkSmartPointer<vtkDataArray> NormalsOf(vtkPolyData* mesh)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  vtkSmartPointer<vtkDataArray> normals = mesh->GetPointData()->GetNormals();
+  if (normals && normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == n)
+  {
+    return normals;
+  }
+  vtkNew<vtkPolyDataNormals> pn;
+  pn->SetInputData(mesh);
+  pn->SplittingOff();
+  pn->ConsistencyOn();
+  pn->AutoOrientNormalsOff();
+  pn->ComputePointNormalsOn();
+  pn->ComputeCellNormalsOff();
+  pn->Update();
+  normals = pn->GetOutput()->GetPointData()->GetNormals();
+  return normals && normals->GetNumberOfTuples() == n ? normals : nullptr;
+}
 }
 
 //------------------------------------------------------------------------------
-vtkSDFMeshAccuracy::vtkSDFMeshAccuracy() = default;
+vtkSDFMeshAccuracy::vtkSDFMeshAccuracy()
+{
+  // Port 1 (optional): data carrying the SDF.
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFMeshAccuracy::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
 
 //------------------------------------------------------------------------------
 vtkSDFMeshAccuracy::~vtkSDFMeshAccuracy()
@@ -120,13 +160,22 @@ int vtkSDFMeshAccuracy::RequestData(
     vtkErrorMacro(<< "no input mesh");
     return 0;
   }
-  if (!this->SDF)
+  // SetSDF()'s tree, else the one port 1 carries, else the mesh's own (vtkSDFMesher's
+  // output carries the SDF it meshed).
+  vtkDataObject* carrier = sdftrace::pipeline::GetInput(inputVector[1]);
+  sdftrace::pipeline::InputSDF in;
+  std::string why;
+  if (!sdftrace::pipeline::Resolve(
+        this->SDF, carrier ? carrier : input, outputVector->GetInformationObject(0), in, why))
   {
-    vtkErrorMacro(<< "no SDF: call SetSDF() first");
+    vtkErrorMacro(<< (carrier ? "The SDF input: "
+                              : "no SDF: call SetSDF() or connect one (port "
+                                "1); the mesh: ")
+                  << why);
     return 0;
   }
-  std::string why;
-  if (!this->SDF->Validate(why))
+  vtkSDFNode* sdf = in.Node;
+  if (!sdf->Validate(why))
   {
     vtkErrorMacro(<< "the SDF is incomplete: " << why);
     return 0;
@@ -139,28 +188,14 @@ int vtkSDFMeshAccuracy::RequestData(
     return 1;
   }
 
-  // The input's own normals when it has them, else polygon-averaged ones; no splitting,
-  // so that normal i belongs to point i.
-  vtkSmartPointer<vtkDataArray> normals = input->GetPointData()->GetNormals();
-  if (!normals || normals->GetNumberOfComponents() != 3 || normals->GetNumberOfTuples() != n)
+  vtkSmartPointer<vtkDataArray> normals = NormalsOf(input);
+  if (!normals)
   {
-    vtkNew<vtkPolyDataNormals> pn;
-    pn->SetInputData(input);
-    pn->SplittingOff();
-    pn->ConsistencyOn();
-    pn->AutoOrientNormalsOff();
-    pn->ComputePointNormalsOn();
-    pn->ComputeCellNormalsOff();
-    pn->Update();
-    normals = pn->GetOutput()->GetPointData()->GetNormals();
-    if (!normals || normals->GetNumberOfTuples() != n)
-    {
-      vtkErrorMacro(<< "cannot compute the mesh's normals");
-      return 0;
-    }
+    vtkErrorMacro(<< "cannot compute the mesh's normals");
+    return 0;
   }
 
-  this->SDF->Update();
+  sdf->Update();
   double bounds[6];
   input->GetBounds(bounds);
   double reach = 0.0, diagonal = 0.0;
@@ -175,7 +210,7 @@ int vtkSDFMeshAccuracy::RequestData(
   distance->SetName("DistanceError");
   distance->SetNumberOfTuples(n);
   std::vector<float> dots(static_cast<size_t>(n));
-  VertexErrors work{ this->SDF, input->GetPoints(), normals, static_cast<float>(this->IsoValue),
+  VertexErrors work{ sdf, input->GetPoints(), normals, static_cast<float>(this->IsoValue),
     static_cast<float>(std::max({ 1e-4 * diagonal, 1e-5 * reach, 1e-12 })), distance->GetPointer(0),
     dots };
   RunParallel([&]() { vtkSMPTools::For(0, n, work); });

@@ -2,8 +2,12 @@
  * @class   vtkSDFMeshAccuracy
  * @brief   Measures how well a surface mesh matches an SDF's iso-surface.
  *
- * Input: a vtkPolyData surface (e.g. vtkSDFMesher's output) and, through SetSDF(), the
- * SDF it approximates. Output: the input (shallow copy) with point arrays
+ * Input: port 0, a vtkPolyData surface (e.g. vtkSDFMesher's output), and the SDF it
+ * approximates: SetSDF(), else port 1 (optional), any data object carrying the SDF
+ * (vtkSDFFieldData), else the mesh's own field data (vtkSDFMesher's output carries the
+ * SDF it meshed). An SDF from data is evaluated at the request's UPDATE_TIME_STEP, else
+ * at the time it carries (ParaView's "SDF Mesh Accuracy",
+ * Plugin/ParaView/SDFTrace/SDFFilters.xml). Output: the input (shallow copy) with point arrays
  *   - "DistanceError": |sdf(v) - IsoValue| at each vertex v (a distance when the SDF is
  *     exact; a bound scaled by the Lipschitz constant otherwise),
  *   - "NormalError": the angle in degrees between the mesh normal at v (the input's
@@ -45,9 +49,15 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The SDF the mesh approximates (required). */
+  /** The SDF the mesh approximates (takes precedence over port 1 and the mesh's SDF). */
   virtual void SetSDF(vtkSDFNode* sdf);
   vtkGetObjectMacro(SDF, vtkSDFNode);
+  ///@}
+
+  ///@{
+  /** Port 1: a data object carrying the SDF (vtkSDFFieldData). */
+  void SetSDFConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSDFData(vtkDataObject* data) { this->SetInputData(1, data); }
   ///@}
 
   ///@{
@@ -74,6 +84,7 @@ protected:
   vtkSDFMeshAccuracy();
   ~vtkSDFMeshAccuracy() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -12,8 +12,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFPipelineInput.h"
 #include "vtkSDFSampler.h"
 #include "vtkSDFSamplingUtilities.h"
 #include "vtkSMPTools.h"
@@ -493,6 +493,73 @@ vtkSmartPointer<vtkPolyData> ContourSparse(vtkSDFNode* sdf, const Grid& g, const
   }
   return Concatenate(nonEmpty).Execute();
 }
+
+// The dense path: vtkSDFSampler over the layout's layers (the same float points as the
+// sparse path), contoured by vtkFlyingEdges3D. Null with error on failure.
+vtkSmartPointer<vtkPolyData> ContourDense(vtkSDFNode* sdf, const Grid& g, const GridSettings& s,
+  const Layout& layout, double iso, double memoryLimit, std::string& error, vtkIdType& evaluations,
+  vtkIdType& gridBytes)
+{
+  const int ext[6] = { g.WholeExtent[0], g.WholeExtent[1], g.WholeExtent[2], g.WholeExtent[3],
+    g.WholeExtent[4] + layout.Z0, g.WholeExtent[4] + layout.Z1 };
+  const double bytes = static_cast<double>(ext[1] - ext[0] + 1) * (ext[3] - ext[2] + 1) *
+    (ext[5] - ext[4] + 1) * sizeof(float);
+  if (!CheckMemory(bytes, memoryLimit, error))
+  {
+    error = "cannot mesh densely (SampleDimensions, Spacing): " + error;
+    return nullptr;
+  }
+  vtkNew<vtkSDFSampler> sampler;
+  sampler->SetSDF(sdf);
+  sampler->SetUseSDFBounds(s.UseSDFBounds);
+  if (!s.UseSDFBounds)
+  {
+    sampler->SetModelBounds(s.ModelBounds);
+  }
+  sampler->SetBoundsPadding(s.BoundsPadding);
+  sampler->SetSampleDimensions(s.SampleDimensions);
+  sampler->SetSpacing(s.Spacing);
+  sampler->SetMemoryLimit(memoryLimit);
+  sampler->UpdateExtent(ext);
+  vtkImageData* image = sampler->GetOutput();
+  if (!image->GetPointData()->GetScalars())
+  {
+    error = "sampling the grid failed";
+    return nullptr;
+  }
+  evaluations = image->GetNumberOfPoints();
+  gridBytes = static_cast<vtkIdType>(bytes);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, iso);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkSmartPointer<vtkPolyData> surface = contour->GetOutput();
+  Reverse(surface);
+  return surface;
+}
+
+// Point normals "Normals" (PointNormals), with a step of a tenth of a voxel, but not below
+// what float coordinates of the grid resolve.
+void AddPointNormals(vtkSDFNode* sdf, const Grid& g, vtkPolyData* surface)
+{
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(surface->GetNumberOfPoints());
+  double reach = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    reach = std::max({ reach, std::abs(g.Origin[a]),
+      std::abs(g.Origin[a] + g.WholeExtent[2 * a + 1] * g.Spacing[a]) });
+  }
+  PointNormals work{ sdf, surface->GetPoints(), normals->GetPointer(0),
+    static_cast<float>(std::max(0.1 * g.MinimumSpacing(), 1e-5 * reach)) };
+  vtkSMPTools::For(0, surface->GetNumberOfPoints(), work);
+  surface->GetPointData()->SetNormals(normals);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -559,6 +626,15 @@ int vtkSDFMesher::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+int vtkSDFMesher::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every piece of the mesh needs the whole SDF: ask for all of the input.
+  sdftrace::pipeline::RequestWholeInput(inputVector[0]);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkSDFMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -575,46 +651,37 @@ int vtkSDFMesher::RequestData(
   }
   output->Initialize();
 
-  // SetSDF()'s tree, else the one the input carries (at the input's time).
-  vtkSmartPointer<vtkSDFNode> sdf = this->SDF;
-  double inputRegion[6];
-  bool haveInputRegion = false;
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  if (!sdf && input)
+  // SetSDF()'s tree, else the one the input carries (vtkSDFPipelineInput.h).
+  vtkDataObject* input = sdftrace::pipeline::GetInput(inputVector[0]);
+  sdftrace::pipeline::InputSDF in;
+  std::string error;
+  if (!sdftrace::pipeline::Resolve(this->SDF, input, outInfo, in, error))
   {
-    double time = 0.0;
-    vtkSDFFieldData::GetTime(input, time);
-    std::string why;
-    sdf = vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, time, why));
-    if (!sdf)
-    {
-      vtkErrorMacro(<< why);
-      return 0;
-    }
-    sdf->SetTime(time);
-    haveInputRegion = vtkSDFFieldData::GetRegion(input, inputRegion);
+    vtkErrorMacro(<< error);
+    return 0;
   }
+  vtkSmartPointer<vtkSDFNode> sdf = in.Node;
 
   GridSettings s;
   s.UseSDFBounds = this->UseSDFBounds;
   std::copy(this->ModelBounds, this->ModelBounds + 6, s.ModelBounds);
   double unused[6];
-  if (sdf && s.UseSDFBounds && haveInputRegion && !sdf->ComputeBounds(unused))
+  if (sdf && s.UseSDFBounds && in.HaveRegion && !sdf->ComputeBounds(unused))
   {
     // An unbounded tree from the input: the region its source stored with it.
     s.UseSDFBounds = false;
-    std::copy(inputRegion, inputRegion + 6, s.ModelBounds);
+    std::copy(in.Region, in.Region + 6, s.ModelBounds);
   }
   s.BoundsPadding = this->BoundsPadding;
   std::copy(this->SampleDimensions, this->SampleDimensions + 3, s.SampleDimensions);
   std::copy(this->Spacing, this->Spacing + 3, s.Spacing);
   Grid g;
-  std::string error;
   if (!ComputeGrid(s, sdf.Get(), g, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
+  sdftrace::pipeline::PassOn(in, input, output);
   if (!std::isfinite(this->IsoValue))
   {
     vtkErrorMacro(<< "the iso-value must be a finite number");
@@ -659,48 +726,15 @@ int vtkSDFMesher::RequestData(
       }
       else
       {
-        // The sampler evaluates the same float points as the sparse path.
-        const int ext[6] = { g.WholeExtent[0], g.WholeExtent[1], g.WholeExtent[2], g.WholeExtent[3],
-          g.WholeExtent[4] + layout.Z0, g.WholeExtent[4] + layout.Z1 };
-        const double bytes = static_cast<double>(ext[1] - ext[0] + 1) * (ext[3] - ext[2] + 1) *
-          (ext[5] - ext[4] + 1) * sizeof(float);
-        if (!CheckMemory(bytes, this->MemoryLimit, error))
+        surface = ContourDense(sdf.Get(), g, s, layout, this->IsoValue, this->MemoryLimit, error,
+          this->NumberOfEvaluations, this->GridBytes);
+        if (!surface)
         {
-          vtkErrorMacro(<< "cannot mesh densely (SampleDimensions, Spacing): " << error);
-          failed = true;
-          return;
-        }
-        vtkNew<vtkSDFSampler> sampler;
-        sampler->SetSDF(sdf.Get());
-        sampler->SetUseSDFBounds(s.UseSDFBounds);
-        if (!s.UseSDFBounds)
-        {
-          sampler->SetModelBounds(s.ModelBounds);
-        }
-        sampler->SetBoundsPadding(s.BoundsPadding);
-        sampler->SetSampleDimensions(s.SampleDimensions);
-        sampler->SetSpacing(s.Spacing);
-        sampler->SetMemoryLimit(this->MemoryLimit);
-        sampler->UpdateExtent(ext);
-        vtkImageData* image = sampler->GetOutput();
-        if (!image->GetPointData()->GetScalars())
-        {
-          vtkErrorMacro(<< "sampling the grid failed");
+          vtkErrorMacro(<< error);
           failed = true;
           return;
         }
         this->NumberOfBandBlocks = this->NumberOfBlocks;
-        this->NumberOfEvaluations = image->GetNumberOfPoints();
-        this->GridBytes = static_cast<vtkIdType>(bytes);
-        vtkNew<vtkFlyingEdges3D> contour;
-        contour->SetInputData(image);
-        contour->SetValue(0, this->IsoValue);
-        contour->ComputeNormalsOff();
-        contour->ComputeGradientsOff();
-        contour->ComputeScalarsOff();
-        contour->Update();
-        surface = contour->GetOutput();
-        Reverse(surface);
       }
 
       if (this->MergePoints && surface->GetNumberOfPoints() > 0)
@@ -714,20 +748,7 @@ int vtkSDFMesher::RequestData(
       }
       if (this->ComputeNormals && surface->GetNumberOfPoints() > 0)
       {
-        vtkNew<vtkFloatArray> normals;
-        normals->SetName("Normals");
-        normals->SetNumberOfComponents(3);
-        normals->SetNumberOfTuples(surface->GetNumberOfPoints());
-        double reach = 0.0;
-        for (int a = 0; a < 3; ++a)
-        {
-          reach = std::max({ reach, std::abs(g.Origin[a]),
-            std::abs(g.Origin[a] + g.WholeExtent[2 * a + 1] * g.Spacing[a]) });
-        }
-        PointNormals work{ sdf.Get(), surface->GetPoints(), normals->GetPointer(0),
-          static_cast<float>(std::max(0.1 * g.MinimumSpacing(), 1e-5 * reach)) };
-        vtkSMPTools::For(0, surface->GetNumberOfPoints(), work);
-        surface->GetPointData()->SetNormals(normals);
+        AddPointNormals(sdf.Get(), g, surface);
       }
     });
   if (failed)
@@ -735,6 +756,7 @@ int vtkSDFMesher::RequestData(
     return 0;
   }
   output->ShallowCopy(surface);
+  sdftrace::pipeline::PassOn(in, input, output);
   return 1;
 }
 

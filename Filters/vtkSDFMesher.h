@@ -2,10 +2,13 @@
  * @class   vtkSDFMesher
  * @brief   Triangulates an iso-surface of an SDF node tree: SDF -> vtkPolyData.
  *
- * Input: the SDF, set with SetSDF(), or else, on the optional input port, any data
+ * Input: the SDF, set with SetSDF(), or else, on the optional input port 0, any data
  * object carrying one in its field data (vtkSDFFieldData: e.g. vtkSDFSceneSource's
- * output; its "SDFTime" is used, and its "SDFBounds" bound an unbounded SDF). SetSDF()
- * wins when both are given. Output: the triangles of the IsoValue
+ * output; evaluated at the request's UPDATE_TIME_STEP, else at its "SDFTime"; its
+ * "SDFBounds" bound an unbounded SDF). SetSDF() wins when both are given. The input is
+ * requested whole; a mesh of the input's SDF carries that SDF's field arrays on and its
+ * time as DATA_TIME_STEP, so vtkSDFMeshAccuracy downstream finds the SDF (ParaView's
+ * "SDF Mesh", Plugin/ParaView/SDFTrace/SDFFilters.xml). Output: the triangles of the IsoValue
  * (default 0) surface of the SDF sampled on the grid of ModelBounds and
  * SampleDimensions or Spacing (the same grid as vtkSDFSampler's, same properties),
  * contoured by vtkFlyingEdges3D; point data "Normals" (unit SDF gradients) with
@@ -150,6 +153,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;

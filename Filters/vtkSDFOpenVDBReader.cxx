@@ -403,13 +403,8 @@ int vtkSDFOpenVDBReader::RequestData(
   // its field arrays), so that ParaView's "SDF Surface" traces a .vdb import directly and
   // the SDF filters take it as their SDF.
   this->SDF->SetFieldName("SDFGrid0");
-  if (this->SDF->WriteFieldArrays(output->GetFieldData()))
-  {
-    vtkNew<vtkStringArray> sdf;
-    sdf->SetName(vtkSDFFieldData::GetSDFArrayName());
-    sdf->InsertNextValue(vtkSDFSceneIO::WriteNode(this->SDF));
-    output->GetFieldData()->AddArray(sdf);
-  }
+  std::string unused;
+  vtkSDFFieldData::WriteSDF(this->SDF, output->GetFieldData(), unused);
   return 1;
 }
 

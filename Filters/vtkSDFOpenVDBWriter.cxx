@@ -1,7 +1,13 @@
 #include "vtkSDFOpenVDBWriter.h"
 
+#include "vtkCommand.h"
+#include "vtkDataObject.h"
+#include "vtkErrorCode.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFOpenVDBPieces.h"
 #include "vtkSDFSceneIO.h"
@@ -119,6 +125,141 @@ bool WriteFileAtomically(
   }
   return true;
 }
+using LeafT = openvdb::FloatTree::LeafNodeType;
+using LeafList = std::vector<LeafT*>;
+}
+
+// The narrow band of one Write(): the SDF, the leaf-aligned box of candidate leaves, this
+// process's share of them, the leaves built and, on process 0, the grid.
+struct vtkSDFOpenVDBWriter::Band
+{
+  vtkSDFNode* SDF = nullptr;
+  double Time = 0.0;
+  double Lipschitz = 1.0;
+  double H = 0.0;          // the voxel size
+  double Width = 0.0;      // the band's half width in world units
+  float Background = 0.0f; // the same as a float: the clamp of the values
+  openvdb::Coord Lo;       // the first candidate leaf's origin
+  size_t NX = 0;           // candidate leaves along x and y
+  size_t NY = 0;
+  size_t Count = 0; // all candidate leaves
+  size_t First = 0; // this process's share [First, Last)
+  size_t Last = 0;
+  vtkMultiProcessController* Controller = nullptr; // null with one process
+  int Rank = 0;
+  std::unique_ptr<sdftrace_vdb_pieces::Outcome> Result;
+  tbb::enumerable_thread_specific<LeafList> Built;
+  vtkIdType Skipped = 0;
+  openvdb::FloatGrid::Ptr Grid;
+  std::chrono::steady_clock::time_point Start; // of the build
+  double Seconds = 0.0;                        // the build took
+
+  ~Band() { this->DeleteBuilt(); }
+
+  openvdb::Coord OriginOf(size_t c) const
+  {
+    return openvdb::Coord(this->Lo[0] + 8 * static_cast<int>(c % this->NX),
+      this->Lo[1] + 8 * static_cast<int>((c / this->NX) % this->NY),
+      this->Lo[2] + 8 * static_cast<int>(c / (this->NX * this->NY)));
+  }
+  glm::vec3 CentreOf(const openvdb::Coord& corner, double half) const
+  {
+    return glm::vec3(static_cast<float>((corner[0] + half) * this->H),
+      static_cast<float>((corner[1] + half) * this->H),
+      static_cast<float>((corner[2] + half) * this->H));
+  }
+  // Whether |d| at p proves that no voxel within r of p lies in the band; the small
+  // margin absorbs the float rounding of the evaluation.
+  bool RuledOut(const glm::vec3& p, double d, double r) const
+  {
+    return std::abs(d) / this->Lipschitz >
+      r + 0.01 * this->H + 1e-6 * (std::abs(d) + glm::length(p));
+  }
+  vtkIdType CountBuilt()
+  {
+    vtkIdType n = 0;
+    for (LeafList& list : this->Built)
+    {
+      n += static_cast<vtkIdType>(list.size());
+    }
+    return n;
+  }
+  void DeleteBuilt()
+  {
+    for (LeafList& list : this->Built)
+    {
+      for (LeafT* leaf : list)
+      {
+        delete leaf;
+      }
+      list.clear();
+    }
+  }
+  void BuildLeaf(const openvdb::Coord& origin, LeafList& mine, vtkIdType& skipped) const;
+};
+
+// One candidate leaf: skipped when its centre value rules it out, else its octants are
+// sampled (or signed from their centres) and a leaf with active voxels is kept.
+void vtkSDFOpenVDBWriter::Band::BuildLeaf(
+  const openvdb::Coord& origin, LeafList& mine, vtkIdType& skipped) const
+{
+  // A leaf's farthest voxel centre lies 3.5 sqrt(3) voxels from the leaf's centre, an
+  // octant's 1.5 sqrt(3) voxels from its own.
+  const double reach = 3.5 * std::sqrt(3.0) * this->H + this->Width;
+  const double octantReach = 1.5 * std::sqrt(3.0) * this->H + this->Width;
+  const glm::vec3 centre = this->CentreOf(origin, 3.5);
+  if (this->RuledOut(centre, this->SDF->Evaluate(centre), reach))
+  {
+    ++skipped;
+    return;
+  }
+  // The same test on the leaf's eight 4^3 octants skips most of the voxels of a leaf the
+  // surface only grazes; a skipped octant keeps its centre's sign.
+  const float background = this->Background;
+  auto leaf = std::make_unique<LeafT>(origin, background, false);
+  for (int octant = 0; octant < 8; ++octant)
+  {
+    const openvdb::Coord corner =
+      origin.offsetBy((octant & 4) ? 4 : 0, (octant & 2) ? 4 : 0, (octant & 1) ? 4 : 0);
+    const glm::vec3 mid = this->CentreOf(corner, 1.5);
+    const float dm = this->SDF->Evaluate(mid);
+    if (this->RuledOut(mid, dm, octantReach))
+    {
+      for (openvdb::Index n = 0; n < 64 && dm < 0.0f; ++n)
+      {
+        leaf->setValueOff(corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3), -background);
+      }
+      continue;
+    }
+    // The octant's 64 voxels go through the tree as one batch.
+    glm::vec3 points[64];
+    float values[64];
+    for (openvdb::Index n = 0; n < 64; ++n)
+    {
+      const openvdb::Coord ijk = corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3);
+      points[n] = glm::vec3(static_cast<float>(ijk[0] * this->H),
+        static_cast<float>(ijk[1] * this->H), static_cast<float>(ijk[2] * this->H));
+    }
+    this->SDF->EvaluateBatch(points, values, 64);
+    for (openvdb::Index n = 0; n < 64; ++n)
+    {
+      const openvdb::Index offset =
+        LeafT::coordToOffset(corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3));
+      const float d = values[n];
+      if (std::abs(d) < background)
+      {
+        leaf->setValueOn(offset, d);
+      }
+      else
+      {
+        leaf->setValueOff(offset, d > 0.0f ? background : -background);
+      }
+    }
+  }
+  if (!leaf->isEmpty())
+  {
+    mine.push_back(leaf.release());
+  }
 }
 
 vtkStandardNewMacro(vtkSDFOpenVDBWriter);
@@ -131,6 +272,9 @@ vtkSDFOpenVDBWriter::vtkSDFOpenVDBWriter()
   openvdb::initialize();
   // OpenVDB's own default: zip is never applied to level sets (see the header).
   this->Compression = IsBloscAvailable() ? BLOSC : ZIP;
+  // As VTK's parallel writers (vtkXMLPDataObjectWriter): the processes of pvbatch or
+  // pvserver share the work; null in a program that runs no controller.
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkSDFOpenVDBWriter::~vtkSDFOpenVDBWriter()
@@ -146,58 +290,157 @@ bool vtkSDFOpenVDBWriter::IsBloscAvailable()
 }
 
 //------------------------------------------------------------------------------
+vtkMTimeType vtkSDFOpenVDBWriter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->SDF)
+  {
+    t = std::max(t, this->SDF->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFOpenVDBWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkSDFOpenVDBWriter::Write()
 {
-  using LeafT = openvdb::FloatTree::LeafNodeType;
-
-  if (!this->SDF)
+  // Unlike vtkWriter::Write(), SetSDF() without an input is enough.
+  this->Written = 0;
+  if (!this->SDF && this->GetNumberOfInputConnections(0) < 1)
   {
-    vtkErrorMacro(<< "No SDF to write: call SetSDF()");
+    vtkErrorMacro(<< "No SDF to write: call SetSDF() or connect an input carrying one");
     return 0;
   }
+  // Always write, even when nothing changed since the last call.
+  this->Modified();
+  this->UpdateWholeExtent();
+  return this->Written;
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFOpenVDBWriter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  this->Written = 0;
+  // SetSDF()'s tree at Time, else the one the input carries at its own time (the time
+  // the pipeline asked the input for, e.g. ParaView's animation time).
+  this->WriteNode = this->SDF;
+  this->WriteNodeTime = this->Time;
+  if (!this->WriteNode)
+  {
+    vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() > 0
+      ? vtkDataObject::GetData(inputVector[0], 0)
+      : nullptr;
+    vtkSDFFieldData::GetTime(input, this->WriteNodeTime);
+    std::string error;
+    this->WriteNode =
+      vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, this->WriteNodeTime, error));
+    if (!this->WriteNode)
+    {
+      vtkErrorMacro(<< "No SDF to write: " << error);
+      return 1;
+    }
+  }
+  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+  this->WriteData();
+  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  this->WriteNode = nullptr;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFOpenVDBWriter::WriteData()
+{
+  Band band;
+  band.SDF = this->WriteNode;
+  band.Time = this->WriteNodeTime;
+  double b[6];
+  // The phases; with several processes those after PlaceBand are collective.
+  this->Written = this->CheckSettings() && this->ComputeRegion(band, b) &&
+      this->PlaceBand(b, band) && this->BuildLeaves(band) && this->GatherLeaves(band) &&
+      this->FinishGrid(band) && this->WriteGrid(band)
+    ? 1
+    : 0;
+  if (band.Controller && band.Rank > 0)
+  {
+    // Process 0's status and statistics.
+    band.Result->Receive();
+    this->ActiveVoxelCount = band.Result->Values[1];
+    this->LeafCount = band.Result->Values[2];
+    this->SkippedLeafCount = band.Result->Values[3];
+    this->Written = static_cast<int>(band.Result->Values[0]);
+  }
+  else if (band.Result && this->Written)
+  {
+    band.Result->Values[0] = 1;
+    band.Result->Values[1] = this->ActiveVoxelCount;
+    band.Result->Values[2] = this->LeafCount;
+    band.Result->Values[3] = this->SkippedLeafCount;
+  }
+  if (!this->Written && this->GetErrorCode() == vtkErrorCode::NoError)
+  {
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::CheckSettings()
+{
   if (!this->WriteToOutputString && (!this->FileName || !*this->FileName))
   {
     vtkErrorMacro(<< "No output file name: call SetFileName()");
-    return 0;
+    return false;
   }
   if (!(this->VoxelSize > 0.0) || !std::isfinite(this->VoxelSize))
   {
     vtkErrorMacro(<< "The voxel size must be a positive number, got " << this->VoxelSize);
-    return 0;
+    return false;
   }
   // OpenVDB's level-set tools need more than one voxel on each side of the surface.
   if (!(this->HalfWidth > 1.0) || !std::isfinite(this->HalfWidth))
   {
     vtkErrorMacro(<< "The half width must be more than 1 voxel, got " << this->HalfWidth);
-    return 0;
+    return false;
   }
   if (this->GridName.empty())
   {
     vtkErrorMacro(<< "The grid name must not be empty");
-    return 0;
+    return false;
   }
   if (this->Compression == BLOSC && !IsBloscAvailable())
   {
     vtkErrorMacro(<< "This OpenVDB was built without Blosc compression: use zip or none");
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  vtkSDFNode* sdf = this->SDF;
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::ComputeRegion(Band& band, double b[6])
+{
+  vtkSDFNode* sdf = band.SDF;
   std::string msg;
   if (!sdf->Validate(msg))
   {
     vtkErrorMacro(<< "Invalid SDF: " << msg);
-    return 0;
+    return false;
   }
-  sdf->SetTime(this->Time);
+  sdf->SetTime(band.Time);
   sdf->Update();
-  const double lipschitz = sdf->GetLipschitz();
-  if (!(lipschitz > 0.0) || !std::isfinite(lipschitz))
+  band.Lipschitz = sdf->GetLipschitz();
+  if (!(band.Lipschitz > 0.0) || !std::isfinite(band.Lipschitz))
   {
-    vtkErrorMacro(<< "Invalid Lipschitz constant " << lipschitz);
-    return 0;
+    vtkErrorMacro(<< "Invalid Lipschitz constant " << band.Lipschitz);
+    return false;
   }
-  double b[6];
   const bool hasRegion = this->Region[0] <= this->Region[1] && this->Region[2] <= this->Region[3] &&
     this->Region[4] <= this->Region[5];
   if (!sdf->ComputeBounds(b))
@@ -205,7 +448,7 @@ int vtkSDFOpenVDBWriter::Write()
     if (!hasRegion)
     {
       vtkErrorMacro(<< "The SDF is unbounded: set Region to the box to voxelize");
-      return 0;
+      return false;
     }
     std::copy(this->Region, this->Region + 6, b);
   }
@@ -220,43 +463,47 @@ int vtkSDFOpenVDBWriter::Write()
   if (!(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
   {
     vtkErrorMacro(<< "The region to voxelize is empty");
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  const auto start = std::chrono::steady_clock::now();
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::PlaceBand(const double b[6], Band& band)
+{
+  band.Start = std::chrono::steady_clock::now();
   const double h = this->VoxelSize;
   // The band rule of tools::createLevelSetSphere: active where |d| < halfWidth voxels;
   // background (and clamp) value halfWidth * voxelSize.
-  const float background = static_cast<float>(this->HalfWidth * h);
-  const double band = this->HalfWidth * h;
-
+  band.H = h;
+  band.Background = static_cast<float>(this->HalfWidth * h);
+  band.Width = this->HalfWidth * h;
   // Leaf-aligned index box covering the bounds padded by the band (one voxel more for
   // rounding).
-  openvdb::Coord lo;
-  openvdb::Coord hi;
   double leaves[3];
   for (int i = 0; i < 3; ++i)
   {
-    const double a = std::floor((b[2 * i] - band) / h) - 1.0;
-    const double z = std::ceil((b[2 * i + 1] + band) / h) + 1.0;
+    const double a = std::floor((b[2 * i] - band.Width) / h) - 1.0;
+    const double z = std::ceil((b[2 * i + 1] + band.Width) / h) + 1.0;
     if (!(std::abs(a) < 1e9 && std::abs(z) < 1e9))
     {
       vtkErrorMacro(<< "The region spans too many voxels for voxel size " << h);
-      return 0;
+      return false;
     }
-    lo[i] = static_cast<int>(a) & ~7;
-    hi[i] = static_cast<int>(z) & ~7;
-    leaves[i] = (hi[i] - lo[i]) / 8 + 1;
+    band.Lo[i] = static_cast<int>(a) & ~7;
+    const int hi = static_cast<int>(z) & ~7;
+    leaves[i] = (hi - band.Lo[i]) / 8 + 1;
     // The voxels are evaluated at float points and hold float values: a voxel size that
     // puts the box's voxels or the background beyond the float range would write a grid
     // of infinities.
-    const double extentReach = std::max(std::abs(double(lo[i])), std::abs(double(hi[i]) + 8.0)) * h;
-    if (!(extentReach < FLT_MAX) || !std::isfinite(background))
+    const double extentReach =
+      std::max(std::abs(double(band.Lo[i])), std::abs(double(hi) + 8.0)) * h;
+    if (!(extentReach < FLT_MAX) || !std::isfinite(band.Background))
     {
       vtkErrorMacro(<< "The voxel size " << h << " is too large: the voxels' coordinates ("
-                    << extentReach << ") or the band's background (" << band
+                    << extentReach << ") or the band's background (" << band.Width
                     << ") exceed the float range");
-      return 0;
+      return false;
     }
   }
   const double candidates = leaves[0] * leaves[1] * leaves[2];
@@ -265,190 +512,120 @@ int vtkSDFOpenVDBWriter::Write()
     vtkErrorMacro(<< "The region spans " << candidates << " leaf nodes at voxel size " << h
                   << ", more than MaximumCandidateLeaves (" << this->MaximumCandidateLeaves
                   << "): use a larger voxel size or a smaller Region");
-    return 0;
+    return false;
   }
-  const size_t nx = static_cast<size_t>(leaves[0]);
-  const size_t ny = static_cast<size_t>(leaves[1]);
-  const size_t count = static_cast<size_t>(candidates);
+  band.NX = static_cast<size_t>(leaves[0]);
+  band.NY = static_cast<size_t>(leaves[1]);
+  band.Count = static_cast<size_t>(candidates);
   // With several processes each builds a slab of the candidates; process 0 gathers the
   // leaves and finishes the grid (vtkSDFOpenVDBPieces.h).
-  vtkMultiProcessController* controller =
+  band.Controller =
     this->Controller && this->Controller->GetNumberOfProcesses() > 1 ? this->Controller : nullptr;
-  const int rank = controller ? controller->GetLocalProcessId() : 0;
-  size_t first = 0;
-  size_t last = count;
-  if (controller)
+  band.Rank = band.Controller ? band.Controller->GetLocalProcessId() : 0;
+  band.First = 0;
+  band.Last = band.Count;
+  if (band.Controller)
   {
-    sdftrace_vdb_pieces::Share(count, rank, controller->GetNumberOfProcesses(), first, last);
+    sdftrace_vdb_pieces::Share(
+      band.Count, band.Rank, band.Controller->GetNumberOfProcesses(), band.First, band.Last);
   }
-  sdftrace_vdb_pieces::Outcome outcome(controller);
+  band.Result = std::make_unique<sdftrace_vdb_pieces::Outcome>(band.Controller);
+  return true;
+}
 
-  // A leaf's farthest voxel centre lies 3.5 sqrt(3) voxels from the leaf's centre, an
-  // octant's 1.5 sqrt(3) voxels from its own; the small margin absorbs the float
-  // rounding of the evaluation.
-  const double reach = 3.5 * std::sqrt(3.0) * h + band;
-  const double octantReach = 1.5 * std::sqrt(3.0) * h + band;
-  auto ruledOut = [&](const glm::vec3& p, double d, double r)
-  { return std::abs(d) / lipschitz > r + 0.01 * h + 1e-6 * (std::abs(d) + glm::length(p)); };
-  auto originOf = [&](size_t c)
-  {
-    return openvdb::Coord(lo[0] + 8 * static_cast<int>(c % nx),
-      lo[1] + 8 * static_cast<int>((c / nx) % ny), lo[2] + 8 * static_cast<int>(c / (nx * ny)));
-  };
-  auto centreOf = [&](const openvdb::Coord& corner, double half)
-  {
-    return glm::vec3(static_cast<float>((corner[0] + half) * h),
-      static_cast<float>((corner[1] + half) * h), static_cast<float>((corner[2] + half) * h));
-  };
-  using LeafList = std::vector<LeafT*>;
-  tbb::enumerable_thread_specific<LeafList> built;
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::BuildLeaves(Band& band)
+{
   std::atomic<vtkIdType> skipped(0);
-  auto deleteBuilt = [&]()
-  {
-    for (LeafList& list : built)
-    {
-      for (LeafT* leaf : list)
-      {
-        delete leaf;
-      }
-      list.clear();
-    }
-  };
   try
   {
-    tbb::parallel_for(tbb::blocked_range<size_t>(first, last, 16),
+    tbb::parallel_for(tbb::blocked_range<size_t>(band.First, band.Last, 16),
       [&](const auto& range)
       {
-        LeafList& mine = built.local();
+        LeafList& mine = band.Built.local();
         vtkIdType localSkipped = 0;
         for (size_t c = range.begin(); c != range.end(); ++c)
         {
-          const openvdb::Coord origin = originOf(c);
-          const glm::vec3 centre = centreOf(origin, 3.5);
-          if (ruledOut(centre, sdf->Evaluate(centre), reach))
-          {
-            ++localSkipped;
-            continue;
-          }
-          // The same test on the leaf's eight 4^3 octants skips most of the voxels of a
-          // leaf the surface only grazes; a skipped octant keeps its centre's sign.
-          auto leaf = std::make_unique<LeafT>(origin, background, false);
-          for (int octant = 0; octant < 8; ++octant)
-          {
-            const openvdb::Coord corner =
-              origin.offsetBy((octant & 4) ? 4 : 0, (octant & 2) ? 4 : 0, (octant & 1) ? 4 : 0);
-            const glm::vec3 mid = centreOf(corner, 1.5);
-            const float dm = sdf->Evaluate(mid);
-            if (ruledOut(mid, dm, octantReach))
-            {
-              for (openvdb::Index n = 0; n < 64 && dm < 0.0f; ++n)
-              {
-                leaf->setValueOff(corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3), -background);
-              }
-              continue;
-            }
-            // The octant's 64 voxels go through the tree as one batch.
-            glm::vec3 points[64];
-            float values[64];
-            for (openvdb::Index n = 0; n < 64; ++n)
-            {
-              const openvdb::Coord ijk = corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3);
-              points[n] = glm::vec3(static_cast<float>(ijk[0] * h), static_cast<float>(ijk[1] * h),
-                static_cast<float>(ijk[2] * h));
-            }
-            sdf->EvaluateBatch(points, values, 64);
-            for (openvdb::Index n = 0; n < 64; ++n)
-            {
-              const openvdb::Coord ijk = corner.offsetBy(n >> 4, (n >> 2) & 3, n & 3);
-              const float d = values[n];
-              const openvdb::Index offset = LeafT::coordToOffset(ijk);
-              if (std::abs(d) < background)
-              {
-                leaf->setValueOn(offset, d);
-              }
-              else
-              {
-                leaf->setValueOff(offset, d > 0.0f ? background : -background);
-              }
-            }
-          }
-          if (!leaf->isEmpty())
-          {
-            mine.push_back(leaf.release());
-          }
+          band.BuildLeaf(band.OriginOf(c), mine, localSkipped);
         }
         skipped += localSkipped;
       });
   }
   catch (const std::exception& e)
   {
-    deleteBuilt();
+    band.DeleteBuilt();
     vtkErrorMacro(<< "Building the level set failed: " << e.what());
-    if (controller && rank > 0)
+    if (band.Controller && band.Rank > 0)
     {
-      sdftrace_vdb_pieces::SendLeaves(controller, false, 0, 0, {});
-      outcome.Receive();
+      sdftrace_vdb_pieces::SendLeaves(band.Controller, false, 0, 0, {});
     }
-    else if (controller)
+    else if (band.Controller)
     {
       // The others' leaves still arrive; drop them.
-      for (int from = 1; from < controller->GetNumberOfProcesses(); ++from)
+      for (int from = 1; from < band.Controller->GetNumberOfProcesses(); ++from)
       {
         vtkIdType unused = 0;
         sdftrace_vdb_pieces::ReceiveLeaves(
-          controller, from, background, unused, [](LeafT* leaf) { delete leaf; });
+          band.Controller, from, band.Background, unused, [](LeafT* leaf) { delete leaf; });
       }
     }
-    return 0;
+    return false;
   }
-  vtkIdType mine = 0;
-  for (LeafList& list : built)
-  {
-    mine += static_cast<vtkIdType>(list.size());
-  }
-  this->LocalLeafCount = mine;
-  if (controller && rank > 0)
+  band.Skipped = skipped;
+  this->LocalLeafCount = band.CountBuilt();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::GatherLeaves(Band& band)
+{
+  if (band.Controller && band.Rank > 0)
   {
     std::vector<char> bytes;
-    for (LeafList& list : built)
+    for (LeafList& list : band.Built)
     {
       for (LeafT* leaf : list)
       {
         sdftrace_vdb_pieces::Pack(*leaf, bytes);
       }
     }
-    deleteBuilt();
-    sdftrace_vdb_pieces::SendLeaves(controller, true, mine, skipped, bytes);
-    outcome.Receive();
-    this->ActiveVoxelCount = outcome.Values[1];
-    this->LeafCount = outcome.Values[2];
-    this->SkippedLeafCount = outcome.Values[3];
-    return static_cast<int>(outcome.Values[0]);
+    band.DeleteBuilt();
+    sdftrace_vdb_pieces::SendLeaves(
+      band.Controller, true, this->LocalLeafCount, band.Skipped, bytes);
+    return false; // process 0 finishes the grid; WriteData() takes its outcome
   }
-
-  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
-  openvdb::FloatTree& tree = grid->tree();
-  for (LeafList& list : built)
+  band.Grid = openvdb::FloatGrid::create(band.Background);
+  openvdb::FloatTree& tree = band.Grid->tree();
+  for (LeafList& list : band.Built)
   {
     for (LeafT*& leaf : list)
     {
       tree.addLeaf(leaf); // the tree takes ownership
       leaf = nullptr;
     }
+    list.clear();
   }
   bool othersOk = true;
-  for (int from = 1; controller && from < controller->GetNumberOfProcesses(); ++from)
+  for (int from = 1; band.Controller && from < band.Controller->GetNumberOfProcesses(); ++from)
   {
     vtkIdType theirs = 0;
     othersOk &= sdftrace_vdb_pieces::ReceiveLeaves(
-      controller, from, background, theirs, [&](LeafT* leaf) { tree.addLeaf(leaf); });
-    skipped += theirs;
+      band.Controller, from, band.Background, theirs, [&](LeafT* leaf) { tree.addLeaf(leaf); });
+    band.Skipped += theirs;
   }
   if (!othersOk)
   {
     vtkErrorMacro(<< "Building the level set failed on another process");
-    return 0;
+    return false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::FinishGrid(Band& band)
+{
+  openvdb::FloatGrid::Ptr grid = band.Grid;
+  openvdb::FloatTree& tree = grid->tree();
   // The flood fill signs the inactive tiles from the band's leaves; for a closed surface
   // inside the region it agrees with the SDF everywhere, and pruneLevelSet collapses the
   // uniform nodes. Where the region cuts the surface open (a clipped plane, say) a node
@@ -457,17 +634,17 @@ int vtkSDFOpenVDBWriter::Write()
   // tools::prune keeps nodes of mixed sign.
   openvdb::tools::signedFloodFill(tree);
   tbb::enumerable_thread_specific<std::vector<std::pair<openvdb::Coord, bool>>> wrong;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 64),
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, band.Count, 64),
     [&](const auto& range)
     {
       openvdb::FloatGrid::ConstAccessor acc = grid->getConstAccessor();
       auto& mine = wrong.local();
       for (size_t c = range.begin(); c != range.end(); ++c)
       {
-        const openvdb::Coord origin = originOf(c);
+        const openvdb::Coord origin = band.OriginOf(c);
         if (!acc.probeConstLeaf(origin))
         {
-          const bool in = sdf->Evaluate(centreOf(origin, 3.5)) < 0.0f;
+          const bool in = band.SDF->Evaluate(band.CentreOf(origin, 3.5)) < 0.0f;
           if ((acc.getValue(origin) < 0.0f) != in)
           {
             mine.emplace_back(origin, in);
@@ -480,7 +657,7 @@ int vtkSDFOpenVDBWriter::Write()
   {
     for (const auto& tile : list)
     {
-      tree.addTile(1, tile.first, tile.second ? -background : background, false);
+      tree.addTile(1, tile.first, tile.second ? -band.Background : band.Background, false);
       repaired = true;
     }
   }
@@ -492,18 +669,23 @@ int vtkSDFOpenVDBWriter::Write()
   {
     openvdb::tools::pruneLevelSet(tree);
   }
-  grid->setTransform(openvdb::math::Transform::createLinearTransform(h));
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(band.H));
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
   grid->setName(this->GridName);
   grid->setCreator("SDFTrace");
   grid->setSaveFloatAsHalf(false);
-  grid->insertMeta("sdftrace:scene", openvdb::StringMetadata(vtkSDFSceneIO::WriteNode(sdf)));
-  grid->insertMeta("sdftrace:lipschitz", openvdb::DoubleMetadata(lipschitz));
-  grid->insertMeta("sdftrace:time", openvdb::DoubleMetadata(this->Time));
+  grid->insertMeta("sdftrace:scene", openvdb::StringMetadata(vtkSDFSceneIO::WriteNode(band.SDF)));
+  grid->insertMeta("sdftrace:lipschitz", openvdb::DoubleMetadata(band.Lipschitz));
+  grid->insertMeta("sdftrace:time", openvdb::DoubleMetadata(band.Time));
   grid->insertMeta("sdftrace:half_width", openvdb::DoubleMetadata(this->HalfWidth));
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  band.Seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - band.Start).count();
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::WriteGrid(Band& band)
+{
   uint32_t flags = openvdb::io::COMPRESS_ACTIVE_MASK;
   flags |= this->Compression == ZIP ? openvdb::io::COMPRESS_ZIP : 0u;
   flags |= this->Compression == BLOSC ? openvdb::io::COMPRESS_BLOSC : 0u;
@@ -512,32 +694,27 @@ int vtkSDFOpenVDBWriter::Write()
   {
     std::ostringstream os;
     this->OutputString.clear();
-    if (WriteArchive(grid, flags, os, why))
+    if (WriteArchive(band.Grid, flags, os, why))
     {
       this->OutputString = os.str();
     }
   }
   else
   {
-    WriteFileAtomically(grid, flags, this->FileName, why);
+    WriteFileAtomically(band.Grid, flags, this->FileName, why);
   }
   if (!why.empty())
   {
     vtkErrorMacro(<< "Cannot write "
                   << (this->WriteToOutputString ? "the output string" : this->FileName) << ": "
                   << why);
-    return 0;
+    return false;
   }
-
-  this->ActiveVoxelCount = static_cast<vtkIdType>(grid->activeVoxelCount());
-  this->LeafCount = static_cast<vtkIdType>(tree.leafCount());
-  this->SkippedLeafCount = skipped;
-  this->BuildTime = seconds;
-  outcome.Values[0] = 1;
-  outcome.Values[1] = this->ActiveVoxelCount;
-  outcome.Values[2] = this->LeafCount;
-  outcome.Values[3] = this->SkippedLeafCount;
-  return 1;
+  this->ActiveVoxelCount = static_cast<vtkIdType>(band.Grid->activeVoxelCount());
+  this->LeafCount = static_cast<vtkIdType>(band.Grid->tree().leafCount());
+  this->SkippedLeafCount = band.Skipped;
+  this->BuildTime = band.Seconds;
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -2,7 +2,12 @@
  * @class   vtkSDFOpenVDBWriter
  * @brief   Writes an SDF node tree as an OpenVDB narrow-band level set (.vdb).
  *
- * Input: SetSDF(node), evaluated at Time. Output: FileName, a .vdb file holding one
+ * Input: SetSDF(node), evaluated at Time, or else, on the optional input port 0, any data
+ * object carrying an SDF in its field data (vtkSDFFieldData: the SDF sources and filters,
+ * vtkSDFLevelSetFilter, the image vtkSDFOpenVDBReader outputs), evaluated at the time it
+ * carries ("SDFTime", the time the pipeline asked the input for). A vtkWriter: Write()
+ * (with SetSDF() no input is needed), errors are VTK errors and Write() returns 0.
+ * Output: FileName, a .vdb file holding one
  * openvdb::FloatGrid of class GRID_LEVEL_SET named GridName, whose active voxels are
  * those with |d| < HalfWidth * VoxelSize (the rule of
  * openvdb::tools::createLevelSetSphere) and whose other values are -/+ the background
@@ -21,12 +26,17 @@
  * file and an old FileName intact. With WriteToOutputString on, the file's bytes go to
  * GetOutputString() instead (for callers that write the file themselves).
  *
+ * The work is done in phases (CheckSettings, ComputeRegion, PlaceBand, BuildLeaves,
+ * GatherLeaves, FinishGrid, WriteGrid) on the state of one write (Band).
+ *
  * Processes: with a Controller of N > 1 processes, Write() is collective. Process r
  * builds the leaves of the r-th of N slabs (along z) of the candidate leaves; process 0
  * gathers them, flood-fills, prunes and writes FileName; every process returns process
  * 0's status and statistics. A leaf depends only on its origin and the SDF, so the file
  * equals a one-process file exactly. All processes must call Write() with the same
- * settings. No controller (the default) writes from this process alone.
+ * settings. The default Controller is vtkMultiProcessController::GetGlobalController(),
+ * as for VTK's parallel XML writers (null, this process alone, in a program that runs no
+ * controller); SetController(nullptr) writes from this process alone.
  *
  * Example:
  * @code
@@ -36,25 +46,27 @@
  * w->SetFileName("scene.vdb");
  * if (!w->Write()) { ... } // errors also go to vtkErrorMacro
  * @endcode
- * CLI: `sdftrace vdb [SCENE.json] --voxel-size h --out f.vdb`.
+ * CLI: `sdftrace vdb [SCENE.json] --voxel-size h --out f.vdb`. ParaView: the writer
+ * "SDF OpenVDB Level Set" (Plugin/ParaView/SDFTrace/SDFOpenVDB.xml).
  * Tests: Testing/Filters/TestSDFOpenVDBWriter.cxx
  */
 #ifndef vtkSDFOpenVDBWriter_h
 #define vtkSDFOpenVDBWriter_h
 
 #include "SDFTraceFiltersModule.h" // export macro
-#include "vtkObject.h"
+#include "vtkSmartPointer.h"       // vtkSmartPointer
+#include "vtkWriter.h"
 
 #include <string> // std::string
 
 class vtkMultiProcessController;
 class vtkSDFNode;
 
-class SDFTRACEFILTERS_EXPORT vtkSDFOpenVDBWriter : public vtkObject
+class SDFTRACEFILTERS_EXPORT vtkSDFOpenVDBWriter : public vtkWriter
 {
 public:
   static vtkSDFOpenVDBWriter* New();
-  vtkTypeMacro(vtkSDFOpenVDBWriter, vtkObject);
+  vtkTypeMacro(vtkSDFOpenVDBWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /** File compression (OpenVDB's io::COMPRESS_* with the active-mask scheme). */
@@ -66,7 +78,7 @@ public:
   };
 
   ///@{
-  /** The SDF to write. */
+  /** The SDF to write (takes precedence over the input). */
   virtual void SetSDF(vtkSDFNode* sdf);
   vtkGetObjectMacro(SDF, vtkSDFNode);
   ///@}
@@ -107,7 +119,7 @@ public:
   ///@}
 
   ///@{
-  /** Time at which time-dependent parameters are evaluated (default 0). */
+  /** Time at which SetSDF()'s time-dependent parameters are evaluated (default 0). */
   vtkSetMacro(Time, double);
   vtkGetMacro(Time, double);
   ///@}
@@ -150,15 +162,18 @@ public:
 
   ///@{
   /**
-   * Processes that share the work (see above); null (the default) or one process
-   * means this process builds the whole grid.
+   * Processes that share the work (see above; default: the global controller); null or
+   * one process means this process builds the whole grid.
    */
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
   /** Builds the grid and writes the file; 1 on success, 0 (with an error) on failure. */
-  int Write();
+  int Write() override;
+
+  /** Includes the SDF's modification time. */
+  vtkMTimeType GetMTime() override;
 
   ///@{
   /** Statistics of the last successful Write(). */
@@ -175,6 +190,11 @@ public:
 protected:
   vtkSDFOpenVDBWriter();
   ~vtkSDFOpenVDBWriter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  void WriteData() override;
 
   vtkSDFNode* SDF = nullptr;
   char* FileName = nullptr;
@@ -198,6 +218,20 @@ protected:
 private:
   vtkSDFOpenVDBWriter(const vtkSDFOpenVDBWriter&) = delete;
   void operator=(const vtkSDFOpenVDBWriter&) = delete;
+
+  // The state of one write: the SDF, the leaf layout, the leaves and the grid.
+  struct Band;
+  bool CheckSettings();
+  bool ComputeRegion(Band& band, double bounds[6]);
+  bool PlaceBand(const double bounds[6], Band& band);
+  bool BuildLeaves(Band& band);
+  bool GatherLeaves(Band& band);
+  bool FinishGrid(Band& band);
+  bool WriteGrid(Band& band);
+
+  vtkSmartPointer<vtkSDFNode> WriteNode; // the SDF of the write in progress
+  double WriteNodeTime = 0.0;
+  int Written = 0;
 };
 
 #endif

@@ -6,8 +6,8 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFPipelineInput.h"
 #include "vtkSDFSamplingUtilities.h"
 #include "vtkSDFSphere.h"
 #include "vtkSMPTools.h"
@@ -289,6 +289,15 @@ int vtkSDFSampler::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+int vtkSDFSampler::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole SDF is needed whatever part of the grid is asked for.
+  sdftrace::pipeline::RequestWholeInput(inputVector[0]);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkSDFSampler::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -303,30 +312,23 @@ int vtkSDFSampler::RequestData(
   }
   output->Initialize();
 
-  // SetSDF()'s tree, else the one the input carries (at the input's time).
-  vtkSmartPointer<vtkSDFNode> sdf = this->SDF;
+  // SetSDF()'s tree, else the one the input carries (vtkSDFPipelineInput.h).
   GridSettings settings = SettingsOf(this);
   std::string error;
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  if (!sdf && input)
+  vtkDataObject* input = sdftrace::pipeline::GetInput(inputVector[0]);
+  sdftrace::pipeline::InputSDF in;
+  if (!sdftrace::pipeline::Resolve(this->SDF, input, outInfo, in, error))
   {
-    double time = 0.0;
-    vtkSDFFieldData::GetTime(input, time);
-    sdf = vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, time, error));
-    if (!sdf)
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    sdf->SetTime(time);
-    double region[6], unused[6];
-    if (settings.UseSDFBounds && !sdf->ComputeBounds(unused) &&
-      vtkSDFFieldData::GetRegion(input, region))
-    {
-      // An unbounded tree: the region its source stored with it.
-      settings.UseSDFBounds = false;
-      std::copy(region, region + 6, settings.ModelBounds);
-    }
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  vtkSmartPointer<vtkSDFNode> sdf = in.Node;
+  double unused[6];
+  if (in.HaveRegion && settings.UseSDFBounds && !sdf->ComputeBounds(unused))
+  {
+    // An unbounded tree: the region its source stored with it.
+    settings.UseSDFBounds = false;
+    std::copy(in.Region, in.Region + 6, settings.ModelBounds);
   }
   Grid g;
   if (!sdftrace::sampling::ComputeGrid(settings, sdf, g, error))
@@ -334,6 +336,7 @@ int vtkSDFSampler::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  sdftrace::pipeline::PassOn(in, input, output);
 
   // Only the requested piece; an unset request means the whole grid.
   int ext[6];

@@ -3,9 +3,13 @@
  * @brief   Samples an SDF node tree on a regular grid: SDF -> vtkImageData.
  *
  * Input: the SDF, set with SetSDF() (any vtkSDFNode tree, evaluated at its current
- * time), or else, on the optional input port, any data object carrying one in its field
- * data (vtkSDFFieldData, e.g. vtkSDFSceneSource's output, at its "SDFTime"); SetSDF()
- * wins when both are given. Output: a vtkImageData over ModelBounds (or the SDF's own bounds,
+ * time), or else, on the optional input port 0, any data object carrying one in its field
+ * data (vtkSDFFieldData, e.g. vtkSDFSceneSource's output), evaluated at the request's
+ * UPDATE_TIME_STEP, else at its "SDFTime"; SetSDF() wins when both are given. The input
+ * is requested whole (every piece needs the whole SDF); an image sampled from the input's
+ * SDF carries that SDF's field arrays on, and its time as DATA_TIME_STEP, so the image is
+ * still SDF data (ParaView's "SDF Sample", Plugin/ParaView/SDFTrace/SDFFilters.xml).
+ * Output: a vtkImageData over ModelBounds (or the SDF's own bounds,
  * padded, when UseSDFBounds is on, the default) with SampleDimensions points, or with
  * the points Spacing apart when Spacing is set; point data "Distance" (float, the
  * scalars) and, with ComputeGradients, "Gradient" (3 floats, the vectors).
@@ -160,6 +164,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;

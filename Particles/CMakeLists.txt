@@ -1,4 +1,4 @@
-# SDFTrace::Particles: vtkSDFParticleFilter and its two engines. The simulators are
+# SDFTrace::Particles: vtkSDFParticleFilter, its emitter and its two engines. These are
 # private classes (not installed, not wrapped); the step itself is the shared GLSL/C++
 # file Shaders/particles/sdfParticleStep.glsl.
 set(classes
@@ -6,6 +6,7 @@ set(classes
 
 set(private_classes
   vtkSDFParticleCPUSimulator
+  vtkSDFParticleEmitter
   vtkSDFParticleGPUSimulator
   vtkSDFParticleSimulator)
 

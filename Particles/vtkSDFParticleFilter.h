@@ -13,14 +13,15 @@
  * which the GPU pass and the CPU reference both compile.
  *
  * Inputs:
- * - port 0 (optional): a vtkPointSet of seed points, with optional point arrays
+ * - the SDF: SetSDF(node), or port 0 (optional): any data object carrying the SDF in its
+ *   field data (vtkSDFFieldData: the output of the SDF sources and filters); SetSDF()
+ *   takes precedence.
+ * - port 1 (optional): a vtkPointSet of seed points, with optional point arrays
  *   "Velocity" (3 components) and "Radius" (1 component). Without it (or with no points
  *   and NumberOfParticles > 0) the built-in emitter places NumberOfParticles balls in a
  *   box (EmitterBounds) or a ball (EmitterCenter, EmitterRadius), radii uniform in
  *   RadiusRange, from RandomSeed; emitted balls are placed outside the SDF when they can
  *   be. Missing velocities are InitialVelocity, missing radii drawn from RadiusRange.
- * - the SDF: SetSDF(node), or port 1 (optional): any data object whose field data holds
- *   the scene JSON as the string array "SDF" (as the SDF sources emit it).
  *
  * Output: a vtkPolyData with one point and one vertex cell per ball, point arrays
  * "Velocity" (3), "Radius" and "Id" (the seed point's index, or the emitted ball's; emitted balls
@@ -77,13 +78,22 @@ public:
   };
 
   ///@{
-  /** The scene the balls collide with (takes precedence over port 1). */
+  /** The scene the balls collide with (takes precedence over port 0). */
   virtual void SetSDF(vtkSDFNode* sdf);
   vtkGetObjectMacro(SDF, vtkSDFNode);
   ///@}
 
-  /** Port 1: a data object carrying the SDF JSON as the field-data string "SDF". */
-  void SetSDFConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  ///@{
+  /** Port 0: a data object carrying the SDF in its field data (vtkSDFFieldData). */
+  void SetSDFConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void SetSDFData(vtkDataObject* data) { this->SetInputData(0, data); }
+  ///@}
+
+  ///@{
+  /** Port 1: the seed points (a vtkPointSet). */
+  void SetSeedsConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSeedsData(vtkDataObject* seeds) { this->SetInputData(1, seeds); }
+  ///@}
 
   ///@{
   /** Number of advertised steps after the initial state (time steps 0 .. n). */

@@ -1,19 +1,16 @@
 # The SDFTrace ParaView plugin (built with SDFTRACE_ENABLE_PARAVIEW).
 #
-# Two VTK modules are built here like the project's other modules:
-# - Representation/: SDFTrace::ParaView, the "SDF Surface" representation and its mapper;
-# - Pipeline/: SDFTrace::ParaViewPipeline, pipeline forms (the SDF from an input) of the
-#   sampler, mesher, mesh accuracy and OpenVDB writer of SDFTrace::Filters.
-# SDFTrace/ is the plugin: its paraview.plugin and the server-manager XML. The plugin
-# wraps these modules and SDFTrace::Filters for ParaView's client-server layer, so the
-# XML proxies can create their classes.
+# Representation/ is SDFTrace::ParaView, the "SDF Surface" representation and its mapper,
+# built here like the project's other modules. SDFTrace/ is the plugin: its
+# paraview.plugin and the server-manager XML. The plugin wraps that module and
+# SDFTrace::Filters and SDFTrace::Particles for ParaView's client-server layer, so the XML
+# proxies create the Filters and Particles classes directly.
 #
-# The module files are not named vtk.module: they are not modules of the top-level scan.
-# The top-level CMakeLists.txt names them (sdftrace_paraview_module_files): the pipeline
-# module's file is the one without the particle filter when SDFTRACE_ENABLE_PARTICLES is OFF.
+# The module file is not named vtk.module: it is no module of the top-level scan. The
+# top-level CMakeLists.txt names it (sdftrace_paraview_module_files).
 vtk_module_scan(
   MODULE_FILES ${sdftrace_paraview_module_files}
-  REQUEST_MODULES SDFTrace::ParaView SDFTrace::ParaViewPipeline
+  REQUEST_MODULES SDFTrace::ParaView
   PROVIDES_MODULES sdftrace_paraview_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

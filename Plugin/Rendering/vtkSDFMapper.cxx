@@ -3,7 +3,6 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataObject.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -20,16 +19,15 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFFieldDataPass.h"
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFProxyGeometry.h"
 #include "vtkSDFRenderPasses.h"
-#include "vtkSDFSceneIO.h"
 #include "vtkSDFSceneTextures.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
-#include "vtkStringArray.h"
 #include "vtk_glew.h"
 
 #include "sdfShadeImpl.h"
@@ -152,19 +150,18 @@ vtkSDFNode* vtkSDFMapper::GetEffectiveSDF()
   {
     return nullptr;
   }
-  auto* text = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("SDF"));
-  if (!text || text->GetNumberOfValues() < 1)
+  const std::string json = vtkSDFFieldData::GetSDFText(input);
+  if (json.empty())
   {
     return nullptr;
   }
-  const std::string& json = text->GetValue(0);
   vtkFieldData* fd = input->GetFieldData();
   const bool gridArrays = json.find("\"grid\"") != std::string::npos;
   if (json != this->InputSDFText || !this->InputSDF ||
     (gridArrays && fd->GetMTime() != this->InputSDFFieldTime))
   {
     std::string error;
-    vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, error, std::string(), 0.0, fd);
+    vtkSDFNode* node = vtkSDFFieldData::ReadNode(input, 0.0, error);
     if (!node)
     {
       vtkErrorMacro(<< "The input's SDF field is not a valid scene: " << error);
@@ -251,15 +248,7 @@ void vtkSDFMapper::ResolveInputAndTime()
   this->EffectiveTime = this->Time;
   if (!this->SDF && input)
   {
-    auto* t = vtkDoubleArray::SafeDownCast(input->GetFieldData()->GetArray("SDFTime"));
-    if (t && t->GetNumberOfValues() > 0)
-    {
-      this->EffectiveTime = t->GetValue(0);
-    }
-    else if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
-    {
-      this->EffectiveTime = input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
-    }
+    vtkSDFFieldData::GetTime(input, this->EffectiveTime);
   }
 }
 

@@ -7,7 +7,9 @@
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
+#include "vtkPolyData.h"
 #include "vtkSDFDefaultScene.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFScene.h"
 #include "vtkSDFSphere.h"
@@ -71,6 +73,15 @@ inline vtkSmartPointer<vtkSDFNode> DefaultSDF(double t = 0.4)
   vtkSmartPointer<vtkSDFNode> sdf = scene->GetSDF();
   sdf->Update();
   return sdf;
+}
+
+/** DefaultSDF(t) as pipeline data (vtkSDFFieldData::MakeProxy); empty on failure. */
+inline vtkSmartPointer<vtkPolyData> DefaultSDFProxy(double t)
+{
+  auto proxy = vtkSmartPointer<vtkPolyData>::New();
+  std::string error;
+  vtkSDFFieldData::MakeProxy(DefaultSDF(t), t, nullptr, 0, 1, proxy, error);
+  return proxy;
 }
 
 inline vtkSmartPointer<vtkSDFNode> Sphere(double x, double y, double z, double r)

@@ -12,6 +12,7 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFlyingEdges3D.h"
+#include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -440,4 +441,57 @@ TEST(SDFMesher, SDFFromTheInput)
   fromInput->Update();
   EXPECT_TRUE(errors.Has("carries no SDF")) << errors.All();
   EXPECT_EQ(fromInput->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(SDFMesher, InputSDFFollowsTheRequestedTimeAndReachesTheAccuracy)
+{
+  // The input's SDF (stored at 0.4) is meshed at the requested time 1.0; the mesh carries
+  // the SDF on, so vtkSDFMeshAccuracy measures it against its own SDF, against the SDF
+  // on port 1, or against SetSDF()'s tree, with the same numbers.
+  vtkSmartPointer<vtkPolyData> proxy = sdftest::DefaultSDFProxy(0.4);
+  ASSERT_TRUE(vtkSDFFieldData::HasSDF(proxy));
+  vtkNew<vtkSDFMesher> fromInput;
+  fromInput->SetInputData(proxy);
+  fromInput->SetSampleDimensions(40, 50, 30);
+  ASSERT_TRUE(fromInput->UpdateTimeStep(1.0));
+  vtkNew<vtkSDFMesher> direct;
+  direct->SetSDF(sdftest::DefaultSDF(1.0));
+  direct->SetSampleDimensions(40, 50, 30);
+  direct->Update();
+  vtkPolyData* mesh = fromInput->GetOutput();
+  ExpectSameSurface(mesh, direct->GetOutput(), 1e-6);
+  EXPECT_EQ(vtkSDFFieldData::GetSDFText(mesh), vtkSDFFieldData::GetSDFText(proxy));
+  ASSERT_TRUE(mesh->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()));
+  EXPECT_EQ(mesh->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 1.0);
+  fromInput->UpdatePiece(1, 2, 0);
+  EXPECT_EQ(fromInput->GetInputInformation(0, 0)->Get(
+              vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()),
+    1);
+
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(direct->GetOutput());
+  auto measure = [&](vtkSDFMeshAccuracy* acc)
+  {
+    acc->SetInputData(copy);
+    EXPECT_TRUE(acc->UpdateTimeStep(1.0));
+    return acc->GetMaxDistanceError();
+  };
+  vtkNew<vtkSDFMeshAccuracy> own;
+  copy->GetFieldData()->ShallowCopy(mesh->GetFieldData());
+  const double e0 = measure(own);
+  vtkNew<vtkSDFMeshAccuracy> port1;
+  port1->SetSDFData(proxy);
+  const double e1 = measure(port1);
+  vtkNew<vtkSDFMeshAccuracy> node;
+  node->SetSDF(sdftest::DefaultSDF(1.0));
+  const double e2 = measure(node);
+  EXPECT_GT(e2, 0.0);
+  EXPECT_EQ(e0, e2);
+  EXPECT_EQ(e1, e2);
+  // Without a requested time the stored one (0.4) is used: the errors grow.
+  vtkNew<vtkSDFMeshAccuracy> stale;
+  stale->SetSDFData(proxy);
+  stale->SetInputData(copy);
+  stale->Update();
+  EXPECT_GT(stale->GetMaxDistanceError(), e2 + 1e-3) << e2;
 }

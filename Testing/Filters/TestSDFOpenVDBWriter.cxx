@@ -5,6 +5,8 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFOpenVDBWriter.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFRoundedBox.h"
@@ -500,6 +502,47 @@ TEST_F(OpenVDBWriter, OutputStringHoldsTheFile)
   ASSERT_EQ(bytes.size(), file.size());
   EXPECT_EQ(bytes.substr(0, 21), file.substr(0, 21));
   EXPECT_EQ(bytes.substr(21 + 36), file.substr(21 + 36));
+}
+
+TEST_F(OpenVDBWriter, SDFFromTheInputWritesWhatSetSDFWrites)
+{
+  // A vtkWriter: the SDF an input carries (here at time 0.5, a sphere whose radius grows
+  // with t) gives the file SetSDF() gives at that time; SetSDF() takes precedence.
+  auto sphere = UnitSphere();
+  sphere->SetParameterExpression("radius", 0, "1 + t");
+  vtkNew<vtkPolyData> carrier;
+  std::string error;
+  ASSERT_TRUE(vtkSDFFieldData::MakeProxy(sphere, 0.5, nullptr, 0, 1, carrier, error)) << error;
+  auto bytesOf = [](vtkSDFOpenVDBWriter* w)
+  {
+    w->SetVoxelSize(0.1);
+    w->WriteToOutputStringOn();
+    EXPECT_EQ(w->Write(), 1);
+    const std::string& b = w->GetOutputString();
+    return b.size() > 57 ? b.substr(0, 21) + b.substr(21 + 36) : std::string();
+  };
+  vtkNew<vtkSDFOpenVDBWriter> fromInput;
+  fromInput->SetInputData(carrier);
+  const std::string a = bytesOf(fromInput);
+  vtkNew<vtkSDFOpenVDBWriter> fromNode;
+  fromNode->SetSDF(UnitSphere());
+  fromNode->GetSDF()->SetParameterExpression("radius", 0, "1 + t");
+  fromNode->SetTime(0.5);
+  const std::string b = bytesOf(fromNode);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  // A node set beside the input wins: the unit sphere at time 0, a smaller grid.
+  fromInput->SetSDF(UnitSphere());
+  const std::string c = bytesOf(fromInput);
+  EXPECT_NE(c, a);
+  EXPECT_LT(fromInput->GetActiveVoxelCount(), fromNode->GetActiveVoxelCount());
+  // An input without an SDF is an error naming it.
+  fromInput->SetSDF(nullptr);
+  fromInput->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  Errors e(fromInput);
+  fromInput->WriteToOutputStringOn();
+  EXPECT_EQ(fromInput->Write(), 0);
+  EXPECT_TRUE(e.Has("No SDF to write: the input carries no SDF")) << e.Text;
 }
 
 TEST_F(OpenVDBWriter, VoxelSizeBeyondTheFloatRangeIsRefused)

@@ -8,6 +8,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageDataStreamer.h"
+#include "vtkInformation.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSDFBoolean.h"
@@ -423,4 +424,49 @@ TEST(SDFSampler, SDFFromTheInput)
   fromInput->SetInputData(plain);
   fromInput->Update();
   EXPECT_TRUE(errors.Has("carries no SDF")) << errors.All();
+}
+
+TEST(SDFSampler, InputSDFFollowsTheRequestedTimeAndIsCarriedOn)
+{
+  // The input's SDF (stored at time 0.4) is read at the request's UPDATE_TIME_STEP; the
+  // image carries the SDF on with that time, and the input is asked for all of its data.
+  vtkSmartPointer<vtkPolyData> proxy = sdftest::DefaultSDFProxy(0.4);
+  ASSERT_TRUE(vtkSDFFieldData::HasSDF(proxy));
+  vtkNew<vtkSDFSampler> fromInput;
+  fromInput->SetInputData(proxy);
+  fromInput->SetSampleDimensions(16, 20, 12);
+  ASSERT_TRUE(fromInput->UpdateTimeStep(1.0));
+  vtkNew<vtkSDFSampler> direct;
+  direct->SetSDF(sdftest::DefaultSDF(1.0));
+  direct->SetSampleDimensions(16, 20, 12);
+  direct->Update();
+  vtkImageData* a = fromInput->GetOutput();
+  vtkImageData* b = direct->GetOutput();
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  vtkIdType differ = 0;
+  for (vtkIdType i = 0; i < b->GetNumberOfPoints(); ++i)
+  {
+    ASSERT_EQ(Distance(a)->GetValue(i), Distance(b)->GetValue(i));
+  }
+  vtkNew<vtkSDFSampler> stored;
+  stored->SetSDF(sdftest::DefaultSDF(0.4));
+  stored->SetSampleDimensions(16, 20, 12);
+  stored->Update();
+  for (vtkIdType i = 0; i < b->GetNumberOfPoints(); ++i)
+  {
+    differ += Distance(stored->GetOutput())->GetValue(i) != Distance(b)->GetValue(i);
+  }
+  EXPECT_GT(differ, 0) << "the scene does not change between t = 0.4 and 1: no test";
+
+  EXPECT_EQ(vtkSDFFieldData::GetSDFText(a), vtkSDFFieldData::GetSDFText(proxy));
+  double t = 0.0;
+  ASSERT_TRUE(a->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()));
+  EXPECT_EQ(a->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 1.0);
+  EXPECT_TRUE(vtkSDFFieldData::GetTime(a, t));
+  EXPECT_FALSE(vtkSDFFieldData::HasSDF(b)) << "SetSDF()'s image carries no SDF";
+
+  fromInput->UpdatePiece(1, 3, 0);
+  vtkInformation* in = fromInput->GetInputInformation(0, 0);
+  EXPECT_EQ(in->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), 0);
+  EXPECT_EQ(in->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 1);
 }

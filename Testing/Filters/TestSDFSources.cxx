@@ -118,11 +118,13 @@ TEST(SDFSceneSource, DefaultScene)
   ASSERT_TRUE(scene->GetSDF()->ComputeBounds(b));
   ExpectBox(out, b);
 
-  auto* text = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("SDF"));
+  auto* text = vtkStringArray::SafeDownCast(
+    out->GetFieldData()->GetAbstractArray(vtkSDFFieldData::GetSDFArrayName()));
   ASSERT_TRUE(text);
   ASSERT_EQ(text->GetNumberOfValues(), 1);
   EXPECT_EQ(text->GetValue(0), vtkSDFSceneIO::WriteNode(scene->GetSDF()));
-  auto* t = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("SDFTime"));
+  auto* t = vtkDoubleArray::SafeDownCast(
+    out->GetFieldData()->GetArray(vtkSDFFieldData::GetTimeArrayName()));
   ASSERT_TRUE(t);
   EXPECT_DOUBLE_EQ(t->GetValue(0), scene->GetTime());
   double region[6];
@@ -262,7 +264,8 @@ TEST(SDFSceneSource, Errors)
     R"J({"sdf": {"type": "union", "children": [{"type": "sphere", "radius": -1}]}})J");
   source->Update();
   EXPECT_TRUE(errors.Contains("/sdf/children/0/radius")) << source->GetLastError();
-  EXPECT_FALSE(source->GetOutput()->GetFieldData()->GetAbstractArray("SDF"));
+  EXPECT_FALSE(
+    source->GetOutput()->GetFieldData()->GetAbstractArray(vtkSDFFieldData::GetSDFArrayName()));
 
   errors.Messages.clear();
   source->SetSceneText(R"J({"type": "teapot"})J");

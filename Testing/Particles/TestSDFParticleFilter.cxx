@@ -5,6 +5,7 @@
 
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -34,7 +35,7 @@ Seeds DropSeeds(int n, double r, unsigned int seed = 1u)
 TEST_P(BothPaths, OutputHasPointsVerticesAndArrays)
 {
   auto f = MakeFilter(SphereOnFloorScene(), this->GPU());
-  f->SetInputData(DropSeeds(100, 0.03).ToPolyData());
+  f->SetSeedsData(DropSeeds(100, 0.03).ToPolyData());
   ASSERT_TRUE(f->UpdateTimeStep(0.0));
   vtkPolyData* out = f->GetOutput();
   EXPECT_EQ(out->GetNumberOfPoints(), 100);
@@ -64,7 +65,7 @@ TEST_P(BothPaths, OutputHasPointsVerticesAndArrays)
 TEST_P(BothPaths, AdvertisesTimeStepsAndStepsForward)
 {
   auto f = MakeFilter(FloorScene(), this->GPU());
-  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  f->SetSeedsData(DropSeeds(64, 0.05).ToPolyData());
   f->SetNumberOfTimeSteps(20);
   f->SetTimeStep(0.02);
   f->UpdateInformation();
@@ -103,7 +104,7 @@ TEST_P(BothPaths, AdvertisesTimeStepsAndStepsForward)
 TEST_P(BothPaths, BackwardRequestUsesCheckpoint)
 {
   auto f = MakeFilter(SphereOnFloorScene(), this->GPU());
-  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  f->SetSeedsData(DropSeeds(64, 0.05).ToPolyData());
   f->SetNumberOfTimeSteps(40);
   f->SetCheckpointInterval(10);
   Balls b25 = StepTo(f, 25);
@@ -121,7 +122,7 @@ TEST_P(BothPaths, ParameterChangeRestarts)
   auto f = MakeFilter(FloorScene(), this->GPU());
   Seeds s;
   s.Add(0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.05); // at rest on the floor
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   StepTo(f, 10);
   f->SetRestitution(0.1);
   Balls b = StepTo(f, 10);
@@ -198,16 +199,16 @@ TEST_P(BothPaths, EmitterPlacesBallsInRegionOutsideSDF)
 //------------------------------------------------------------------------------
 TEST_P(BothPaths, SDFFromFieldData)
 {
-  // A data object carrying the scene JSON, as the SDF sources emit it.
+  // A data object carrying the scene JSON on port 0, as the SDF sources emit it.
   auto carrier = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkStringArray> text;
-  text->SetName("SDF");
+  text->SetName(vtkSDFFieldData::GetSDFArrayName());
   text->InsertNextValue(vtkSDFSceneIO::WriteNode(FloorScene()));
   carrier->GetFieldData()->AddArray(text);
   auto f = vtkSmartPointer<vtkSDFParticleFilter>::New();
   f->SetUseGPU(this->GPU());
-  f->SetInputData(DropSeeds(32, 0.05).ToPolyData());
-  f->SetInputData(1, carrier);
+  f->SetSeedsData(DropSeeds(32, 0.05).ToPolyData());
+  f->SetSDFData(carrier);
   f->SetNumberOfTimeSteps(120);
   Balls b = StepTo(f, 120);
   ASSERT_EQ(b.Size(), 32u);
@@ -234,7 +235,7 @@ TEST_F(GPUOnly, GPUAgreesWithCPU)
   for (int gpu = 0; gpu < 2; ++gpu)
   {
     auto f = MakeFilter(sdf, gpu == 1);
-    f->SetInputData(s.ToPolyData());
+    f->SetSeedsData(s.ToPolyData());
     f->SetRestitution(0.5);
     f->SetFriction(0.3);
     out[gpu] = StepTo(f, 50);
@@ -270,7 +271,7 @@ TEST_F(GPUOnly, TwoRunsAreBitwiseIdentical)
   for (int run = 0; run < 2; ++run)
   {
     auto f = MakeFilter(sdf, true);
-    f->SetInputData(s.ToPolyData());
+    f->SetSeedsData(s.ToPolyData());
     out[run] = StepTo(f, 60);
     ASSERT_EQ(out[run].Size(), 4096u);
   }
@@ -284,11 +285,11 @@ TEST_F(GPUOnly, RendersIntoAGivenWindow)
   // The filter shares a window (one context for simulation and drawing).
   vtkSmartPointer<vtkRenderWindow> win;
   auto f = MakeFilter(FloorScene(), true);
-  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  f->SetSeedsData(DropSeeds(64, 0.05).ToPolyData());
   Balls own = StepTo(f, 30);
   auto g = MakeFilter(FloorScene(), true);
   g->SetRenderWindow(f->GetRenderWindow());
-  g->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  g->SetSeedsData(DropSeeds(64, 0.05).ToPolyData());
   Balls shared = StepTo(g, 30);
   EXPECT_EQ(g->GetRenderWindow(), f->GetRenderWindow());
   EXPECT_EQ(0, std::memcmp(own.P.data(), shared.P.data(), own.P.size() * sizeof(float)));
@@ -301,11 +302,11 @@ TEST_F(GPUOnly, ReleaseGraphicsResourcesKeepsTheState)
   Seeds s = DropSeeds(256, 0.03, 2u);
   s.RemoveOverlaps(sdf);
   auto f = MakeFilter(sdf, true);
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   f->SetCheckpointInterval(0);
   Balls straight = StepTo(f, 40);
   auto g = MakeFilter(sdf, true);
-  g->SetInputData(s.ToPolyData());
+  g->SetSeedsData(s.ToPolyData());
   g->SetCheckpointInterval(0);
   StepTo(g, 25);
   g->ReleaseGraphicsResources(); // e.g. the window goes away
@@ -335,7 +336,7 @@ TEST_P(BothPaths, ZeroBallsIsAnError)
   f->SetNumberOfParticles(0);
   ExpectError(f, "No balls");
   // An empty seed input with no emitter count either.
-  f->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  f->SetSeedsData(vtkSmartPointer<vtkPolyData>::New());
   ExpectError(f, "No balls");
 }
 
@@ -344,11 +345,11 @@ TEST_P(BothPaths, NaNPositionIsAnError)
   Seeds s = DropSeeds(10, 0.05);
   s.P[3 * 7 + 1] = std::numeric_limits<double>::quiet_NaN();
   auto f = MakeFilter(FloorScene(), this->GPU());
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   ExpectError(f, "Seed point 7 has a non-finite position");
   s = DropSeeds(10, 0.05);
   s.V[3 * 2] = std::numeric_limits<double>::infinity();
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   ExpectError(f, "Seed point 2 has a non-finite velocity");
 }
 
@@ -357,10 +358,10 @@ TEST_P(BothPaths, NonPositiveRadiusIsAnError)
   Seeds s = DropSeeds(10, 0.05);
   s.R[4] = 0.0;
   auto f = MakeFilter(FloorScene(), this->GPU());
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   ExpectError(f, "Seed point 4 has radius 0");
   s.R[4] = -1.0;
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   ExpectError(f, "Seed point 4 has radius -1");
   auto g = MakeFilter(FloorScene(), this->GPU());
   g->SetRadiusRange(0.0, 0.1);
@@ -372,12 +373,12 @@ TEST_P(BothPaths, NonPositiveTimeStepIsAnError)
   for (double dt : { 0.0, -0.01, std::numeric_limits<double>::quiet_NaN() })
   {
     auto f = MakeFilter(FloorScene(), this->GPU());
-    f->SetInputData(DropSeeds(10, 0.05).ToPolyData());
+    f->SetSeedsData(DropSeeds(10, 0.05).ToPolyData());
     f->SetTimeStep(dt);
     ExpectError(f, "TimeStep must be a positive number");
   }
   auto f = MakeFilter(FloorScene(), this->GPU());
-  f->SetInputData(DropSeeds(10, 0.05).ToPolyData());
+  f->SetSeedsData(DropSeeds(10, 0.05).ToPolyData());
   f->SetSubSteps(0);
   ExpectError(f, "SubSteps must be >= 1");
   f->SetSubSteps(1);
@@ -388,18 +389,36 @@ TEST_P(BothPaths, NonPositiveTimeStepIsAnError)
 TEST_P(BothPaths, MissingSDFIsAnError)
 {
   auto f = MakeFilter(nullptr, this->GPU());
-  f->SetInputData(DropSeeds(10, 0.05).ToPolyData());
+  f->SetSeedsData(DropSeeds(10, 0.05).ToPolyData());
   ExpectError(f, "No SDF");
+}
+
+TEST_P(BothPaths, SetSDFTakesPrecedenceOverPortZero)
+{
+  // Port 0 carries text that is no node tree: SetSDF()'s tree is used and port 0 never
+  // read; without SetSDF() the filter names the bad input.
+  auto carrier = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkStringArray> text;
+  text->SetName(vtkSDFFieldData::GetSDFArrayName());
+  text->InsertNextValue("{ not a tree");
+  carrier->GetFieldData()->AddArray(text);
+  auto f = MakeFilter(FloorScene(), this->GPU());
+  f->SetSDFData(carrier);
+  f->SetSeedsData(DropSeeds(10, 0.05).ToPolyData());
+  f->SetNumberOfTimeSteps(5);
+  EXPECT_EQ(StepTo(f, 5).Size(), 10u);
+  f->SetSDF(nullptr);
+  ExpectError(f, "The SDF input (port 0): the input's SDF is not a valid node tree");
 }
 
 TEST_F(GPUOnly, MoreBallsThanTexturesHoldIsAnError)
 {
   auto f = MakeFilter(FloorScene(), true);
   f->SetMaximumTextureSize(8); // 64 balls
-  f->SetInputData(DropSeeds(65, 0.05).ToPolyData());
+  f->SetSeedsData(DropSeeds(65, 0.05).ToPolyData());
   ExpectError(f, "65 balls do not fit the particle textures: at most 8 x 8 = 64 balls");
   // 64 fit, and the filter recovers.
-  f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
+  f->SetSeedsData(DropSeeds(64, 0.05).ToPolyData());
   EXPECT_TRUE(f->UpdateTimeStep(0.1));
   EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 64);
 }

@@ -44,7 +44,7 @@ TEST_P(BothPaths, NoPenetrationInConcaveCorners)
   // Some seeds overlap the sphere: the first step pushes them out.
   auto seeds = CornerSeeds(7u, 512, r).ToPolyData();
   auto f = MakeFilter(scene, this->GPU());
-  f->SetInputData(seeds);
+  f->SetSeedsData(seeds);
   f->SetRestitution(0.6);
   f->SetFriction(0.3);
   double worst = 1e30;
@@ -82,7 +82,7 @@ TEST_P(BothPaths, NoTunnellingThroughThinPlate)
       speed * std::sin(a) * std::sin(phi), r);
   }
   auto f = MakeFilter(plate, this->GPU());
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   f->SetGravity(0, 0, 0);
   f->SetSubSteps(1);
   f->SetRestitution(1.0);
@@ -125,7 +125,7 @@ TEST_P(BothPaths, ElasticBouncesConserveEnergy)
   auto room = RoomScene(1.0);
   s.RemoveOverlaps(room);
   auto f = MakeFilter(room, this->GPU());
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   f->SetRestitution(1.0);
   f->SetFriction(0.0);
   f->SetSubSteps(4);
@@ -171,7 +171,7 @@ TEST_P(BothPaths, InelasticBouncesNeverGainEnergy)
   }
   s.RemoveOverlaps(scene); // a seed pushed out of the sphere would gain energy
   auto f = MakeFilter(scene, this->GPU());
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   f->SetRestitution(0.7);
   f->SetFriction(0.2);
   Balls prev = StepTo(f, 0);
@@ -220,7 +220,7 @@ TEST_P(BothPaths, RestingBallsDoNotJitter)
     Seeds s;
     s.Add(c.P[0], c.P[1], c.P[2], 0, 0, 0, r);
     auto f = MakeFilter(c.Scene, this->GPU());
-    f->SetInputData(s.ToPolyData());
+    f->SetSeedsData(s.ToPolyData());
     f->SetRestitution(0.5);
     f->SetFriction(c.Friction);
     const Balls b0 = StepTo(f, 0);
@@ -267,7 +267,7 @@ TEST_P(BothPaths, MovingSDFCarriesBalls)
     s.Add(-0.8 + 0.2 * (i % 8), r, -0.8 + 0.2 * (i / 8), 0, 0, 0, r);
   }
   auto f = MakeFilter(floor, this->GPU());
-  f->SetInputData(s.ToPolyData());
+  f->SetSeedsData(s.ToPolyData());
   f->SetRestitution(0.0);
   for (int k = 1; k <= 60; ++k)
   {

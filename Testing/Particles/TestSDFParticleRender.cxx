@@ -106,7 +106,7 @@ TEST_F(GPUOnly, BallsSDFAndPolyDataShareTheDepthBuffer)
   s.Add(-2.0, 0.0, 0.0, 0, 0, 0, 0.3); // alone
   s.Add(2.0, 0.0, 0.0, 0, 0, 0, 0.3);  // behind the quad's strip
   auto filter = MakeFilter(sphere, true);
-  filter->SetInputData(s.ToPolyData());
+  filter->SetSeedsData(s.ToPolyData());
   filter->SetGravity(0, 0, 0);
   filter->SetRenderWindow(win);
   vtkNew<vtkOpenGLSphereMapper> ballMapper;

@@ -12,6 +12,7 @@
 #include "vtkFieldData.h"
 #include "vtkPicker.h"
 #include "vtkPointPicker.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFPicker.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkSDFTorus.h"
@@ -48,7 +49,7 @@ struct Scene
       box->Update();
       carrier->DeepCopy(box->GetOutput());
       vtkNew<vtkStringArray> sdf;
-      sdf->SetName("SDF");
+      sdf->SetName(vtkSDFFieldData::GetSDFArrayName());
       sdf->InsertNextValue(vtkSDFSceneIO::WriteNode(this->Torus));
       carrier->GetFieldData()->AddArray(sdf);
       mapper->SetSDF(nullptr);

@@ -9,6 +9,7 @@
 #include "vtkLookupTable.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFImplicitFunction.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFSceneIO.h"
@@ -143,11 +144,11 @@ TEST_F(SDFMapperColoring, SceneFromInputFieldData)
   pts->InsertNextPoint(1, 1, 1);
   carrier->SetPoints(pts);
   vtkNew<vtkStringArray> json;
-  json->SetName("SDF");
+  json->SetName(vtkSDFFieldData::GetSDFArrayName());
   json->InsertNextValue(vtkSDFSceneIO::WriteNode(sphere));
   carrier->GetFieldData()->AddArray(json);
   vtkNew<vtkDoubleArray> time;
-  time->SetName("SDFTime");
+  time->SetName(vtkSDFFieldData::GetTimeArrayName());
   time->InsertNextValue(2.0);
   carrier->GetFieldData()->AddArray(time);
 

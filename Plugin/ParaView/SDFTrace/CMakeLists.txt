@@ -1,5 +1,5 @@
 # The plugin proper: client-server wrapping of SDFTrace::ParaView (the representation),
-# SDFTrace::ParaViewPipeline, SDFTrace::Filters (sources and filters) and
+# SDFTrace::Filters (sources, filters, the OpenVDB reader and writer) and
 # SDFTrace::Particles (SDF Particles), and the
 # server-manager XML that makes them proxies. XML documentation is off: it needs Qt's
 # help tools. The OpenVDB proxies are in their own file (SDFOpenVDB.xml, with
@@ -18,7 +18,7 @@ add_custom_command(
 add_custom_target(sdftrace_primitive_proxies_xml DEPENDS "${_sdftrace_primitives_xml}")
 set(_sdftrace_xml SDFSources.xml "${_sdftrace_primitives_xml}" SDFFilters.xml SDFParticles.xml
   SDFRepresentation.xml)
-set(_sdftrace_plugin_modules SDFTrace::ParaView SDFTrace::ParaViewPipeline SDFTrace::Filters)
+set(_sdftrace_plugin_modules SDFTrace::ParaView SDFTrace::Filters)
 if (SDFTRACE_ENABLE_OPENVDB)
   list(APPEND _sdftrace_xml SDFOpenVDB.xml)
 endif ()

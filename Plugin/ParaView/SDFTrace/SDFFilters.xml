@@ -1,7 +1,7 @@
 <!-- Filters of SDFTrace. Combine and Transform map SDFs to SDFs: their inputs and
      outputs are the boxes carrying node trees in their field data (vtkSDFFieldData).
      Sample, Mesh and Mesh Accuracy turn the SDF an input carries into an image, a mesh
-     and mesh errors (SDFTrace::ParaViewPipeline over SDFTrace::Filters). -->
+     and mesh errors (vtkSDFSampler, vtkSDFMesher, vtkSDFMeshAccuracy). -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="SDFCombine" class="vtkSDFCombine" label="SDF Combine">
@@ -180,7 +180,7 @@
       </Hints>
     </SourceProxy>
 
-    <SourceProxy name="SDFSample" class="vtkSDFSampleFilter" label="SDF Sample">
+    <SourceProxy name="SDFSample" class="vtkSDFSampler" label="SDF Sample">
       <Documentation short_help="Samples an SDF on a regular grid.">
         Samples the input's SDF on a grid over its padded bounds (vtkSDFSampler): point
         data Distance (and Gradient). The image keeps the SDF arrays.
@@ -256,7 +256,7 @@
       <Hints><ShowInMenu category="SDF"/></Hints>
     </SourceProxy>
 
-    <SourceProxy name="SDFMesh" class="vtkSDFMeshFilter" label="SDF Mesh">
+    <SourceProxy name="SDFMesh" class="vtkSDFMesher" label="SDF Mesh">
       <Documentation short_help="Triangulates an SDF's iso-surface.">
         Meshes the input's SDF with flying edges on a grid over its padded bounds
         (vtkSDFMesher, sparse narrow-band blocks by default). The mesh keeps the SDF
@@ -299,7 +299,7 @@
       <Hints><ShowInMenu category="SDF"/></Hints>
     </SourceProxy>
 
-    <SourceProxy name="SDFMeshAccuracy" class="vtkSDFMeshAccuracyFilter"
+    <SourceProxy name="SDFMeshAccuracy" class="vtkSDFMeshAccuracy"
       label="SDF Mesh Accuracy">
       <Documentation short_help="Distance and normal errors of a mesh against an SDF.">
         Adds DistanceError and NormalError point arrays (and summary field arrays) to a

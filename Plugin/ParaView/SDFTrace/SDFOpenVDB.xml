@@ -2,8 +2,9 @@
      that data carries, and the reader of .vdb level sets (an image of distances). -->
 <ServerManagerConfiguration>
   <ProxyGroup name="writers">
-    <!-- supports_parallel: the ranks share the leaves and rank 0 writes the file. -->
-    <WriterProxy name="SDFOpenVDBWriter" class="vtkSDFOpenVDBFileWriter"
+    <!-- supports_parallel: the ranks (the writer's default Controller, the global one)
+         share the leaves and rank 0 writes the file. -->
+    <WriterProxy name="SDFOpenVDBWriter" class="vtkSDFOpenVDBWriter"
       label="SDF OpenVDB Level Set" supports_parallel="1">
       <Documentation short_help="Writes an SDF as an OpenVDB level set.">
         Writes the SDF the input carries as an OpenVDB narrow-band level set

@@ -1,10 +1,10 @@
-<!-- Balls simulated against an SDF (SDFTrace::Particles' vtkSDFParticleFilter, with the
-     SDF on port 0: vtkSDFParticlePipelineFilter). The output advertises its time steps,
+<!-- Balls simulated against an SDF (SDFTrace::Particles' vtkSDFParticleFilter: the SDF on
+     port 0, the optional seeds on port 1). The output advertises its time steps,
      so ParaView's animation steps the simulation. Under MPI rank 0 simulates every ball
      and the other ranks output nothing. -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="SDFParticles" class="vtkSDFParticlePipelineFilter" label="SDF Particles">
+    <SourceProxy name="SDFParticles" class="vtkSDFParticleFilter" label="SDF Particles">
       <Documentation short_help="Balls falling and bouncing on an SDF.">
         Balls that fall under gravity, bounce off and rest on the SDF the input carries
         (vtkSDFParticleFilter): one point and one vertex per ball, point arrays Velocity,

@@ -29,8 +29,18 @@ namespace
 bool OwnSDF(vtkDataObject* data)
 {
   auto* fd = data ? data->GetFieldData() : nullptr;
-  auto* a = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("SDF")) : nullptr;
+  auto* a = fd
+    ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(vtkSDFFieldData::GetSDFArrayName()))
+    : nullptr;
   return a && a->GetNumberOfValues() > 0;
+}
+
+// The JSON of a data object for which OwnSDF() holds.
+const std::string& OwnText(vtkDataObject* data)
+{
+  return vtkStringArray::SafeDownCast(
+    data->GetFieldData()->GetAbstractArray(vtkSDFFieldData::GetSDFArrayName()))
+    ->GetValue(0);
 }
 
 bool ValidBox(const double b[6])
@@ -123,7 +133,7 @@ std::string vtkSDFFieldData::GetSDFText(vtkDataObject* data)
   {
     return std::string();
   }
-  return vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray("SDF"))->GetValue(0);
+  return OwnText(d);
 }
 
 //------------------------------------------------------------------------------
@@ -173,18 +183,46 @@ bool vtkSDFFieldData::GetRegion(vtkDataObject* data, double bounds[6])
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFFieldData::PassSDF(vtkDataObject* input, vtkDataObject* output)
+{
+  vtkDataObject* from = FindSDFData(input);
+  if (!from || !output || from == output)
+  {
+    return;
+  }
+  vtkFieldData* fd = from->GetFieldData();
+  for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
+  {
+    output->GetFieldData()->AddArray(fd->GetAbstractArray(i));
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFFieldData::WriteSDF(vtkSDFNode* node, vtkFieldData* fd, std::string& error)
+{
+  if (!WriteGridArrays(node, fd, error))
+  {
+    return false;
+  }
+  vtkNew<vtkStringArray> text;
+  text->SetName(GetSDFArrayName());
+  text->InsertNextValue(vtkSDFSceneIO::WriteNode(node));
+  fd->AddArray(text);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 vtkSDFNode* vtkSDFFieldData::ReadNode(vtkDataObject* data, double time, std::string& error)
 {
   vtkDataObject* d = FindSDFData(data);
   if (!d)
   {
-    error = "the input carries no SDF (a string field array named \"SDF\")";
+    error = std::string("the input carries no SDF (a string field array named \"") +
+      GetSDFArrayName() + "\")";
     return nullptr;
   }
-  const std::string json =
-    vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray("SDF"))->GetValue(0);
   std::string msg;
-  vtkSDFNode* node = vtkSDFSceneIO::ReadNode(json, msg, "", time, d->GetFieldData());
+  vtkSDFNode* node = vtkSDFSceneIO::ReadNode(OwnText(d), msg, "", time, d->GetFieldData());
   if (!node)
   {
     error = "the input's SDF is not a valid node tree: " + msg;
@@ -258,33 +296,30 @@ bool vtkSDFFieldData::MakeProxy(vtkSDFNode* node, double time, const double regi
     return false;
   }
 
-  vtkNew<vtkFieldData> grids;
-  if (!WriteGridArrays(node, grids, error))
+  // The arrays every piece carries: the tree, its grids, the time and the whole box.
+  vtkNew<vtkFieldData> arrays;
+  if (!WriteSDF(node, arrays, error))
   {
     return false;
   }
-  vtkNew<vtkStringArray> text;
-  text->SetName(GetSDFArrayName());
-  text->InsertNextValue(vtkSDFSceneIO::WriteNode(node));
   vtkNew<vtkDoubleArray> t;
   t->SetName(GetTimeArrayName());
   t->InsertNextValue(time);
+  arrays->AddArray(t);
   vtkNew<vtkDoubleArray> whole;
   whole->SetName(GetBoundsArrayName());
   for (int i = 0; i < 6; ++i)
   {
     whole->InsertNextValue(b[i]);
   }
+  arrays->AddArray(whole);
 
   if (numberOfPieces > 1)
   {
     if (piece < 0 || piece >= numberOfPieces)
     {
       // A piece beyond the split is empty but still knows the SDF.
-      output->GetFieldData()->AddArray(text);
-      output->GetFieldData()->AddArray(t);
-      output->GetFieldData()->AddArray(whole);
-      output->GetFieldData()->PassData(grids);
+      output->GetFieldData()->PassData(arrays);
       return true;
     }
     int axis = 0;
@@ -302,9 +337,6 @@ bool vtkSDFFieldData::MakeProxy(vtkSDFNode* node, double time, const double regi
       piece + 1 == numberOfPieces ? lo + len : lo + len * (piece + 1) / numberOfPieces;
   }
   MakeBox(b, output);
-  output->GetFieldData()->AddArray(text);
-  output->GetFieldData()->AddArray(t);
-  output->GetFieldData()->AddArray(whole);
-  output->GetFieldData()->PassData(grids);
+  output->GetFieldData()->PassData(arrays);
   return true;
 }

@@ -11,9 +11,10 @@
  * - for each grid node of the tree (`{"type": "grid", "field": "SDFGrid0"}`), its values
  *   and geometry ("SDFGrid0", "SDFGrid0Geometry"; vtkSDFGrid::WriteFieldArrays()), which
  *   MakeProxy() writes (renaming grids that share a name) and ReadNode() resolves.
- * vtkSDFMapper reads the first two; the sources and filters of this module
- * (vtkSDFSceneSource, vtkSDFPrimitiveSource, vtkSDFCombine, vtkSDFTransformFilter)
- * write all three with MakeProxy() and read their inputs with ReadNode().
+ * This class is the one reader and writer of these arrays: the SDF sources and filters
+ * (SDFTrace::Filters) write them with MakeProxy() and read their inputs with ReadNode();
+ * vtkSDFMapper, vtkSDFParticleFilter, the sampler, mesher, mesh accuracy and OpenVDB
+ * writer read them through it, and PassSDF() hands them on to an output.
  *
  * A composite data set carries the SDF of its first leaf that has one or, failing that,
  * of its own field data (ParaView wraps data in multiblocks before rendering).
@@ -25,16 +26,17 @@
 #ifndef vtkSDFFieldData_h
 #define vtkSDFFieldData_h
 
-#include "SDFTraceFiltersModule.h" // export macro
+#include "SDFTraceCoreModule.h" // export macro
 #include "vtkObject.h"
 
 #include <string> // std::string
 
 class vtkDataObject;
+class vtkFieldData;
 class vtkPolyData;
 class vtkSDFNode;
 
-class SDFTRACEFILTERS_EXPORT vtkSDFFieldData : public vtkObject
+class SDFTRACECORE_EXPORT vtkSDFFieldData : public vtkObject
 {
 public:
   static vtkSDFFieldData* New();
@@ -69,6 +71,13 @@ public:
   /** The whole region stored with the SDF ("SDFBounds"); false when there is none. */
   static bool GetRegion(vtkDataObject* data, double bounds[6]);
 
+  /**
+   * Adds the field data of input's SDF carrier (FindSDFData(): the SDF arrays and the
+   * arrays of its grid nodes) to output's field data, so output carries the same SDF.
+   * Nothing happens when input carries no SDF.
+   */
+  static void PassSDF(vtkDataObject* input, vtkDataObject* output);
+
 #ifndef __VTK_WRAP__
   /**
    * A new node tree read from the SDF data carries, with its expressions evaluated at
@@ -85,6 +94,13 @@ public:
    */
   static bool MakeProxy(vtkSDFNode* node, double time, const double region[6], int piece,
     int numberOfPieces, vtkPolyData* output, std::string& error);
+
+  /**
+   * Adds node's JSON ("SDF") and the arrays of its grid nodes to fd, without time or
+   * region (an image that carries itself as its SDF). False with error when a grid node
+   * has no valid image.
+   */
+  static bool WriteSDF(vtkSDFNode* node, vtkFieldData* fd, std::string& error);
 #endif
 
   /** Fills output with the 12 triangles of an axis-aligned box. */
