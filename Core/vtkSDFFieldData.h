@@ -13,8 +13,9 @@
  *   MakeProxy() writes (renaming grids that share a name) and ReadNode() resolves.
  * This class is the one reader and writer of these arrays: the SDF sources and filters
  * (SDFTrace::Filters) write them with MakeProxy() and read their inputs with ReadNode();
- * vtkSDFMapper, vtkSDFParticleFilter, the sampler, mesher, mesh accuracy and OpenVDB
- * writer read them through it, and PassSDF() hands them on to an output.
+ * vtkSDFOpenVDBReader's image carries its grid with WriteSDF(); vtkSDFMapper,
+ * vtkSDFParticleFilter, the sampler, mesher, mesh accuracy and OpenVDB writer read them
+ * through it, and PassSDF() hands them on to an output.
  *
  * A composite data set carries the SDF of its first leaf that has one or, failing that,
  * of its own field data (ParaView wraps data in multiblocks before rendering).

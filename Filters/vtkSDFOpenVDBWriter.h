@@ -3,9 +3,9 @@
  * @brief   Writes an SDF node tree as an OpenVDB narrow-band level set (.vdb).
  *
  * Input: SetSDF(node), evaluated at Time, or else, on the optional input port 0, any data
- * object carrying an SDF in its field data (vtkSDFFieldData: the SDF sources and filters,
- * vtkSDFLevelSetFilter, the image vtkSDFOpenVDBReader outputs), evaluated at the time it
- * carries ("SDFTime", the time the pipeline asked the input for). A vtkWriter: Write()
+ * object carrying an SDF in its field data (vtkSDFFieldData, e.g. the SDF sources'
+ * output), evaluated at the time it carries ("SDFTime", the time the pipeline asked the
+ * input for). A vtkWriter: Write()
  * (with SetSDF() no input is needed), errors are VTK errors and Write() returns 0.
  * Output: FileName, a .vdb file holding one
  * openvdb::FloatGrid of class GRID_LEVEL_SET named GridName, whose active voxels are
