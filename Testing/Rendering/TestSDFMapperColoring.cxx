@@ -11,6 +11,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkQuadric.h"
+#include "vtkSDFFieldData.h"
 #include "vtkSDFImplicitFunction.h"
 #include "vtkSDFPlane.h"
 #include "vtkSDFSceneIO.h"
@@ -160,11 +161,11 @@ TEST_F(SDFMapperColoring, SceneFromInputFieldData)
   pts->InsertNextPoint(1, 1, 1);
   carrier->SetPoints(pts);
   vtkNew<vtkStringArray> json;
-  json->SetName("SDF");
+  json->SetName(vtkSDFFieldData::GetSDFArrayName());
   json->InsertNextValue(vtkSDFSceneIO::WriteNode(sphere));
   carrier->GetFieldData()->AddArray(json);
   vtkNew<vtkDoubleArray> time;
-  time->SetName("SDFTime");
+  time->SetName(vtkSDFFieldData::GetTimeArrayName());
   time->InsertNextValue(2.0);
   carrier->GetFieldData()->AddArray(time);
 
