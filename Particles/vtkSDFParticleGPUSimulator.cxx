@@ -1,7 +1,6 @@
 #include "vtkSDFParticleGPUSimulator.h"
 
 #include "vtkAutoInit.h"
-#include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -9,8 +8,8 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderWindow.h"
-#include "vtkSDFGLSLWriter.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFSceneShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -69,8 +68,7 @@ void ComputeTexels(
       {
         for (int x = bx; x < std::min(bx + 4, w) && rank < keys.size(); ++x)
         {
-          texels[static_cast<size_t>(keys[rank++].second)] =
-            static_cast<vtkIdType>(y) * w + x;
+          texels[static_cast<size_t>(keys[rank++].second)] = static_cast<vtkIdType>(y) * w + x;
         }
       }
     }
@@ -78,21 +76,13 @@ void ComputeTexels(
 }
 }
 
-/** A grid node's image as a 3D texture (as vtkSDFMapper uploads it). */
-struct vtkSDFParticleGPUSimulator::SceneTexture
-{
-  vtkImageData* Image = nullptr;
-  vtkMTimeType Uploaded = 0;
-  vtkTextureObject* Texture = nullptr;
-};
-
 //------------------------------------------------------------------------------
 vtkSDFParticleGPUSimulator::vtkSDFParticleGPUSimulator()
 {
-  this->Writer = vtkSDFGLSLWriter::New();
+  this->SceneShader = vtkSDFSceneShader::New();
   // The step runs every frame and the scene is edited rarely: constants folded into the
   // shader (see BuildProgram) make each evaluation cheaper.
-  this->Writer->InlineConstantsOn();
+  this->SceneShader->InlineConstantsOn();
 }
 
 //------------------------------------------------------------------------------
@@ -100,7 +90,7 @@ vtkSDFParticleGPUSimulator::~vtkSDFParticleGPUSimulator()
 {
   this->ReleaseGraphicsResources();
   this->SetRenderWindow(nullptr);
-  this->Writer->Delete();
+  this->SceneShader->Delete();
 }
 
 //------------------------------------------------------------------------------
@@ -382,25 +372,24 @@ bool vtkSDFParticleGPUSimulator::GetState(sdftrace::particles::State& state)
 bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf, int subSteps)
 {
   auto* win = static_cast<vtkOpenGLRenderWindow*>(this->RenderWindow);
-  // Emitting is cheap; the shader is rebuilt only when the source changes: the tree's
-  // structure, or a value that does not depend on time (written as a literal), that is,
-  // an edit. The values that change with time go up as sdfP every step.
-  this->Writer->Reset();
-  if (!this->Writer->AddScene(sdf, "sdfMap"))
+  // The shader is rebuilt only when the source changes: the tree's structure, or a value
+  // that does not depend on time (written as a literal), that is, an edit. The values
+  // that change with time go up as sdfP every step.
+  vtkSDFSceneShader* scene = this->SceneShader;
+  if (!scene->Update(sdf))
   {
-    return false;
+    return this->Fail(scene->GetLastError());
   }
-  std::string scene = this->Writer->GetSource();
-  if (this->Quad && this->FreeQuad && scene == this->BuiltStructure &&
+  if (this->Quad && this->FreeQuad && scene->GetSourceVersion() == this->BuiltSourceVersion &&
     subSteps == this->BuiltSubSteps)
   {
     return true;
   }
   GLint maxUniforms = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &maxUniforms);
-  if (maxUniforms > 0 && this->Writer->GetNumberOfUniformValues() > maxUniforms - 64)
+  if (maxUniforms > 0 && scene->GetNumberOfUniformValues() > maxUniforms - 64)
   {
-    return this->Fail("The SDF has ", this->Writer->GetNumberOfUniformValues(),
+    return this->Fail("The SDF has ", scene->GetNumberOfUniformValues(),
       " parameter values; the fragment shader holds at most ", maxUniforms - 64);
   }
   this->ReleasePrograms();
@@ -411,10 +400,10 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf, int subSteps)
     // The free pass's sub-step count is a constant: its loop unrolls into straight code,
     // which llvmpipe runs about twice as fast as a loop of one iteration.
     vtkShaderProgram::Substitute(fs, "//SDF::PassMode::Dec",
-      pass == 0
-        ? "#define SDF_PARTICLE_FREE_PASS\n#define SDF_PARTICLE_SUBSTEPS " + std::to_string(subSteps)
-        : std::string());
-    vtkShaderProgram::Substitute(fs, "//SDF::Scene::Dec", scene);
+      pass == 0 ? "#define SDF_PARTICLE_FREE_PASS\n#define SDF_PARTICLE_SUBSTEPS " +
+          std::to_string(subSteps)
+                : std::string());
+    vtkShaderProgram::Substitute(fs, "//SDF::Scene::Dec", scene->GetSource());
     vtkShaderProgram::Substitute(fs, "//SDF::ParticleStep::Dec", sdfParticleStep);
     quads[pass]->reset(new vtkOpenGLQuadHelper(win, nullptr, fs.c_str(), ""));
     if (!(*quads[pass])->Program || !(*quads[pass])->Program->GetCompiled())
@@ -423,7 +412,7 @@ bool vtkSDFParticleGPUSimulator::BuildProgram(vtkSDFNode* sdf, int subSteps)
       return this->Fail("The particle shader did not compile or link");
     }
   }
-  this->BuiltStructure = scene;
+  this->BuiltSourceVersion = scene->GetSourceVersion();
   this->BuiltSubSteps = subSteps;
   return true;
 }
@@ -440,77 +429,7 @@ void vtkSDFParticleGPUSimulator::ReleasePrograms()
     }
     quad->reset();
   }
-  this->BuiltStructure.clear();
-}
-
-//------------------------------------------------------------------------------
-bool vtkSDFParticleGPUSimulator::BindSceneTextures(vtkOpenGLRenderWindow* win)
-{
-  const size_t n = static_cast<size_t>(this->Writer->GetNumberOfTextures());
-  while (this->SceneTextures.size() > n)
-  {
-    this->SceneTextures.back()->Texture->ReleaseGraphicsResources(win);
-    this->SceneTextures.back()->Texture->Delete();
-    this->SceneTextures.pop_back();
-  }
-  for (size_t i = 0; i < n; ++i)
-  {
-    if (this->SceneTextures.size() <= i)
-    {
-      this->SceneTextures.emplace_back(new SceneTexture);
-      this->SceneTextures.back()->Texture = vtkTextureObject::New();
-    }
-    SceneTexture& t = *this->SceneTextures[i];
-    vtkImageData* im = this->Writer->GetTexture(static_cast<int>(i));
-    t.Texture->SetContext(win);
-    if (t.Image != im || t.Uploaded < im->GetMTime() || !t.Texture->GetHandle())
-    {
-      if (im->GetScalarType() != VTK_FLOAT || im->GetNumberOfScalarComponents() != 1)
-      {
-        return this->Fail("SDF texture ", i, " must hold one float per point");
-      }
-      int dims[3];
-      im->GetDimensions(dims);
-      t.Texture->SetInternalFormat(GL_R32F);
-      t.Texture->SetFormat(GL_RED);
-      t.Texture->SetDataType(GL_FLOAT);
-      t.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-      t.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      t.Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-      t.Texture->SetMinificationFilter(vtkTextureObject::Linear);
-      t.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-      if (!t.Texture->Create3DFromRaw(
-            dims[0], dims[1], dims[2], 1, VTK_FLOAT, im->GetScalarPointer()))
-      {
-        return this->Fail("Could not upload SDF texture ", i);
-      }
-      t.Image = im;
-      t.Uploaded = im->GetMTime();
-    }
-    t.Texture->Activate();
-    for (auto* quad : { this->FreeQuad.get(), this->Quad.get() })
-    {
-      win->GetShaderCache()->ReadyShaderProgram(quad->Program);
-      quad->Program->SetUniformi(vtkSDFGLSLWriter::GetTextureName(static_cast<int>(i)).c_str(),
-        t.Texture->GetTextureUnit());
-    }
-  }
-  return true;
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFParticleGPUSimulator::ReleaseSceneTextures()
-{
-  auto* win = vtkOpenGLRenderWindow::SafeDownCast(this->RenderWindow);
-  for (auto& t : this->SceneTextures)
-  {
-    if (win)
-    {
-      t->Texture->ReleaseGraphicsResources(win);
-    }
-    t->Texture->Delete();
-  }
-  this->SceneTextures.clear();
+  this->BuiltSourceVersion = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -560,7 +479,7 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
 
   this->Textures[src][0]->Activate();
   this->Textures[src][1]->Activate();
-  this->Writer->CollectUniformValues(this->UniformValues);
+  bool texturesOK = true;
   for (auto* quad : { this->FreeQuad.get(), this->Quad.get() })
   {
     vtkShaderProgram* program = quad->Program;
@@ -576,10 +495,9 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
     program->SetUniformi("sdfParticlePushOutIterations", s.PushOutIterations);
     program->SetUniformi("sdfParticleSubSteps", s.SubSteps);
     program->SetUniformi("sdfParticleSDFChanged", s.SDFChanged ? 1 : 0);
-    program->SetUniform1fv(
-      "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
+    // The scene's parameters (sdfP) and grid textures, uploaded on the first program.
+    texturesOK = this->SceneShader->Bind(win, program) && texturesOK;
   }
-  const bool texturesOK = this->BindSceneTextures(win);
   if (texturesOK)
   {
     // Free pass: every texel, writing its depth (0 done, 1 not).
@@ -593,16 +511,13 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
     win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
     this->Quad->Render();
   }
-  for (auto& t : this->SceneTextures)
-  {
-    t->Texture->Deactivate();
-  }
+  this->SceneShader->Deactivate();
   this->Textures[src][0]->Deactivate();
   this->Textures[src][1]->Deactivate();
   ostate->PopFramebufferBindings();
   if (!texturesOK)
   {
-    return false;
+    return this->Fail(this->SceneShader->GetLastError());
   }
   this->Current = dst;
   return true;
@@ -645,8 +560,7 @@ void vtkSDFParticleGPUSimulator::ReleaseGraphicsResources()
       }
     }
   }
-  this->ReleaseSceneTextures();
-  this->Writer->Reset();
+  this->SceneShader->ReleaseGraphicsResources(win);
   this->NumberOfBalls = 0;
   this->Texels.clear();
   this->ReadBuffer = std::vector<float>();

@@ -7,10 +7,11 @@
  * Private to SDFTrace::Particles (vtkSDFParticleFilter with UseGPU on). Set 0/1 each hold
  * (centre, radius) and (velocity, spare) textures and one vtkOpenGLFramebufferObject with
  * both as colour attachments. The pass (Shaders/particles/sdfParticlePassFS.glsl) holds the
- * scene's GLSL from vtkSDFGLSLWriter, as the mapper does, and the shared step
- * (sdfParticleStep.glsl); the shader is rebuilt only when the tree's structure changes,
- * parameter values go up as the uniform array sdfP each step. Grid nodes' images become
- * 3D R32F textures as in vtkSDFMapper.
+ * scene's GLSL and the shared step (sdfParticleStep.glsl). The scene's side is
+ * vtkSDFSceneShader (SDFTrace::Rendering), as for vtkSDFMapper: the shader is rebuilt only
+ * when its source changes (with constants inlined: the tree's structure or an edit),
+ * parameter values go up as the uniform array sdfP each step, and grid nodes' images
+ * become 3D R32F textures, uploaded when they change.
  *
  * The render window is the caller's (SetRenderWindow) or one it makes itself through
  * VTK's factory, offscreen. Every call saves and restores the framebuffer bindings,
@@ -35,7 +36,7 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
-class vtkSDFGLSLWriter;
+class vtkSDFSceneShader;
 class vtkTextureObject;
 
 class vtkSDFParticleGPUSimulator : public vtkSDFParticleSimulator
@@ -87,9 +88,7 @@ protected:
   ~vtkSDFParticleGPUSimulator() override;
 
   bool BuildProgram(vtkSDFNode* sdf, int subSteps);
-  bool BindSceneTextures(vtkOpenGLRenderWindow* win);
   void ReleasePrograms();
-  void ReleaseSceneTextures();
 
   vtkRenderWindow* RenderWindow = nullptr;
   bool OwnsWindow = false;
@@ -106,12 +105,11 @@ protected:
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;     // the full step where the free pass was not
   std::vector<vtkIdType> Texels;                 // the texel (y * Width + x) of each ball
   std::vector<float> ReadBuffer;                 // GetState's copy of one texture
-  std::string BuiltStructure;
+  // The scene's GLSL, parameters and grid textures; the passes are built from its source
+  // version BuiltSourceVersion.
+  vtkSDFSceneShader* SceneShader = nullptr;
+  unsigned long BuiltSourceVersion = 0;
   int BuiltSubSteps = 0;
-  vtkSDFGLSLWriter* Writer = nullptr;
-  std::vector<float> UniformValues;
-  struct SceneTexture;
-  std::vector<std::unique_ptr<SceneTexture>> SceneTextures;
 
 private:
   vtkSDFParticleGPUSimulator(const vtkSDFParticleGPUSimulator&) = delete;

@@ -4,7 +4,7 @@ set(classes
   vtkSDFPicker
   vtkSDFProxyGeometry
   vtkSDFRenderPasses
-  vtkSDFSceneTextures
+  vtkSDFSceneShader
   vtkSDFSceneExporter
   vtkSDFSceneImporter)
 

@@ -21,12 +21,11 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSDFFieldDataPass.h"
-#include "vtkSDFGLSLWriter.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFProxyGeometry.h"
 #include "vtkSDFRenderPasses.h"
 #include "vtkSDFSceneIO.h"
-#include "vtkSDFSceneTextures.h"
+#include "vtkSDFSceneShader.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
 #include "vtkStringArray.h"
@@ -55,8 +54,7 @@ double BoxDiagonal(const double b[6])
 vtkSDFMapper::vtkSDFMapper()
 {
   this->Proxy = vtkPolyData::New();
-  this->Writer = vtkSDFGLSLWriter::New();
-  this->Textures = vtkSDFSceneTextures::New();
+  this->SceneShader = vtkSDFSceneShader::New();
   this->MCVC = vtkMatrix4x4::New();
   this->VCMC = vtkMatrix4x4::New();
   // Model coordinates must reach the shader unshifted: the tracer works in them.
@@ -74,14 +72,13 @@ vtkSDFMapper::~vtkSDFMapper()
 {
   this->SetSDF(nullptr);
   this->SetColorSDF(nullptr);
-  this->Textures->Delete();
+  this->SceneShader->Delete();
   if (this->InputSDF)
   {
     this->InputSDF->Delete();
   }
   this->Proxy->Delete();
   this->InputPass->Delete();
-  this->Writer->Delete();
   this->MCVC->Delete();
   this->VCMC->Delete();
 }
@@ -442,75 +439,32 @@ void vtkSDFMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
   }
   ostate->vtkglCullFace(GL_BACK);
   // Free the texture units the draws took.
-  this->Textures->Deactivate();
-}
-
-//------------------------------------------------------------------------------
-std::string vtkSDFMapper::ComputeSceneKey()
-{
-  vtkSDFNode* sdf = this->GetEffectiveSDF();
-  std::string key = (sdf ? sdf->GetStructureKey() : std::string()) + "|" +
-    (this->ColorSDF ? this->ColorSDF->GetStructureKey() : std::string());
-  if (!this->InlineConstants)
-  {
-    return key;
-  }
-  // The literals are the values that do not depend on time: their bits join the key
-  // (checked every frame, so without emitting the source).
-  key += "|inline|";
-  for (vtkSDFNode* tree : { sdf, this->ColorSDF })
-  {
-    if (!tree)
-    {
-      continue;
-    }
-    std::vector<float> values;
-    std::vector<char> timeDependent;
-    tree->AppendPackedValues(values);
-    tree->AppendPackedTimeDependence(timeDependent);
-    for (size_t i = 0; i < values.size(); ++i)
-    {
-      if (!timeDependent[i])
-      {
-        key.append(reinterpret_cast<const char*>(&values[i]), sizeof(float));
-      }
-    }
-  }
-  return key;
+  this->SceneShader->Deactivate();
 }
 
 //------------------------------------------------------------------------------
 bool vtkSDFMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
-  const std::string key = this->ComputeSceneKey();
+  // Emits the scene's GLSL only when the trees changed (PrepareScene validated them).
+  this->SceneShader->SetInlineConstants(this->InlineConstants);
+  this->SceneShader->Update(this->GetEffectiveSDF(), this->ColorSDF);
   // Always ask the superclass: it records the lighting complexity the shader is built
   // for, and skipping it on the first build left the first frame unlit.
   const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
-  return rebuild || key != this->BuiltStructure;
+  return rebuild || this->SceneShader->GetSourceVersion() != this->BuiltSourceVersion;
 }
 
 //------------------------------------------------------------------------------
 void vtkSDFMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
 {
-  vtkSDFNode* sdf = this->GetEffectiveSDF();
-  this->Writer->Reset();
-  this->Writer->SetInlineConstants(this->InlineConstants);
-  if (sdf)
-  {
-    this->Writer->AddScene(sdf, "sdfMap");
-  }
-  if (this->ColorSDF)
-  {
-    this->Writer->AddScene(this->ColorSDF, "sdfColorField");
-  }
-  this->SceneSource = this->Writer->GetSource();
+  this->SceneSource = this->SceneShader->GetSource();
   if (!this->ColorSDF)
   {
     this->SceneSource += "float sdfColorField(vec3 p) { return 0.0; }\n";
   }
-  this->BuiltStructure = this->ComputeSceneKey();
+  this->BuiltSourceVersion = this->SceneShader->GetSourceVersion();
 
   std::string VS = shaders[vtkShader::Vertex]->GetSource();
   std::string FS = shaders[vtkShader::Fragment]->GetSource();
@@ -636,11 +590,11 @@ void vtkSDFMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, actor);
   vtkShaderProgram* program = cellBO.Program;
 
-  this->Writer->CollectUniformValues(this->UniformValues);
-  program->SetUniform1fv(
-    "sdfP", static_cast<int>(this->UniformValues.size()), this->UniformValues.data());
-  this->Textures->Bind(
-    this->Writer, static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), program);
+  if (!this->SceneShader->Bind(
+        static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), program))
+  {
+    vtkErrorMacro(<< this->SceneShader->GetLastError());
+  }
   const double* b = this->SceneBounds;
   const float lo[3] = { static_cast<float>(b[0]), static_cast<float>(b[2]),
     static_cast<float>(b[4]) };
@@ -685,13 +639,16 @@ void vtkSDFMapper::SetMapperShaderParameters(
   if (mode == STEPS || mode == DISTANCE)
   {
     vtkScalarsToColors* lut = this->GetLookupTable();
+    // The mapper's default table (and a table the caller never built) holds no colours
+    // until built; Build() leaves a built table or one given its values as it is.
+    lut->Build();
     float table[64][3];
+    // ColorRange maps onto the whole table, whatever range the table itself has (a
+    // default vtkLookupTable spans [0, 1]: sampling it at step counts gave one colour).
+    const double* lr = lut->GetRange();
     for (int i = 0; i < 64; ++i)
     {
       double rgb[3];
-      // ColorRange maps onto the whole table, whatever range the table itself has (a
-      // default vtkLookupTable spans [0, 1]: sampling it at step counts gave one colour).
-      const double* lr = lut->GetRange();
       lut->GetColor(lr[0] + (lr[1] - lr[0]) * i / 63.0, rgb);
       for (int c = 0; c < 3; ++c)
       {
@@ -705,8 +662,8 @@ void vtkSDFMapper::SetMapperShaderParameters(
 //------------------------------------------------------------------------------
 void vtkSDFMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
-  this->Textures->ReleaseGraphicsResources(win);
-  this->BuiltStructure.clear();
+  this->SceneShader->ReleaseGraphicsResources(win);
+  this->BuiltSourceVersion = 0;
   this->OpenGLChecked = false;
   this->Superclass::ReleaseGraphicsResources(win);
 }

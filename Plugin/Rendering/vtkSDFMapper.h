@@ -59,12 +59,10 @@
 #include "vtkOpenGLPolyDataMapper.h"
 
 #include <string> // std::string
-#include <vector> // std::vector
 
 class vtkSDFFieldDataPass;
 class vtkSDFNode;
-class vtkSDFGLSLWriter;
-class vtkSDFSceneTextures;
+class vtkSDFSceneShader;
 class vtkPolyData;
 class vtkMatrix4x4;
 
@@ -236,11 +234,6 @@ protected:
   /** For an unbounded SDF: the proxy quad and the box from the camera's frustum. */
   void UpdateViewProxy(vtkRenderer* ren, vtkActor* actor);
   bool CheckOpenGL(vtkRenderer* ren);
-  /**
-   * What the shader is built for: the trees' structure keys, and with InlineConstants the
-   * values written into it as literals (those that do not depend on time).
-   */
-  std::string ComputeSceneKey();
   /** The input given by SetInputConnection/SetInputData, through InputPass; or none. */
   vtkPolyData* GetSceneInput();
 
@@ -279,13 +272,13 @@ protected:
   int LayerStage = 0;
   int LayerFromBack = 0;
   int LayerIndex = 0;
-  vtkSDFGLSLWriter* Writer = nullptr;
+  // The scene's GLSL, sdfP and grid textures; the shader is built from its source version
+  // BuiltSourceVersion.
+  vtkSDFSceneShader* SceneShader = nullptr;
+  unsigned long BuiltSourceVersion = 0;
   std::string SceneSource;
-  std::string BuiltStructure;
-  std::vector<float> UniformValues;
   vtkMatrix4x4* MCVC = nullptr;
   vtkMatrix4x4* VCMC = nullptr;
-  vtkSDFSceneTextures* Textures = nullptr;
   bool OpenGLChecked = false;
   bool OpenGLOK = false;
 

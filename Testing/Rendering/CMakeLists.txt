@@ -29,7 +29,8 @@ foreach (_test
     TestSDFMapperShading   # soft shadows and ambient occlusion: none on convex objects
     TestSDFMapperColoring  # distance colouring, time, the scene through the input
     TestSDFSceneImporter   # scene files into a render window and back (importer, exporter)
-    TestSDFPicker)         # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
+    TestSDFPicker          # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
+    TestSDFSceneShader)    # vtkSDFSceneShader: what the GPU samples, what is uploaded when
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
     LIBRARIES ${_sdftrace_render_libs} LABELS rendering)
   vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
@@ -38,3 +39,5 @@ foreach (_test
     target_compile_definitions(${_test} PRIVATE SDFTRACE_TEST_HAVE_X11)
   endif ()
 endforeach ()
+# The helper's probe draws and reads back with OpenGL itself.
+target_link_libraries(TestSDFSceneShader PRIVATE VTK::glew VTK::opengl)

@@ -17,6 +17,8 @@
 #include "vtkStringArray.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -42,6 +44,25 @@ void ParallelView(vtkRenderer* ren)
 double PixelCoordinate(int i)
 {
   return (i + 0.5 - 0.5 * Size) * 2.0 * Scale / Size;
+}
+
+// The pixels whose centres lie inside the unit disc, its outline left out.
+std::vector<std::pair<int, int>> InteriorPixels()
+{
+  std::vector<std::pair<int, int>> pixels;
+  for (int j = 0; j < Size; ++j)
+  {
+    for (int i = 0; i < Size; ++i)
+    {
+      const double x = PixelCoordinate(i);
+      const double y = PixelCoordinate(j);
+      if (x * x + y * y <= 0.95)
+      {
+        pixels.emplace_back(i, j);
+      }
+    }
+  }
+  return pixels;
 }
 
 size_t Covered(const RGBImage& img)
@@ -83,29 +104,63 @@ TEST_F(SDFMapperColoring, DistanceToASecondSDF)
   ParallelView(ren);
   win->Render();
   const RGBImage img = GrabRGB(win);
-  int checked = 0;
-  for (int j = 0; j < Size; ++j)
+  const auto interior = InteriorPixels();
+  for (const auto& ij : interior)
   {
-    for (int i = 0; i < Size; ++i)
-    {
-      const double x = PixelCoordinate(i);
-      const double y = PixelCoordinate(j);
-      if (x * x + y * y > 0.95) // skip the outline
-      {
-        continue;
-      }
-      const double expected = 255.0 * (y + 1.0) / 2.0;
-      ASSERT_NEAR(img.At(i, j)[0], expected, 6.0) << "pixel " << i << ", " << j;
-      ++checked;
-    }
+    const double expected = 255.0 * (PixelCoordinate(ij.second) + 1.0) / 2.0;
+    ASSERT_NEAR(img.At(ij.first, ij.second)[0], expected, 6.0)
+      << "pixel " << ij.first << ", " << ij.second;
   }
-  EXPECT_GT(checked, 5000);
+  EXPECT_GT(interior.size(), 5000u);
 
   // The same sphere in solid colour is uniformly white: the colour did come from the field.
   mapper->SetColoringModeToSolid();
   win->Render();
   const RGBImage solid = GrabRGB(win);
   EXPECT_EQ(solid.At(Size / 2, Size / 4)[0], 255);
+}
+
+// STEPS mode with the mapper's own lookup table (none set, as `sdftrace render --coloring
+// steps` leaves it), switched on after a solid frame: the colours are the default
+// table's (an explicitly built vtkLookupTable gives the same picture), all at full value
+// (hues from red to blue), never the contents of a table that was not built.
+TEST_F(SDFMapperColoring, StepsThroughTheDefaultLookupTable)
+{
+  auto render = [](bool ownTable)
+  {
+    auto win = MakeWindow(Size, Size);
+    auto ren = AddRenderer(win);
+    vtkSDFMapper* mapper = nullptr;
+    auto actor = SDFActor(SphereScene(1.0), &mapper);
+    FlatMaterial(actor->GetProperty(), 1, 1, 1);
+    if (ownTable)
+    {
+      vtkNew<vtkLookupTable> lut;
+      lut->Build();
+      mapper->SetLookupTable(lut);
+    }
+    ren->AddActor(actor);
+    ParallelView(ren);
+    win->Render();
+    mapper->SetColoringModeToSteps();
+    mapper->SetColorRange(0.0, 16.0);
+    win->Render();
+    return GrabRGB(win);
+  };
+  const RGBImage fromDefault = render(false);
+  const RGBImage fromBuilt = render(true);
+  const auto interior = InteriorPixels();
+  for (const auto& ij : interior)
+  {
+    const unsigned char* c = fromDefault.At(ij.first, ij.second);
+    ASSERT_GE(std::max({ c[0], c[1], c[2] }), 240)
+      << "pixel " << ij.first << ", " << ij.second
+      << " is not a colour of the default table: " << int(c[0]) << " " << int(c[1]) << " "
+      << int(c[2]);
+  }
+  EXPECT_GT(interior.size(), 5000u);
+  const ImageDiff d = Compare(fromDefault, fromBuilt, 2);
+  EXPECT_EQ(d.Above, 0u) << d;
 }
 
 // A radius given as an expression of time: the silhouette's area follows r(t)^2.
