@@ -153,7 +153,7 @@ TEST_F(SDFMapperColoring, StepsThroughTheDefaultLookupTable)
   for (const auto& ij : interior)
   {
     const unsigned char* c = fromDefault.At(ij.first, ij.second);
-    ASSERT_GE(std::max({ c[0], c[1], c[2] }), 240)
+    ASSERT_GE(int(std::max({ c[0], c[1], c[2] })), 240)
       << "pixel " << ij.first << ", " << ij.second
       << " is not a colour of the default table: " << int(c[0]) << " " << int(c[1]) << " "
       << int(c[2]);
@@ -231,6 +231,36 @@ TEST_F(SDFMapperColoring, SceneFromInputFieldData)
   EXPECT_NEAR(area, SilhouetteArea(r), 0.015 * SilhouetteArea(r));
   const ImageDiff d = Compare(fromInput, fromNode, 2);
   EXPECT_EQ(d.Above, 0u) << d;
+}
+
+// An edit of the scene on the input: JSON of the same structure with another radius (what
+// a ParaView property edit sends) is a new tree, and the picture follows its values.
+TEST_F(SDFMapperColoring, EditsOfTheInputSceneShow)
+{
+  vtkNew<vtkSDFSphere> sphere;
+  vtkNew<vtkPolyData> carrier;
+  vtkNew<vtkStringArray> json;
+  json->SetName("SDF");
+  json->InsertNextValue(vtkSDFSceneIO::WriteNode(sphere));
+  carrier->GetFieldData()->AddArray(json);
+  auto win = MakeWindow(Size, Size);
+  auto ren = AddRenderer(win);
+  vtkNew<vtkSDFMapper> mapper;
+  mapper->SetInputData(carrier);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  FlatMaterial(actor->GetProperty(), 0, 1, 0);
+  ren->AddActor(actor);
+  ParallelView(ren);
+  for (double r : { 0.5, 0.8, 0.3 })
+  {
+    sphere->SetRadius(r);
+    json->SetValue(0, vtkSDFSceneIO::WriteNode(sphere));
+    carrier->Modified();
+    win->Render();
+    const double area = Covered(GrabRGB(win)) * std::pow(2.0 * Scale / Size, 2);
+    EXPECT_NEAR(area, SilhouetteArea(r), 0.015 * SilhouetteArea(r)) << "r = " << r;
+  }
 }
 
 // Any vtkImplicitFunction through vtkSDFImplicitFunction: the GPU traces its bound from
