@@ -4,7 +4,9 @@
 #include "SDFParticleTestUtilities.h"
 
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkSDFGrid.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -402,6 +404,55 @@ TEST_F(GPUOnly, MoreBallsThanTexturesHoldIsAnError)
   f->SetInputData(DropSeeds(64, 0.05).ToPolyData());
   EXPECT_TRUE(f->UpdateTimeStep(0.1));
   EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 64);
+}
+
+//------------------------------------------------------------------------------
+// A grid scene (vtkSDFGrid: on the GPU a 3D texture): the sphere on the floor sampled
+// every 0.05. The GPU balls collide with what the texture holds: they agree with the CPU
+// reference, which interpolates the same samples, and none ends inside the grid's surface.
+TEST_F(GPUOnly, GridScenesCollideAsOnTheCPU)
+{
+  auto exact = SphereOnFloorScene();
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(49, 37, 49);
+  image->SetOrigin(-1.2, -0.4, -1.2);
+  image->SetSpacing(0.05, 0.05, 0.05);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfValues(image->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < image->GetNumberOfPoints(); ++id)
+  {
+    double x[3];
+    image->GetPoint(id, x);
+    values->SetValue(id, static_cast<float>(exact->FunctionValue(x)));
+  }
+  image->GetPointData()->SetScalars(values);
+  auto grid = vtkSmartPointer<vtkSDFGrid>::New();
+  grid->SetImage(image);
+  const double r = 0.03;
+  Seeds s = DropSeeds(256, r, 9u);
+  s.RemoveOverlaps(grid);
+  Balls out[2];
+  for (int gpu = 0; gpu < 2; ++gpu)
+  {
+    auto f = MakeFilter(grid, gpu == 1);
+    f->SetInputData(s.ToPolyData());
+    out[gpu] = StepTo(f, 40);
+    ASSERT_EQ(out[gpu].Size(), s.Size());
+  }
+  double worst = 0.0;
+  for (size_t i = 0; i < out[0].Size(); ++i)
+  {
+    double d2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = out[0].P[3 * i + c] - out[1].P[3 * i + c];
+      d2 += d * d;
+    }
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  std::cout << "largest GPU/CPU difference after 40 steps on the grid: " << worst / r << " radii\n";
+  EXPECT_LE(worst, 0.25 * r); // measured: 0.07 r (llvmpipe)
+  EXPECT_GT(MinimumClearance(out[1], grid), -0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(Particles, BothPaths, ::testing::Values(false, true), PathName);
