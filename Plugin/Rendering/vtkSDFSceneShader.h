@@ -18,8 +18,10 @@
  * program passed to Bind(), one GL_R32F 3D texture per image, filtered trilinearly by the
  * hardware and clamped to the edge. Errors (an invalid tree, an image that is not one
  * float per point, a texture the context refuses) make Update() or Bind() return false
- * with GetLastError(); the class itself prints nothing. Tests: TestSDFSceneShader
- * (Testing/Rendering), the mapper's and the particles' tests.
+ * with GetLastError() for the caller to report; the helper prints nothing itself (its
+ * vtkSDFGLSLWriter reports an invalid tree as its own error). Tests: TestSDFSceneShader
+ * (Testing/Rendering), the mapper's tests, GPUOnly.GridScenesCollideAsOnTheCPU
+ * (Testing/Particles).
  */
 #ifndef vtkSDFSceneShader_h
 #define vtkSDFSceneShader_h
