@@ -30,6 +30,30 @@ Seeds DropSeeds(int n, double r, unsigned int seed = 1u)
   }
   return s;
 }
+
+/** The largest distance between the centres of the same ball in a and b (and its index). */
+double LargestDistance(const Balls& a, const Balls& b, size_t* worstBall = nullptr)
+{
+  double worst = 0.0;
+  for (size_t i = 0; i < a.Size(); ++i)
+  {
+    double d2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = a.P[3 * i + c] - b.P[3 * i + c];
+      d2 += d * d;
+    }
+    if (std::sqrt(d2) > worst)
+    {
+      worst = std::sqrt(d2);
+      if (worstBall)
+      {
+        *worstBall = i;
+      }
+    }
+  }
+  return worst;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -242,22 +266,8 @@ TEST_F(GPUOnly, GPUAgreesWithCPU)
     out[gpu] = StepTo(f, 50);
     ASSERT_EQ(out[gpu].Size(), n);
   }
-  double worst = 0.0;
   size_t worstBall = 0;
-  for (size_t i = 0; i < out[0].Size(); ++i)
-  {
-    double d2 = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double d = out[0].P[3 * i + c] - out[1].P[3 * i + c];
-      d2 += d * d;
-    }
-    if (std::sqrt(d2) > worst)
-    {
-      worst = std::sqrt(d2);
-      worstBall = i;
-    }
-  }
+  const double worst = LargestDistance(out[0], out[1], &worstBall);
   std::cout << "largest GPU/CPU difference after 50 steps: " << worst / r << " radii (ball "
             << worstBall << ")\n";
   EXPECT_LE(worst, 0.01 * r);
@@ -439,17 +449,7 @@ TEST_F(GPUOnly, GridScenesCollideAsOnTheCPU)
     out[gpu] = StepTo(f, 40);
     ASSERT_EQ(out[gpu].Size(), s.Size());
   }
-  double worst = 0.0;
-  for (size_t i = 0; i < out[0].Size(); ++i)
-  {
-    double d2 = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double d = out[0].P[3 * i + c] - out[1].P[3 * i + c];
-      d2 += d * d;
-    }
-    worst = std::max(worst, std::sqrt(d2));
-  }
+  const double worst = LargestDistance(out[0], out[1]);
   std::cout << "largest GPU/CPU difference after 40 steps on the grid: " << worst / r << " radii\n";
   EXPECT_LE(worst, 0.25 * r); // measured: 0.07 r (llvmpipe)
   EXPECT_GT(MinimumClearance(out[1], grid), -0.05);

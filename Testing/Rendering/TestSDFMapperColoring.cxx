@@ -187,7 +187,8 @@ TEST_F(SDFMapperColoring, TimeDependentParameters)
 }
 
 // The scene as data: a polydata whose field data holds the tree as JSON ("SDF") and the
-// time ("SDFTime"), as vtkSDFSceneSource produces, renders like SetSDF with SetTime.
+// time ("SDFTime"), as vtkSDFSceneSource produces, renders like SetSDF with SetTime, and
+// edits of that JSON show.
 TEST_F(SDFMapperColoring, SceneFromInputFieldData)
 {
   vtkNew<vtkSDFSphere> sphere;
@@ -231,35 +232,19 @@ TEST_F(SDFMapperColoring, SceneFromInputFieldData)
   EXPECT_NEAR(area, SilhouetteArea(r), 0.015 * SilhouetteArea(r));
   const ImageDiff d = Compare(fromInput, fromNode, 2);
   EXPECT_EQ(d.Above, 0u) << d;
-}
 
-// An edit of the scene on the input: JSON of the same structure with another radius (what
-// a ParaView property edit sends) is a new tree, and the picture follows its values.
-TEST_F(SDFMapperColoring, EditsOfTheInputSceneShow)
-{
-  vtkNew<vtkSDFSphere> sphere;
-  vtkNew<vtkPolyData> carrier;
-  vtkNew<vtkStringArray> json;
-  json->SetName("SDF");
-  json->InsertNextValue(vtkSDFSceneIO::WriteNode(sphere));
-  carrier->GetFieldData()->AddArray(json);
-  auto win = MakeWindow(Size, Size);
-  auto ren = AddRenderer(win);
-  vtkNew<vtkSDFMapper> mapper;
-  mapper->SetInputData(carrier);
-  vtkNew<vtkActor> actor;
+  // Edits: JSON of one structure with other radii (what a ParaView property edit sends)
+  // is a new tree each time, and the picture follows its values.
   actor->SetMapper(mapper);
-  FlatMaterial(actor->GetProperty(), 0, 1, 0);
-  ren->AddActor(actor);
-  ParallelView(ren);
-  for (double r : { 0.5, 0.8, 0.3 })
+  vtkNew<vtkSDFSphere> edited;
+  for (double r2 : { 0.8, 0.55 })
   {
-    sphere->SetRadius(r);
-    json->SetValue(0, vtkSDFSceneIO::WriteNode(sphere));
+    edited->SetRadius(r2);
+    json->SetValue(0, vtkSDFSceneIO::WriteNode(edited));
     carrier->Modified();
     win->Render();
-    const double area = Covered(GrabRGB(win)) * std::pow(2.0 * Scale / Size, 2);
-    EXPECT_NEAR(area, SilhouetteArea(r), 0.015 * SilhouetteArea(r)) << "r = " << r;
+    const double editedArea = Covered(GrabRGB(win)) * std::pow(2.0 * Scale / Size, 2);
+    EXPECT_NEAR(editedArea, SilhouetteArea(r2), 0.015 * SilhouetteArea(r2)) << "radius " << r2;
   }
 }
 
