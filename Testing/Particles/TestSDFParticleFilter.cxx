@@ -464,7 +464,7 @@ TEST_F(GPUOnly, GridScenesCollideAsOnTheCPU)
   for (int gpu = 0; gpu < 2; ++gpu)
   {
     auto f = MakeFilter(grid, gpu == 1);
-    f->SetInputData(s.ToPolyData());
+    f->SetSeedsData(s.ToPolyData());
     out[gpu] = StepTo(f, 40);
     ASSERT_EQ(out[gpu].Size(), s.Size());
   }
