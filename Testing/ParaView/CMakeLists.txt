@@ -70,9 +70,15 @@ add_test(NAME sdftrace.paraview.integration
   COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
     "${CMAKE_CURRENT_SOURCE_DIR}/test_integration.py" ${_pv_args})
 
+# The README's pvbatch example as written (the README shows the script verbatim).
+add_test(NAME sdftrace.paraview.example
+  COMMAND "${SDFTRACE_PVPYTHON}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_example.py" --pvbatch "${SDFTRACE_PVBATCH}"
+    --plugin "$<TARGET_FILE:SDFTrace>" --out "${_pv_dir}")
+
 set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
   sdftrace.paraview.state sdftrace.paraview.pipeline sdftrace.paraview.level_set
-  sdftrace.paraview.integration
+  sdftrace.paraview.integration sdftrace.paraview.example
   PROPERTIES LABELS "paraview" TIMEOUT 300)
 
 # Two ranks composited by IceT equal the one-rank baseline.
