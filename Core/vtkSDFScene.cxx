@@ -261,8 +261,7 @@ bool vtkSDFScene::ReadFromFile(const char* path)
     return this->Fail("ReadFromFile: no file name given");
   }
   std::string text;
-  const std::string unread =
-    ReadText(path, static_cast<std::uintmax_t>(vtkSDFScene::GetMaximumFileSize()), text);
+  const std::string unread = vtkSDFScene::ReadSceneText(path, text);
   if (!unread.empty())
   {
     return this->Fail(std::string(path) + ": " + unread);
@@ -283,6 +282,12 @@ bool vtkSDFScene::ReadFromFile(const char* path)
   this->Internal->LastError.clear();
   this->Modified();
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSDFScene::ReadSceneText(const char* path, std::string& text)
+{
+  return ReadText(path, static_cast<std::uintmax_t>(vtkSDFScene::GetMaximumFileSize()), text);
 }
 
 //------------------------------------------------------------------------------

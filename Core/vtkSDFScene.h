@@ -55,6 +55,15 @@ public:
   /** Largest scene file ReadFromFile() reads: 64 MiB. */
   static vtkTypeInt64 GetMaximumFileSize() { return vtkTypeInt64(64) << 20; }
 
+#ifndef __VTK_WRAP__
+  /**
+   * Reads a scene file's text as ReadFromFile() does, within GetMaximumFileSize(): an
+   * empty string, or why it could not (the file name not included), for other readers
+   * of scene files (vtkSDFSceneSource).
+   */
+  static std::string ReadSceneText(const char* path, std::string& text);
+#endif
+
   ///@{
   /** Writes the scene as JSON; WriteToFile() replaces the file atomically. */
   std::string WriteToString();

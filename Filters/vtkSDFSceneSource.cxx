@@ -57,23 +57,24 @@ void vtkSDFSceneSource::SetSDF(vtkSDFNode* node)
 bool vtkSDFSceneSource::LoadScene()
 {
   std::string text;
+  // Errors of a file's scene name the file.
+  const std::string where = this->SceneText.empty() && this->FileName && *this->FileName
+    ? this->FileName + std::string(": ")
+    : "";
   if (!this->SceneText.empty())
   {
     text = this->SceneText;
   }
   else if (this->FileName && *this->FileName)
   {
-    std::ifstream in(this->FileName, std::ios::binary);
-    if (!in)
+    const std::string unread = vtkSDFScene::ReadSceneText(this->FileName, text);
+    if (!unread.empty())
     {
-      this->LastError = std::string("cannot read the scene file ") + this->FileName;
+      this->LastError = where + unread;
       this->SetSDF(nullptr);
       this->LoadedText.clear();
       return false;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
   }
   else
   {
@@ -90,7 +91,7 @@ bool vtkSDFSceneSource::LoadScene()
   const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object())
   {
-    this->LastError = "the scene is not a JSON object";
+    this->LastError = where + "the scene is not a JSON object";
     return false;
   }
   if (doc.contains("sdf"))
@@ -102,7 +103,7 @@ bool vtkSDFSceneSource::LoadScene()
     scene->AddObserver(vtkCommand::ErrorEvent, quiet);
     if (!scene->ReadFromString(text))
     {
-      this->LastError = scene->GetLastError();
+      this->LastError = where + scene->GetLastError();
       return false;
     }
     this->SceneTime = scene->GetTime();
@@ -114,7 +115,7 @@ bool vtkSDFSceneSource::LoadScene()
     vtkSDFNode* node = vtkSDFSceneIO::ReadNode(text, error);
     if (!node)
     {
-      this->LastError = error;
+      this->LastError = where + error;
       return false;
     }
     this->SceneTime = 0.0;

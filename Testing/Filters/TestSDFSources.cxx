@@ -249,8 +249,24 @@ TEST(SDFSceneSource, Errors)
   ErrorCatcher errors(source);
   source->SetFileName("/nonexistent/scene.json");
   source->Update();
-  EXPECT_TRUE(errors.Contains("cannot read the scene file /nonexistent/scene.json"));
+  EXPECT_TRUE(errors.Contains("/nonexistent/scene.json: cannot read the scene file"));
   EXPECT_EQ(source->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(source->GetSDF(), nullptr);
+
+  // A file's faults name the file; a device that never ends is refused past the size cap
+  // (vtkSDFScene::GetMaximumFileSize), not read for ever.
+  const std::string bad = std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/bad-scene.json";
+  {
+    std::ofstream(bad) << R"J({"sdf": {"type": "sphere", "radius": -1}})J";
+  }
+  errors.Messages.clear();
+  source->SetFileName(bad.c_str());
+  source->Update();
+  EXPECT_TRUE(errors.Contains(bad + ": /sdf/radius")) << source->GetLastError();
+  errors.Messages.clear();
+  source->SetFileName("/dev/zero");
+  source->Update();
+  EXPECT_TRUE(errors.Contains("/dev/zero: more than")) << source->GetLastError();
   EXPECT_EQ(source->GetSDF(), nullptr);
 
   errors.Messages.clear();
