@@ -33,6 +33,32 @@ double BoxDiagonal(const double b[6])
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// The unit normal of sdf at x by central differences (facing against the ray u where
+// there is no gradient).
+void SurfaceNormal(vtkSDFNode* sdf, const double x[3], double scale, const double u[3], double n[3])
+{
+  // The step stays above the float rounding of the coordinates (a smaller one would
+  // differentiate rounding noise).
+  const double h = std::max(
+    { 1e-4 * scale, 1e-3 * std::abs(x[0]), 1e-3 * std::abs(x[1]), 1e-3 * std::abs(x[2]), 1e-7 });
+  for (int i = 0; i < 3; ++i)
+  {
+    glm::vec3 xp(static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]));
+    glm::vec3 xm = xp;
+    xp[i] = static_cast<float>(x[i] + h);
+    xm[i] = static_cast<float>(x[i] - h);
+    n[i] = static_cast<double>(sdf->Evaluate(xp)) - static_cast<double>(sdf->Evaluate(xm));
+  }
+  if (!(vtkMath::Normalize(n) > 0.0))
+  {
+    // No gradient (inside a flat region): face the ray.
+    for (int i = 0; i < 3; ++i)
+    {
+      n[i] = -u[i];
+    }
+  }
+}
+
 /** Clips [s0, s1] of the ray x + s * u to the box; false when nothing is left. */
 bool ClipToBox(const double b[6], const double x[3], const double u[3], double& s0, double& s1)
 {
@@ -434,26 +460,7 @@ double vtkSDFPicker::IntersectSDFWithLine(
     x[i] = p1[i] + s * u[i];
   }
 
-  // Normal by central differences. The step stays above the float rounding of the
-  // coordinates (a smaller one would differentiate rounding noise).
-  const double h = std::max(
-    { 1e-4 * scale, 1e-3 * std::abs(x[0]), 1e-3 * std::abs(x[1]), 1e-3 * std::abs(x[2]), 1e-7 });
-  for (int i = 0; i < 3; ++i)
-  {
-    glm::vec3 xp(static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]));
-    glm::vec3 xm = xp;
-    xp[i] = static_cast<float>(x[i] + h);
-    xm[i] = static_cast<float>(x[i] - h);
-    n[i] = static_cast<double>(sdf->Evaluate(xp)) - static_cast<double>(sdf->Evaluate(xm));
-  }
-  if (!(vtkMath::Normalize(n) > 0.0))
-  {
-    // No gradient (inside a flat region): face the ray.
-    for (int i = 0; i < 3; ++i)
-    {
-      n[i] = -u[i];
-    }
-  }
+  SurfaceNormal(sdf, x, scale, u, n);
   return s / length;
 }
 
