@@ -19,30 +19,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFBox : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFBox* New();
-  vtkTypeMacro(vtkSDFBox, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFBox);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetSize(double x, double y, double z) { this->SetParameter("size", x, y, z); }
-  void GetSize(double v[3]) { this->GetParameterVector("size", v); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFVec3ParameterMacro(Size, "size");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFBox();
-  ~vtkSDFBox() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFBox(const vtkSDFBox&) = delete;
-  void operator=(const vtkSDFBox&) = delete;
 };
 
 #endif

@@ -20,32 +20,15 @@
 
 class SDFTRACECORE_EXPORT vtkSDFCappedCylinder : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFCappedCylinder* New();
-  vtkTypeMacro(vtkSDFCappedCylinder, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFCappedCylinder);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetRadius(double v) { this->SetParameter("radius", v); }
-  double GetRadius() { return this->GetParameter("radius"); }
-  void SetHalfHeight(double v) { this->SetParameter("halfHeight", v); }
-  double GetHalfHeight() { return this->GetParameter("halfHeight"); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFFloatParameterMacro(Radius, "radius");
+  vtkSDFFloatParameterMacro(HalfHeight, "halfHeight");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFCappedCylinder();
-  ~vtkSDFCappedCylinder() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFCappedCylinder(const vtkSDFCappedCylinder&) = delete;
-  void operator=(const vtkSDFCappedCylinder&) = delete;
 };
 
 #endif

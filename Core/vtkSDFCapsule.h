@@ -20,32 +20,15 @@
 
 class SDFTRACECORE_EXPORT vtkSDFCapsule : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFCapsule* New();
-  vtkTypeMacro(vtkSDFCapsule, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFCapsule);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetPointA(double x, double y, double z) { this->SetParameter("pointA", x, y, z); }
-  void GetPointA(double v[3]) { this->GetParameterVector("pointA", v); }
-  void SetPointB(double x, double y, double z) { this->SetParameter("pointB", x, y, z); }
-  void GetPointB(double v[3]) { this->GetParameterVector("pointB", v); }
-  void SetRadius(double v) { this->SetParameter("radius", v); }
-  double GetRadius() { return this->GetParameter("radius"); }
+  vtkSDFVec3ParameterMacro(PointA, "pointA");
+  vtkSDFVec3ParameterMacro(PointB, "pointB");
+  vtkSDFFloatParameterMacro(Radius, "radius");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFCapsule();
-  ~vtkSDFCapsule() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFCapsule(const vtkSDFCapsule&) = delete;
-  void operator=(const vtkSDFCapsule&) = delete;
 };
 
 #endif

@@ -22,34 +22,16 @@
 
 class SDFTRACECORE_EXPORT vtkSDFCone : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFCone* New();
-  vtkTypeMacro(vtkSDFCone, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFCone);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetHalfHeight(double v) { this->SetParameter("halfHeight", v); }
-  double GetHalfHeight() { return this->GetParameter("halfHeight"); }
-  void SetRadius1(double v) { this->SetParameter("radius1", v); }
-  double GetRadius1() { return this->GetParameter("radius1"); }
-  void SetRadius2(double v) { this->SetParameter("radius2", v); }
-  double GetRadius2() { return this->GetParameter("radius2"); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFFloatParameterMacro(HalfHeight, "halfHeight");
+  vtkSDFFloatParameterMacro(Radius1, "radius1");
+  vtkSDFFloatParameterMacro(Radius2, "radius2");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFCone();
-  ~vtkSDFCone() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFCone(const vtkSDFCone&) = delete;
-  void operator=(const vtkSDFCone&) = delete;
 };
 
 #endif

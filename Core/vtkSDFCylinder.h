@@ -19,30 +19,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFCylinder : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFCylinder* New();
-  vtkTypeMacro(vtkSDFCylinder, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFCylinder);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetRadius(double v) { this->SetParameter("radius", v); }
-  double GetRadius() { return this->GetParameter("radius"); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFFloatParameterMacro(Radius, "radius");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFCylinder();
-  ~vtkSDFCylinder() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFCylinder(const vtkSDFCylinder&) = delete;
-  void operator=(const vtkSDFCylinder&) = delete;
 };
 
 #endif

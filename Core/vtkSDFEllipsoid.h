@@ -19,30 +19,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFEllipsoid : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFEllipsoid* New();
-  vtkTypeMacro(vtkSDFEllipsoid, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFEllipsoid);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetRadii(double x, double y, double z) { this->SetParameter("radii", x, y, z); }
-  void GetRadii(double v[3]) { this->GetParameterVector("radii", v); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFVec3ParameterMacro(Radii, "radii");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFEllipsoid();
-  ~vtkSDFEllipsoid() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFEllipsoid(const vtkSDFEllipsoid&) = delete;
-  void operator=(const vtkSDFEllipsoid&) = delete;
 };
 
 #endif

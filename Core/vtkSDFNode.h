@@ -44,6 +44,49 @@
 #include <glm/vec4.hpp> // glm::vec4
 #endif
 
+/**
+ * Typed accessors of a parameter declared by name (see SetParameter/GetParameter):
+ * SetName(v) and GetName() for a float parameter `key`, SetName(x, y, z) and
+ * GetName(v[3]) for a vec3 one. They are plain public methods, wrapped like any other.
+ */
+#define vtkSDFFloatParameterMacro(name, key)                                                       \
+  void Set##name(double v)                                                                         \
+  {                                                                                                \
+    this->SetParameter(key, v);                                                                    \
+  }                                                                                                \
+  double Get##name()                                                                               \
+  {                                                                                                \
+    return this->GetParameter(key);                                                                \
+  }
+
+#define vtkSDFVec3ParameterMacro(name, key)                                                        \
+  void Set##name(double x, double y, double z)                                                     \
+  {                                                                                                \
+    this->SetParameter(key, x, y, z);                                                              \
+  }                                                                                                \
+  void Get##name(double v[3])                                                                      \
+  {                                                                                                \
+    this->GetParameterVector(key, v);                                                              \
+  }
+
+/**
+ * The skeleton of a concrete node class: public New() and type macro, a protected
+ * default constructor (defined in the .cxx) and destructor, deleted copies. It leaves
+ * the access at private: the class goes on with its own `public:` section.
+ */
+#define vtkSDFNodeClassMacro(thisClass, superClass)                                                \
+public:                                                                                            \
+  static thisClass* New();                                                                         \
+  vtkTypeMacro(thisClass, superClass);                                                             \
+                                                                                                   \
+protected:                                                                                         \
+  thisClass();                                                                                     \
+  ~thisClass() override = default;                                                                 \
+                                                                                                   \
+private:                                                                                           \
+  thisClass(const thisClass&) = delete;                                                            \
+  void operator=(const thisClass&) = delete
+
 class vtkCallbackCommand;
 class vtkSDFGLSLWriter;
 

@@ -20,30 +20,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFPlane : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFPlane* New();
-  vtkTypeMacro(vtkSDFPlane, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFPlane);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetNormal(double x, double y, double z) { this->SetParameter("normal", x, y, z); }
-  void GetNormal(double v[3]) { this->GetParameterVector("normal", v); }
-  void SetOffset(double v) { this->SetParameter("offset", v); }
-  double GetOffset() { return this->GetParameter("offset"); }
+  vtkSDFVec3ParameterMacro(Normal, "normal");
+  vtkSDFFloatParameterMacro(Offset, "offset");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFPlane();
-  ~vtkSDFPlane() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFPlane(const vtkSDFPlane&) = delete;
-  void operator=(const vtkSDFPlane&) = delete;
 };
 
 #endif

@@ -41,14 +41,33 @@ struct vtkSDFPrimitiveDeclaration
   std::vector<vtkSDFParameterDeclaration> Parameters;
 };
 
+#endif
+
 /**
  * Declares the evaluation of a primitive subclass; vtkSDFPrimitiveDefinitionMacro
- * (vtkSDFPrimitiveDefinition.h) defines it.
+ * (vtkSDFPrimitiveDefinition.h) defines it. The wrappers see nothing (glm types).
  */
+#ifdef __VTK_WRAP__
+#define vtkSDFPrimitiveEvaluateMacro()
+#else
 #define vtkSDFPrimitiveEvaluateMacro()                                                             \
   float Evaluate(const glm::vec3& p) const override;                                               \
   void EvaluateBatch(const glm::vec3* p, float* d, int n) const override
 #endif
+
+/**
+ * Everything of a primitive class but its typed accessors (vtkSDFFloatParameterMacro,
+ * vtkSDFVec3ParameterMacro): New(), the type macro, the evaluation, ComputeExtent() and
+ * the constructor, which vtkSDFPrimitiveDefinitionMacro defines from the declaration.
+ */
+#define vtkSDFPrimitiveMacro(thisClass)                                                            \
+  vtkSDFNodeClassMacro(thisClass, vtkSDFPrimitive);                                                \
+                                                                                                   \
+public:                                                                                            \
+  vtkSDFPrimitiveEvaluateMacro();                                                                  \
+                                                                                                   \
+protected:                                                                                         \
+  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override
 
 class SDFTRACECORE_EXPORT vtkSDFPrimitive : public vtkSDFNode
 {

@@ -20,32 +20,15 @@
 
 class SDFTRACECORE_EXPORT vtkSDFRoundedBox : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFRoundedBox* New();
-  vtkTypeMacro(vtkSDFRoundedBox, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFRoundedBox);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetSize(double x, double y, double z) { this->SetParameter("size", x, y, z); }
-  void GetSize(double v[3]) { this->GetParameterVector("size", v); }
-  void SetRadius(double v) { this->SetParameter("radius", v); }
-  double GetRadius() { return this->GetParameter("radius"); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFVec3ParameterMacro(Size, "size");
+  vtkSDFFloatParameterMacro(Radius, "radius");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFRoundedBox();
-  ~vtkSDFRoundedBox() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFRoundedBox(const vtkSDFRoundedBox&) = delete;
-  void operator=(const vtkSDFRoundedBox&) = delete;
 };
 
 #endif

@@ -19,30 +19,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFSphere : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFSphere* New();
-  vtkTypeMacro(vtkSDFSphere, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFSphere);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetRadius(double v) { this->SetParameter("radius", v); }
-  double GetRadius() { return this->GetParameter("radius"); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFFloatParameterMacro(Radius, "radius");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFSphere();
-  ~vtkSDFSphere() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFSphere(const vtkSDFSphere&) = delete;
-  void operator=(const vtkSDFSphere&) = delete;
 };
 
 #endif

@@ -21,32 +21,15 @@
 
 class SDFTRACECORE_EXPORT vtkSDFTorus : public vtkSDFPrimitive
 {
-public:
-  static vtkSDFTorus* New();
-  vtkTypeMacro(vtkSDFTorus, vtkSDFPrimitive);
+  vtkSDFPrimitiveMacro(vtkSDFTorus);
 
+public:
   ///@{
   /** Typed access to the parameters. */
-  void SetCenter(double x, double y, double z) { this->SetParameter("center", x, y, z); }
-  void GetCenter(double v[3]) { this->GetParameterVector("center", v); }
-  void SetMajorRadius(double v) { this->SetParameter("majorRadius", v); }
-  double GetMajorRadius() { return this->GetParameter("majorRadius"); }
-  void SetMinorRadius(double v) { this->SetParameter("minorRadius", v); }
-  double GetMinorRadius() { return this->GetParameter("minorRadius"); }
+  vtkSDFVec3ParameterMacro(Center, "center");
+  vtkSDFFloatParameterMacro(MajorRadius, "majorRadius");
+  vtkSDFFloatParameterMacro(MinorRadius, "minorRadius");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFPrimitiveEvaluateMacro();
-#endif
-
-protected:
-  vtkSDFTorus();
-  ~vtkSDFTorus() override = default;
-  bool ComputeExtent(glm::vec3& lo, glm::vec3& hi) const override;
-
-private:
-  vtkSDFTorus(const vtkSDFTorus&) = delete;
-  void operator=(const vtkSDFTorus&) = delete;
 };
 
 #endif
