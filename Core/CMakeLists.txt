@@ -63,6 +63,7 @@ set(private_headers
   vtkSDFPrimitiveDefinition.h
   vtkSDFShared.h
   vtkSDFText.h
+  vtkSDFUnaryDefinition.h
   "${CMAKE_CURRENT_BINARY_DIR}/vtkSDFPrimitiveTable.h")
 
 sdftrace_embed_shaders(shader FILES

@@ -2,10 +2,7 @@
 
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFUnaryDefinition.h"
 
 #include <algorithm>
 
@@ -124,9 +121,8 @@ std::string vtkSDFAffine::PointGLSL(vtkSDFGLSLWriter* w, int o)
 
 bool vtkSDFAffine::ComputeBounds(double b[6])
 {
-  this->Update();
   double cb[6];
-  if (this->Children.empty() || !this->Children[0]->ComputeBounds(cb))
+  if (!sdftrace::ComputeChildBounds(this, cb))
   {
     return false;
   }
@@ -142,20 +138,6 @@ void vtkSDFAffine::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";
 }
 
-//------------------------------------------------------------------------------
-void vtkSDFAffine::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    q[i] = this->vtkSDFAffine::MapPoint(p[i]);
-  }
-}
+vtkSDFUnaryPointBatchMacro(vtkSDFAffine);
 
-//------------------------------------------------------------------------------
-void vtkSDFAffine::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = this->vtkSDFAffine::MapDistance(d[i], p[i]);
-  }
-}
+vtkSDFUnaryDistanceBatchMacro(vtkSDFAffine);

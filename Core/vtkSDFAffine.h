@@ -22,38 +22,16 @@ class vtkMatrix4x4;
 
 class SDFTRACECORE_EXPORT vtkSDFAffine : public vtkSDFUnaryNode
 {
-public:
-  static vtkSDFAffine* New();
-  vtkTypeMacro(vtkSDFAffine, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFUnaryNodeMacro(vtkSDFAffine, "affine");
+  vtkSDFUnaryPointMapMacro();
+  vtkSDFUnaryDistanceMapMacro();
+  void ComputeDerivedValues(std::vector<float>& packed) override;
 
-  const char* GetNodeType() override { return "affine"; }
-  bool ComputeBounds(double bounds[6]) override;
+public:
   double GetLocalLipschitz() override;
 
   /** Sets M and offset from the upper 3x4 block of a 4x4 matrix. */
   void SetMatrix(vtkMatrix4x4* m);
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFAffine)
-#endif
-
-    protected : vtkSDFAffine();
-  ~vtkSDFAffine() override = default;
-
-#ifndef __VTK_WRAP__
-  glm::vec3 MapPoint(const glm::vec3& p) const override;
-  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
-  float MapDistance(float d, const glm::vec3& p) const override;
-  void MapDistances(float* d, const glm::vec3* p, int n) const override;
-#endif
-  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
-  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
-  void ComputeDerivedValues(std::vector<float>& packed) override;
-
-private:
-  vtkSDFAffine(const vtkSDFAffine&) = delete;
-  void operator=(const vtkSDFAffine&) = delete;
 };
 
 #endif

@@ -1,9 +1,6 @@
 #include "vtkSDFBend.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFUnaryDefinition.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,23 +54,13 @@ void vtkSDFBend::ComputeDerivedValues(std::vector<float>& packed)
   packed.push_back(1.0f / mapLipschitz);
 }
 
-double vtkSDFBend::GetLocalLipschitz()
-{
-  this->Update();
-  return this->PackedFloat(LipschitzAt);
-}
+//------------------------------------------------------------------------------
+vtkSDFUnaryRegionMapMacro(vtkSDFBend, LoAt, HiAt, LipschitzAt, InverseAt);
 
 glm::vec3 vtkSDFBend::MapPoint(const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
   return sdfBendZ(clamp(p, this->PackedVec3(LoAt), this->PackedVec3(HiAt)), this->PackedFloat(0));
-}
-
-float vtkSDFBend::MapDistance(float d, const glm::vec3& p) const
-{
-  using namespace sdftrace::glsl;
-  return sdfClampToRegion(
-    d * this->PackedFloat(InverseAt), p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), 1.0f);
 }
 
 std::string vtkSDFBend::PointGLSL(vtkSDFGLSLWriter* w, int o)
@@ -82,43 +69,6 @@ std::string vtkSDFBend::PointGLSL(vtkSDFGLSLWriter* w, int o)
     w->UniformVec3(o + HiAt) + "), " + w->Uniform(o) + ");\n";
 }
 
-std::string vtkSDFBend::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
-{
-  return "sdfClampToRegion(d * " + w->Uniform(o + InverseAt) + ", p, " + w->UniformVec3(o + LoAt) +
-    ", " + w->UniformVec3(o + HiAt) + ", 1.0f)";
-}
+vtkSDFUnaryPointBatchMacro(vtkSDFBend);
 
-bool vtkSDFBend::ComputeBounds(double b[6])
-{
-  this->Update();
-  if (this->Children.empty())
-  {
-    return false;
-  }
-  sdftrace::SetBox(b, this->PackedVec3(LoAt), this->PackedVec3(HiAt));
-  return true;
-}
-
-void vtkSDFBend::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFBend::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    q[i] = this->vtkSDFBend::MapPoint(p[i]);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFBend::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = this->vtkSDFBend::MapDistance(d[i], p[i]);
-  }
-}
+vtkSDFUnaryDistanceBatchMacro(vtkSDFBend);

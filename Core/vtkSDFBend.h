@@ -20,45 +20,19 @@
 
 class SDFTRACECORE_EXPORT vtkSDFBend : public vtkSDFUnaryNode
 {
-public:
-  static vtkSDFBend* New();
-  vtkTypeMacro(vtkSDFBend, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFUnaryNodeMacro(vtkSDFBend, "bend");
+  vtkSDFUnaryPointMapMacro();
+  vtkSDFUnaryDistanceMapMacro();
+  void ComputeDerivedValues(std::vector<float>& packed) override;
+  int GetOwnEvaluationCost() override { return vtkSDFNode::GetCullingCost(); }
 
-  const char* GetNodeType() override { return "bend"; }
-  bool ComputeBounds(double bounds[6]) override;
+public:
   double GetLocalLipschitz() override;
 
   ///@{
-  /** Typed access to the parameter. */
-  void SetRate(double v) { this->SetParameter("rate", v); }
-  double GetRate() { return this->GetParameter("rate"); }
+  /** Typed access to the parameters. */
+  vtkSDFFloatParameterMacro(Rate, "rate");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFBend)
-#endif
-
-    protected : vtkSDFBend();
-  ~vtkSDFBend() override = default;
-
-#ifndef __VTK_WRAP__
-  glm::vec3 MapPoint(const glm::vec3& p) const override;
-  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
-  float MapDistance(float d, const glm::vec3& p) const override;
-  void MapDistances(float* d, const glm::vec3* p, int n) const override;
-#endif
-  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
-  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
-  void ComputeDerivedValues(std::vector<float>& packed) override;
-  int GetOwnEvaluationCost() override
-  {
-    return vtkSDFNode::GetCullingCost();
-  }
-
-private:
-  vtkSDFBend(const vtkSDFBend&) = delete;
-  void operator=(const vtkSDFBend&) = delete;
 };
 
 #endif

@@ -1,9 +1,6 @@
 #include "vtkSDFNonUniformScale.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFUnaryDefinition.h"
 
 #include <algorithm>
 
@@ -63,8 +60,7 @@ std::string vtkSDFNonUniformScale::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
 //------------------------------------------------------------------------------
 bool vtkSDFNonUniformScale::ComputeBounds(double b[6])
 {
-  this->Update();
-  if (this->Children.empty() || !this->Children[0]->ComputeBounds(b))
+  if (!sdftrace::ComputeChildBounds(this, b))
   {
     return false;
   }
@@ -79,22 +75,6 @@ void vtkSDFNonUniformScale::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
 }
 
-//------------------------------------------------------------------------------
-void vtkSDFNonUniformScale::MapPoints(
-  const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    q[i] = this->vtkSDFNonUniformScale::MapPoint(p[i]);
-  }
-}
+vtkSDFUnaryPointBatchMacro(vtkSDFNonUniformScale);
 
-//------------------------------------------------------------------------------
-void vtkSDFNonUniformScale::MapDistances(
-  float* __restrict d, const glm::vec3* __restrict p, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = this->vtkSDFNonUniformScale::MapDistance(d[i], p[i]);
-  }
-}
+vtkSDFUnaryDistanceBatchMacro(vtkSDFNonUniformScale);

@@ -15,37 +15,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFOnion : public vtkSDFUnaryNode
 {
+  vtkSDFUnaryNodeMacro(vtkSDFOnion, "onion");
+  vtkSDFUnaryDistanceMapMacro();
+
 public:
-  static vtkSDFOnion* New();
-  vtkTypeMacro(vtkSDFOnion, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "onion"; }
-  bool ComputeBounds(double bounds[6]) override;
-
   ///@{
   /** Typed access to the parameters. */
-  void SetThickness(double v) { this->SetParameter("thickness", v); }
-  double GetThickness() { return this->GetParameter("thickness"); }
+  vtkSDFFloatParameterMacro(Thickness, "thickness");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFOnion)
-#endif
-
-protected:
-  vtkSDFOnion();
-  ~vtkSDFOnion() override = default;
-
-#ifndef __VTK_WRAP__
-  float MapDistance(float d, const glm::vec3& p) const override;
-  void MapDistances(float* d, const glm::vec3* p, int n) const override;
-#endif
-  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
-
-private:
-  vtkSDFOnion(const vtkSDFOnion&) = delete;
-  void operator=(const vtkSDFOnion&) = delete;
 };
 
 #endif

@@ -1,9 +1,6 @@
 #include "vtkSDFRotate.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFUnaryDefinition.h"
 
 #include <algorithm>
 
@@ -44,8 +41,7 @@ std::string vtkSDFRotate::PointGLSL(vtkSDFGLSLWriter* w, int o)
 //------------------------------------------------------------------------------
 bool vtkSDFRotate::ComputeBounds(double b[6])
 {
-  this->Update();
-  if (this->Children.empty() || !this->Children[0]->ComputeBounds(b))
+  if (!sdftrace::ComputeChildBounds(this, b))
   {
     return false;
   }
@@ -62,11 +58,4 @@ void vtkSDFRotate::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
 }
 
-//------------------------------------------------------------------------------
-void vtkSDFRotate::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    q[i] = this->vtkSDFRotate::MapPoint(p[i]);
-  }
-}
+vtkSDFUnaryPointBatchMacro(vtkSDFRotate);

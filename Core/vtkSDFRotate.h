@@ -16,39 +16,16 @@
 
 class SDFTRACECORE_EXPORT vtkSDFRotate : public vtkSDFUnaryNode
 {
-public:
-  static vtkSDFRotate* New();
-  vtkTypeMacro(vtkSDFRotate, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "rotate"; }
-  bool ComputeBounds(double bounds[6]) override;
-
-  ///@{
-  /** Typed access to the parameters. */
-  void SetAxis(double x, double y, double z) { this->SetParameter("axis", x, y, z); }
-  void SetAngle(double v) { this->SetParameter("angle", v); }
-  double GetAngle() { return this->GetParameter("angle"); }
-  ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFRotate)
-#endif
-
-protected:
-  vtkSDFRotate();
-  ~vtkSDFRotate() override = default;
-
-#ifndef __VTK_WRAP__
-  glm::vec3 MapPoint(const glm::vec3& p) const override;
-  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
-#endif
-  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
+  vtkSDFUnaryNodeMacro(vtkSDFRotate, "rotate");
+  vtkSDFUnaryPointMapMacro();
   void ComputeDerivedValues(std::vector<float>& packed) override;
 
-private:
-  vtkSDFRotate(const vtkSDFRotate&) = delete;
-  void operator=(const vtkSDFRotate&) = delete;
+public:
+  ///@{
+  /** Typed access to the parameters. */
+  vtkSDFVec3ParameterMacro(Axis, "axis");
+  vtkSDFFloatParameterMacro(Angle, "angle");
+  ///@}
 };
 
 #endif

@@ -16,37 +16,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFRound : public vtkSDFUnaryNode
 {
+  vtkSDFUnaryNodeMacro(vtkSDFRound, "round");
+  vtkSDFUnaryDistanceMapMacro();
+
 public:
-  static vtkSDFRound* New();
-  vtkTypeMacro(vtkSDFRound, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "round"; }
-  bool ComputeBounds(double bounds[6]) override;
-
   ///@{
   /** Typed access to the parameters. */
-  void SetRadius(double v) { this->SetParameter("radius", v); }
-  double GetRadius() { return this->GetParameter("radius"); }
+  vtkSDFFloatParameterMacro(Radius, "radius");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFRound)
-#endif
-
-protected:
-  vtkSDFRound();
-  ~vtkSDFRound() override = default;
-
-#ifndef __VTK_WRAP__
-  float MapDistance(float d, const glm::vec3& p) const override;
-  void MapDistances(float* d, const glm::vec3* p, int n) const override;
-#endif
-  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
-
-private:
-  vtkSDFRound(const vtkSDFRound&) = delete;
-  void operator=(const vtkSDFRound&) = delete;
 };
 
 #endif

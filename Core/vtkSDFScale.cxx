@@ -1,9 +1,6 @@
 #include "vtkSDFScale.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFUnaryDefinition.h"
 
 #include <algorithm>
 
@@ -41,8 +38,7 @@ std::string vtkSDFScale::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
 //------------------------------------------------------------------------------
 bool vtkSDFScale::ComputeBounds(double b[6])
 {
-  this->Update();
-  if (this->Children.empty() || !this->Children[0]->ComputeBounds(b))
+  if (!sdftrace::ComputeChildBounds(this, b))
   {
     return false;
   }
@@ -57,20 +53,6 @@ void vtkSDFScale::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
 }
 
-//------------------------------------------------------------------------------
-void vtkSDFScale::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    q[i] = this->vtkSDFScale::MapPoint(p[i]);
-  }
-}
+vtkSDFUnaryPointBatchMacro(vtkSDFScale);
 
-//------------------------------------------------------------------------------
-void vtkSDFScale::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = this->vtkSDFScale::MapDistance(d[i], p[i]);
-  }
-}
+vtkSDFUnaryDistanceBatchMacro(vtkSDFScale);

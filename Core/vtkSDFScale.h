@@ -15,40 +15,15 @@
 
 class SDFTRACECORE_EXPORT vtkSDFScale : public vtkSDFUnaryNode
 {
+  vtkSDFUnaryNodeMacro(vtkSDFScale, "scale");
+  vtkSDFUnaryPointMapMacro();
+  vtkSDFUnaryDistanceMapMacro();
+
 public:
-  static vtkSDFScale* New();
-  vtkTypeMacro(vtkSDFScale, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "scale"; }
-  bool ComputeBounds(double bounds[6]) override;
-
   ///@{
   /** Typed access to the parameters. */
-  void SetFactor(double v) { this->SetParameter("factor", v); }
-  double GetFactor() { return this->GetParameter("factor"); }
+  vtkSDFFloatParameterMacro(Factor, "factor");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFScale)
-#endif
-
-protected:
-  vtkSDFScale();
-  ~vtkSDFScale() override = default;
-
-#ifndef __VTK_WRAP__
-  glm::vec3 MapPoint(const glm::vec3& p) const override;
-  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
-  float MapDistance(float d, const glm::vec3& p) const override;
-  void MapDistances(float* d, const glm::vec3* p, int n) const override;
-#endif
-  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
-  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
-
-private:
-  vtkSDFScale(const vtkSDFScale&) = delete;
-  void operator=(const vtkSDFScale&) = delete;
 };
 
 #endif

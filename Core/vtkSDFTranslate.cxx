@@ -1,9 +1,6 @@
 #include "vtkSDFTranslate.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFUnaryDefinition.h"
 
 #include <algorithm>
 
@@ -29,8 +26,7 @@ std::string vtkSDFTranslate::PointGLSL(vtkSDFGLSLWriter* w, int o)
 //------------------------------------------------------------------------------
 bool vtkSDFTranslate::ComputeBounds(double b[6])
 {
-  this->Update();
-  if (this->Children.empty() || !this->Children[0]->ComputeBounds(b))
+  if (!sdftrace::ComputeChildBounds(this, b))
   {
     return false;
   }
@@ -45,11 +41,4 @@ void vtkSDFTranslate::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
 }
 
-//------------------------------------------------------------------------------
-void vtkSDFTranslate::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
-{
-  for (int i = 0; i < n; ++i)
-  {
-    q[i] = this->vtkSDFTranslate::MapPoint(p[i]);
-  }
-}
+vtkSDFUnaryPointBatchMacro(vtkSDFTranslate);

@@ -15,36 +15,14 @@
 
 class SDFTRACECORE_EXPORT vtkSDFTranslate : public vtkSDFUnaryNode
 {
+  vtkSDFUnaryNodeMacro(vtkSDFTranslate, "translate");
+  vtkSDFUnaryPointMapMacro();
+
 public:
-  static vtkSDFTranslate* New();
-  vtkTypeMacro(vtkSDFTranslate, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "translate"; }
-  bool ComputeBounds(double bounds[6]) override;
-
   ///@{
   /** Typed access to the parameters. */
-  void SetOffset(double x, double y, double z) { this->SetParameter("offset", x, y, z); }
+  vtkSDFVec3ParameterMacro(Offset, "offset");
   ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFTranslate)
-#endif
-
-protected:
-  vtkSDFTranslate();
-  ~vtkSDFTranslate() override = default;
-
-#ifndef __VTK_WRAP__
-  glm::vec3 MapPoint(const glm::vec3& p) const override;
-  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
-#endif
-  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
-
-private:
-  vtkSDFTranslate(const vtkSDFTranslate&) = delete;
-  void operator=(const vtkSDFTranslate&) = delete;
 };
 
 #endif

@@ -1,9 +1,6 @@
 #include "vtkSDFTwist.h"
 
-#include "vtkObjectFactory.h"
-#include "vtkSDFGLSLWriter.h"
-#include "vtkSDFNodeUtilities.h"
-#include "vtkSDFShared.h"
+#include "vtkSDFUnaryDefinition.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,11 +82,8 @@ void vtkSDFTwist::ComputeDerivedValues(std::vector<float>& packed)
   packed.push_back(1.0f / mapLipschitz);
 }
 
-double vtkSDFTwist::GetLocalLipschitz()
-{
-  this->Update();
-  return this->PackedFloat(LipschitzAt);
-}
+//------------------------------------------------------------------------------
+vtkSDFUnaryRegionMapMacro(vtkSDFTwist, LoAt, HiAt, LipschitzAt, InverseAt);
 
 glm::vec3 vtkSDFTwist::MapPoint(const glm::vec3& p) const
 {
@@ -101,13 +95,6 @@ glm::vec3 vtkSDFTwist::MapPoint(const glm::vec3& p) const
   }
   const glm::mat3 frame = sdftrace::ReadMat3(this->Packed, FrameAt);
   return transpose(frame) * sdfTwistY(frame * pc, this->PackedFloat(0));
-}
-
-float vtkSDFTwist::MapDistance(float d, const glm::vec3& p) const
-{
-  using namespace sdftrace::glsl;
-  return sdfClampToRegion(
-    d * this->PackedFloat(InverseAt), p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), 1.0f);
 }
 
 std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
@@ -123,29 +110,6 @@ std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
   const std::string frame = w->UniformMat3(o + FrameAt);
   return "  vec3 q = transpose(" + frame + ") * sdfTwistY(" + frame + " * " + clamped + ", " +
     w->Uniform(o) + ");\n";
-}
-
-std::string vtkSDFTwist::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
-{
-  return "sdfClampToRegion(d * " + w->Uniform(o + InverseAt) + ", p, " + w->UniformVec3(o + LoAt) +
-    ", " + w->UniformVec3(o + HiAt) + ", 1.0f)";
-}
-
-bool vtkSDFTwist::ComputeBounds(double b[6])
-{
-  this->Update();
-  if (this->Children.empty())
-  {
-    return false;
-  }
-  sdftrace::SetBox(b, this->PackedVec3(LoAt), this->PackedVec3(HiAt));
-  return true;
-}
-
-void vtkSDFTwist::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -23,50 +23,24 @@
 
 class SDFTRACECORE_EXPORT vtkSDFTwist : public vtkSDFUnaryNode
 {
-public:
-  static vtkSDFTwist* New();
-  vtkTypeMacro(vtkSDFTwist, vtkSDFUnaryNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  const char* GetNodeType() override { return "twist"; }
-  bool ComputeBounds(double bounds[6]) override;
-  double GetLocalLipschitz() override;
-
-  ///@{
-  /** Typed access to the parameters. */
-  void SetRate(double v) { this->SetParameter("rate", v); }
-  double GetRate() { return this->GetParameter("rate"); }
-  void SetAxis(double x, double y, double z) { this->SetParameter("axis", x, y, z); }
-  ///@}
-
-#ifndef __VTK_WRAP__
-  vtkSDFUnaryEvaluateMacro(vtkSDFTwist)
-#endif
-
-    protected : vtkSDFTwist();
-  ~vtkSDFTwist() override = default;
-
-#ifndef __VTK_WRAP__
-  glm::vec3 MapPoint(const glm::vec3& p) const override;
-  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;
-  float MapDistance(float d, const glm::vec3& p) const override;
-  void MapDistances(float* d, const glm::vec3* p, int n) const override;
-#endif
+  vtkSDFUnaryNodeMacro(vtkSDFTwist, "twist");
+  vtkSDFUnaryPointMapMacro();
+  vtkSDFUnaryDistanceMapMacro();
+  void ComputeDerivedValues(std::vector<float>& packed) override;
+  int GetOwnEvaluationCost() override { return vtkSDFNode::GetCullingCost(); }
 
   // The axis is +Y: the frame is the identity, and its two products are skipped (they
   // would change no bit, the clamped point being finite).
   bool AxisIsY = false;
-  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override;
-  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override;
-  void ComputeDerivedValues(std::vector<float>& packed) override;
-  int GetOwnEvaluationCost() override
-  {
-    return vtkSDFNode::GetCullingCost();
-  }
 
-private:
-  vtkSDFTwist(const vtkSDFTwist&) = delete;
-  void operator=(const vtkSDFTwist&) = delete;
+public:
+  double GetLocalLipschitz() override;
+
+  ///@{
+  /** Typed access to the parameters. */
+  vtkSDFFloatParameterMacro(Rate, "rate");
+  vtkSDFVec3ParameterMacro(Axis, "axis");
+  ///@}
 };
 
 #endif

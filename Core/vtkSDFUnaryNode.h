@@ -20,12 +20,59 @@
  * they inline: a unary node then costs one virtual call (its child's) instead of three.
  * The same arithmetic as vtkSDFUnaryNode::Evaluate, so the same values.
  */
+#ifdef __VTK_WRAP__
+#define vtkSDFUnaryEvaluateMacro(thisClass)
+#else
 #define vtkSDFUnaryEvaluateMacro(thisClass)                                                        \
   float Evaluate(const glm::vec3& p) const override                                                \
   {                                                                                                \
     return this->thisClass::MapDistance(                                                           \
       this->Children[0]->Evaluate(this->thisClass::MapPoint(p)), p);                               \
   }
+#endif
+
+/**
+ * The skeleton of a unary node class of JSON type `type` (vtkSDFNodeClassMacro, PrintSelf,
+ * GetNodeType, ComputeBounds, Evaluate). The maps it overrides are declared by
+ * vtkSDFUnaryPointMapMacro and vtkSDFUnaryDistanceMapMacro.
+ */
+#define vtkSDFUnaryNodeMacro(thisClass, type)                                                      \
+  vtkSDFNodeClassMacro(thisClass, vtkSDFUnaryNode);                                                \
+                                                                                                   \
+public:                                                                                            \
+  void PrintSelf(ostream& os, vtkIndent indent) override;                                          \
+  const char* GetNodeType() override                                                               \
+  {                                                                                                \
+    return type;                                                                                   \
+  }                                                                                                \
+  bool ComputeBounds(double bounds[6]) override;                                                   \
+  vtkSDFUnaryEvaluateMacro(thisClass)
+
+/** Declares the overrides of the point map: MapPoint, MapPoints and PointGLSL. */
+#ifdef __VTK_WRAP__
+#define vtkSDFUnaryPointMapMacro()                                                                 \
+protected:                                                                                         \
+  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override
+#else
+#define vtkSDFUnaryPointMapMacro()                                                                 \
+protected:                                                                                         \
+  glm::vec3 MapPoint(const glm::vec3& p) const override;                                           \
+  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;                          \
+  std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override
+#endif
+
+/** Declares the overrides of the distance map: MapDistance, MapDistances and DistanceGLSL. */
+#ifdef __VTK_WRAP__
+#define vtkSDFUnaryDistanceMapMacro()                                                              \
+protected:                                                                                         \
+  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override
+#else
+#define vtkSDFUnaryDistanceMapMacro()                                                              \
+protected:                                                                                         \
+  float MapDistance(float d, const glm::vec3& p) const override;                                   \
+  void MapDistances(float* d, const glm::vec3* p, int n) const override;                           \
+  std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override
+#endif
 
 class SDFTRACECORE_EXPORT vtkSDFUnaryNode : public vtkSDFNode
 {

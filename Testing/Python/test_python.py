@@ -42,6 +42,34 @@ class PythonTest(unittest.TestCase):
         self.assertGreater(t.GetLocalLipschitz(), 1.0)
         self.assertFalse(s.SetParameter("radius", -1.0))  # refused, with a VTK error
 
+    def test_typed_accessors(self):
+        """Every parameter of these nodes has its typed Set/Get pair, named after it, which
+        reads back what it set (vtkSDFFloatParameterMacro, vtkSDFVec3ParameterMacro)."""
+        classes = ("vtkSDFBox", "vtkSDFCappedCylinder", "vtkSDFCapsule", "vtkSDFCone",
+                   "vtkSDFCylinder", "vtkSDFEllipsoid", "vtkSDFHexPrism", "vtkSDFPlane",
+                   "vtkSDFRoundedBox", "vtkSDFSphere", "vtkSDFTorus", "vtkSDFTranslate",
+                   "vtkSDFRotate", "vtkSDFScale", "vtkSDFNonUniformScale", "vtkSDFBend",
+                   "vtkSDFTwist", "vtkSDFRound", "vtkSDFOnion", "vtkSDFSmoothBoolean",
+                   "vtkSDFBlend")
+        unit = (0.48, 0.6, 0.64)  # positive and of length 1: valid for every constraint
+        for name in classes:
+            node = getattr(sdftrace, name)()
+            self.assertGreater(node.GetNumberOfParameters(), 0, name)
+            for i in range(node.GetNumberOfParameters()):
+                key = node.GetParameterName(i)
+                accessor = key[0].upper() + key[1:]
+                setter = getattr(node, "Set" + accessor)
+                getter = getattr(node, "Get" + accessor)
+                if node.GetParameterSize(i) == 3:
+                    setter(*unit)
+                    value = [0.0, 0.0, 0.0]
+                    getter(value)
+                    for got, want in zip(value, unit):
+                        self.assertAlmostEqual(got, want, places=6, msg=name + "." + key)
+                else:
+                    setter(0.25)
+                    self.assertAlmostEqual(getter(), 0.25, places=6, msg=name + "." + key)
+
     def test_render_beside_mesh(self):
         sdf = sdftrace.vtkSDFSphere()
         sdf.SetRadius(1.0)

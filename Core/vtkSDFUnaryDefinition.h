@@ -1,0 +1,120 @@
+/**
+ * @file   vtkSDFUnaryDefinition.h
+ * @brief  Defines the parts a unary node subclass shares with the others (not installed).
+ *
+ * vtkSDFUnaryPointBatchMacro and vtkSDFUnaryDistanceBatchMacro define MapPoints() and
+ * MapDistances() as loops of the class's own MapPoint() and MapDistance(), called by
+ * name so that they inline. vtkSDFUnaryDistanceFunctionMacro defines the whole of a
+ * node whose map is a shared function f(d, k) of Shaders/sdf and of its one parameter k,
+ * which moves the surface out by at most k (vtkSDFRound, vtkSDFOnion): MapDistance()
+ * calls sdftrace::glsl::f, DistanceGLSL() calls f by name, so one token names both;
+ * ComputeBounds() is the child's box grown by k; PrintSelf() adds nothing to the
+ * superclass's.
+ */
+#ifndef vtkSDFUnaryDefinition_h
+#define vtkSDFUnaryDefinition_h
+
+#include "vtkObjectFactory.h"
+#include "vtkSDFGLSLWriter.h"
+#include "vtkSDFNodeUtilities.h"
+#include "vtkSDFShared.h"
+#include "vtkSDFUnaryNode.h"
+
+#include <string>
+
+namespace sdftrace
+{
+/**
+ * The box of a unary node's child, after the node's Update(); false when the node has no
+ * child or the child is unbounded.
+ */
+inline bool ComputeChildBounds(vtkSDFUnaryNode* node, double b[6])
+{
+  node->Update();
+  return node->GetNumberOfChildren() > 0 && node->GetChild(0)->ComputeBounds(b);
+}
+}
+
+#define vtkSDFUnaryPointBatchMacro(thisClass)                                                      \
+  void thisClass::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const   \
+  {                                                                                                \
+    for (int i = 0; i < n; ++i)                                                                    \
+    {                                                                                              \
+      q[i] = this->thisClass::MapPoint(p[i]);                                                      \
+    }                                                                                              \
+  }
+
+#define vtkSDFUnaryDistanceBatchMacro(thisClass)                                                   \
+  void thisClass::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const    \
+  {                                                                                                \
+    for (int i = 0; i < n; ++i)                                                                    \
+    {                                                                                              \
+      d[i] = this->thisClass::MapDistance(d[i], p[i]);                                             \
+    }                                                                                              \
+  }
+
+#define vtkSDFUnaryDistanceFunctionMacro(thisClass, function)                                      \
+  float thisClass::MapDistance(float d, const glm::vec3&) const                                    \
+  {                                                                                                \
+    return sdftrace::glsl::function(d, this->PackedFloat(0));                                      \
+  }                                                                                                \
+  std::string thisClass::DistanceGLSL(vtkSDFGLSLWriter* w, int o)                                  \
+  {                                                                                                \
+    return #function "(d, " + w->Uniform(o) + ")";                                                 \
+  }                                                                                                \
+  bool thisClass::ComputeBounds(double b[6])                                                       \
+  {                                                                                                \
+    if (!sdftrace::ComputeChildBounds(this, b))                                                    \
+    {                                                                                              \
+      return false;                                                                                \
+    }                                                                                              \
+    sdftrace::PadBox(b, this->PackedFloat(0));                                                     \
+    return true;                                                                                   \
+  }                                                                                                \
+  void thisClass::PrintSelf(ostream& os, vtkIndent indent)                                         \
+  {                                                                                                \
+    this->Superclass::PrintSelf(os, indent);                                                       \
+  }                                                                                                \
+  vtkSDFUnaryDistanceBatchMacro(thisClass)
+
+/**
+ * The distance side of a deformation bounded by a region (vtkSDFBend, vtkSDFTwist): its
+ * packed block holds the region's min and max at loAt and hiAt, the map's Lipschitz
+ * constant at lipschitzAt and its inverse at inverseAt. Defines GetLocalLipschitz(),
+ * MapDistance() and DistanceGLSL() (sdfClampToRegion of the divided distance, so that
+ * outside the region the value is the child's bound there), ComputeBounds() (the region,
+ * when there is a child) and PrintSelf().
+ */
+#define vtkSDFUnaryRegionMapMacro(thisClass, loAt, hiAt, lipschitzAt, inverseAt)                   \
+  double thisClass::GetLocalLipschitz()                                                            \
+  {                                                                                                \
+    this->Update();                                                                                \
+    return this->PackedFloat(lipschitzAt);                                                         \
+  }                                                                                                \
+  float thisClass::MapDistance(float d, const glm::vec3& p) const                                  \
+  {                                                                                                \
+    return sdftrace::glsl::sdfClampToRegion(                                                       \
+      d * this->PackedFloat(inverseAt), p, this->PackedVec3(loAt), this->PackedVec3(hiAt), 1.0f);  \
+  }                                                                                                \
+  std::string thisClass::DistanceGLSL(vtkSDFGLSLWriter* w, int o)                                  \
+  {                                                                                                \
+    return "sdfClampToRegion(d * " + w->Uniform(o + inverseAt) + ", p, " +                         \
+      w->UniformVec3(o + loAt) + ", " + w->UniformVec3(o + hiAt) + ", 1.0f)";                      \
+  }                                                                                                \
+  bool thisClass::ComputeBounds(double b[6])                                                       \
+  {                                                                                                \
+    this->Update();                                                                                \
+    if (this->Children.empty())                                                                    \
+    {                                                                                              \
+      return false;                                                                                \
+    }                                                                                              \
+    sdftrace::SetBox(b, this->PackedVec3(loAt), this->PackedVec3(hiAt));                           \
+    return true;                                                                                   \
+  }                                                                                                \
+  void thisClass::PrintSelf(ostream& os, vtkIndent indent)                                         \
+  {                                                                                                \
+    this->Superclass::PrintSelf(os, indent);                                                       \
+    os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";                       \
+  }
+
+#endif
