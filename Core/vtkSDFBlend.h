@@ -16,37 +16,15 @@
 
 class SDFTRACECORE_EXPORT vtkSDFBlend : public vtkSDFFoldNode
 {
-public:
-  static vtkSDFBlend* New();
-  vtkTypeMacro(vtkSDFBlend, vtkSDFFoldNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFFoldNodeMacro(vtkSDFBlend);
 
+public:
   double GetLipschitz() override;
 
   ///@{
   /** Typed access to the `factor` parameter. */
-  void SetFactor(double v) { this->SetParameter("factor", v); }
-  double GetFactor() { return this->GetParameter("factor"); }
+  vtkSDFFloatParameterMacro(Factor, "factor");
   ///@}
-
-#ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-#endif
-
-protected:
-  vtkSDFBlend();
-  ~vtkSDFBlend() override = default;
-
-#ifndef __VTK_WRAP__
-  const Operator* GetOperators(int& count) const override;
-  void CombineBatch(float* a, const float* b, int n) const override;
-  void CombineScattered(float* a, const float* b, const unsigned char* index, int m) const override;
-  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
-#endif
-
-private:
-  vtkSDFBlend(const vtkSDFBlend&) = delete;
-  void operator=(const vtkSDFBlend&) = delete;
 };
 
 #endif

@@ -23,9 +23,9 @@
 
 class SDFTRACECORE_EXPORT vtkSDFBlobs : public vtkSDFNode
 {
+  vtkSDFNodeClassMacro(vtkSDFBlobs, vtkSDFNode);
+
 public:
-  static vtkSDFBlobs* New();
-  vtkTypeMacro(vtkSDFBlobs, vtkSDFNode);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetNodeType() override { return "blobs"; }
@@ -34,8 +34,7 @@ public:
 
   ///@{
   /** The threshold T (negative). */
-  void SetThreshold(double v) { this->SetParameter("threshold", v); }
-  double GetThreshold() { return this->GetParameter("threshold"); }
+  vtkSDFFloatParameterMacro(Threshold, "threshold");
   ///@}
 
   ///@{
@@ -52,9 +51,6 @@ public:
 #endif
 
 protected:
-  vtkSDFBlobs();
-  ~vtkSDFBlobs() override = default;
-
   void ComputeDerivedValues(std::vector<float>& packed) override;
   int GetOwnEvaluationCost() override
   {
@@ -64,9 +60,6 @@ protected:
     std::string& floatBody, std::string& colorBody) override;
 
 private:
-  vtkSDFBlobs(const vtkSDFBlobs&) = delete;
-  void operator=(const vtkSDFBlobs&) = delete;
-
   int NumberOfCenters = 0;
 };
 

@@ -5,6 +5,8 @@
 
 vtkStandardNewMacro(vtkSDFBoolean);
 
+vtkSDFBoolean::vtkSDFBoolean() = default;
+
 namespace
 {
 using namespace sdftrace::glsl;

@@ -25,11 +25,9 @@
 
 class SDFTRACECORE_EXPORT vtkSDFBoolean : public vtkSDFFoldNode
 {
-public:
-  static vtkSDFBoolean* New();
-  vtkTypeMacro(vtkSDFBoolean, vtkSDFFoldNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFFoldNodeMacro(vtkSDFBoolean);
 
+public:
   enum Operations
   {
     UNION = 0,
@@ -43,25 +41,6 @@ public:
   void SetOperationToIntersection() { this->SetOperation(INTERSECTION); }
   void SetOperationToDifference() { this->SetOperation(DIFFERENCE); }
   ///@}
-
-#ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-#endif
-
-protected:
-  vtkSDFBoolean() = default;
-  ~vtkSDFBoolean() override = default;
-
-#ifndef __VTK_WRAP__
-  const Operator* GetOperators(int& count) const override;
-  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
-  void CombineBatch(float* a, const float* b, int n) const override;
-  void CombineScattered(float* a, const float* b, const unsigned char* index, int m) const override;
-#endif
-
-private:
-  vtkSDFBoolean(const vtkSDFBoolean&) = delete;
-  void operator=(const vtkSDFBoolean&) = delete;
 };
 
 #endif

@@ -34,6 +34,34 @@
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
 
+/**
+ * The skeleton of an operator family class (vtkSDFNodeClassMacro, PrintSelf, Evaluate and
+ * the operator in C++: GetOperators, CombineColor, CombineBatch, CombineScattered). It
+ * leaves the access at protected.
+ */
+#ifdef __VTK_WRAP__
+#define vtkSDFFoldNodeMacro(thisClass)                                                             \
+  vtkSDFNodeClassMacro(thisClass, vtkSDFFoldNode);                                                 \
+                                                                                                   \
+public:                                                                                            \
+  void PrintSelf(ostream& os, vtkIndent indent) override;                                          \
+                                                                                                   \
+protected:
+#else
+#define vtkSDFFoldNodeMacro(thisClass)                                                             \
+  vtkSDFNodeClassMacro(thisClass, vtkSDFFoldNode);                                                 \
+                                                                                                   \
+public:                                                                                            \
+  void PrintSelf(ostream& os, vtkIndent indent) override;                                          \
+  float Evaluate(const glm::vec3& p) const override;                                               \
+                                                                                                   \
+protected:                                                                                         \
+  const Operator* GetOperators(int& count) const override;                                         \
+  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;                   \
+  void CombineBatch(float* a, const float* b, int n) const override;                               \
+  void CombineScattered(float* a, const float* b, const unsigned char* index, int m) const override
+#endif
+
 class SDFTRACECORE_EXPORT vtkSDFFoldNode : public vtkSDFNode
 {
 public:
@@ -59,16 +87,14 @@ public:
   void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
 
   /** How the node's box follows from its children's. */
-  enum BoundsRules
-  {
+  enum BoundsRules{
     UNION_BOUNDS,        ///< the box of all children (unbounded if any child is)
     INTERSECTION_BOUNDS, ///< the common part of the bounded children
     FIRST_CHILD_BOUNDS   ///< the first child's box (differences)
   };
 
   /** Which children may be skipped where their box is far (see the class comment). */
-  enum CullingRules
-  {
+  enum CullingRules{
     NO_CULLING,
     MIN_CULLING,       ///< children after the first, where their box is beyond d (+ k)
     UNORDERED_CULLING, ///< MIN_CULLING, the cheap children evaluated first (min only)

@@ -22,11 +22,10 @@
 
 class SDFTRACECORE_EXPORT vtkSDFSmoothBoolean : public vtkSDFFoldNode
 {
-public:
-  static vtkSDFSmoothBoolean* New();
-  vtkTypeMacro(vtkSDFSmoothBoolean, vtkSDFFoldNode);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFFoldNodeMacro(vtkSDFSmoothBoolean);
+  double GetBoundsPadding() override;
 
+public:
   enum Operations
   {
     SMOOTH_UNION = 0,
@@ -43,29 +42,8 @@ public:
 
   ///@{
   /** Typed access to the `radius` parameter. */
-  void SetRadius(double v) { this->SetParameter("radius", v); }
-  double GetRadius() { return this->GetParameter("radius"); }
+  vtkSDFFloatParameterMacro(Radius, "radius");
   ///@}
-
-#ifndef __VTK_WRAP__
-  float Evaluate(const glm::vec3& p) const override;
-#endif
-
-protected:
-  vtkSDFSmoothBoolean();
-  ~vtkSDFSmoothBoolean() override = default;
-
-  double GetBoundsPadding() override;
-#ifndef __VTK_WRAP__
-  const Operator* GetOperators(int& count) const override;
-  glm::vec4 CombineColor(const glm::vec4& a, const glm::vec4& b) const override;
-  void CombineBatch(float* a, const float* b, int n) const override;
-  void CombineScattered(float* a, const float* b, const unsigned char* index, int m) const override;
-#endif
-
-private:
-  vtkSDFSmoothBoolean(const vtkSDFSmoothBoolean&) = delete;
-  void operator=(const vtkSDFSmoothBoolean&) = delete;
 };
 
 #endif
