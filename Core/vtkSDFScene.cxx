@@ -30,6 +30,28 @@ using sdftrace::json::TypeName;
 const char* const SectionNames[] = { "camera", "lights", "material", "coloring", "render",
   "props" };
 
+// Makes `slot`, a node held (registered) by `owner`, hold `node` instead, set to the
+// owner's time; false when it already did.
+bool HoldNode(vtkObject* owner, vtkSDFNode*& slot, vtkSDFNode* node, double time)
+{
+  if (node == slot)
+  {
+    return false;
+  }
+  vtkSDFNode* old = slot;
+  slot = node;
+  if (node)
+  {
+    node->Register(owner);
+    node->SetTime(time);
+  }
+  if (old)
+  {
+    old->UnRegister(owner);
+  }
+  return true;
+}
+
 // Reads the scene file at path whole, refusing one over `cap` bytes before reading it (a
 // regular file) or after reading one byte past it (a device or pipe, e.g. /dev/zero).
 // Empty on success, else the reason.
@@ -204,6 +226,18 @@ struct vtkSDFScene::Internals
 {
   Json Sections = Json::object();
   std::string LastError;
+
+  // Makes `scene` hold what `doc` read: its time, its trees and its sections.
+  static bool Adopt(vtkSDFScene* scene, const Document& doc)
+  {
+    scene->Time = doc.Time;
+    scene->SetSDF(doc.SDF);
+    scene->SetColorSDF(doc.ColorSDF);
+    scene->Internal->Sections = doc.Sections;
+    scene->Internal->LastError.clear();
+    scene->Modified();
+    return true;
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -243,13 +277,7 @@ bool vtkSDFScene::ReadFromString(const std::string& json)
   {
     return this->Fail(error);
   }
-  this->Time = doc.Time;
-  this->SetSDF(doc.SDF);
-  this->SetColorSDF(doc.ColorSDF);
-  this->Internal->Sections = doc.Sections;
-  this->Internal->LastError.clear();
-  this->Modified();
-  return true;
+  return Internals::Adopt(this, doc);
 }
 
 //------------------------------------------------------------------------------
@@ -276,13 +304,7 @@ bool vtkSDFScene::ReadFromFile(const char* path)
   }
   const fs::path directory = fs::absolute(fs::path(path), ec).parent_path();
   this->BaseDirectory = (ec ? fs::path(path).parent_path() : directory).lexically_normal().string();
-  this->Time = doc.Time;
-  this->SetSDF(doc.SDF);
-  this->SetColorSDF(doc.ColorSDF);
-  this->Internal->Sections = doc.Sections;
-  this->Internal->LastError.clear();
-  this->Modified();
-  return true;
+  return Internals::Adopt(this, doc);
 }
 
 //------------------------------------------------------------------------------
@@ -415,42 +437,18 @@ std::string vtkSDFScene::GetFullPath(const std::string& path)
 //------------------------------------------------------------------------------
 void vtkSDFScene::SetSDF(vtkSDFNode* node)
 {
-  if (node == this->SDF)
+  if (HoldNode(this, this->SDF, node, this->Time))
   {
-    return;
+    this->Modified();
   }
-  vtkSDFNode* old = this->SDF;
-  this->SDF = node;
-  if (node)
-  {
-    node->Register(this);
-    node->SetTime(this->Time);
-  }
-  if (old)
-  {
-    old->UnRegister(this);
-  }
-  this->Modified();
 }
 
 void vtkSDFScene::SetColorSDF(vtkSDFNode* node)
 {
-  if (node == this->ColorSDF)
+  if (HoldNode(this, this->ColorSDF, node, this->Time))
   {
-    return;
+    this->Modified();
   }
-  vtkSDFNode* old = this->ColorSDF;
-  this->ColorSDF = node;
-  if (node)
-  {
-    node->Register(this);
-    node->SetTime(this->Time);
-  }
-  if (old)
-  {
-    old->UnRegister(this);
-  }
-  this->Modified();
 }
 
 //------------------------------------------------------------------------------
