@@ -88,6 +88,7 @@ set(private_sources
   vtkSDFText.cxx)
 vtk_module_add_module(SDFTrace::Core
   CLASSES ${classes}
+  NOWRAP_HEADERS vtkSDFClassMacros.h
   SOURCES ${private_sources} ${shader_sources} ${scene_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers} ${scene_headers})
 # GLM is public (vtkSDFNode.h takes glm vectors): consumers find it through

@@ -17,6 +17,7 @@
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkObject.h"
+#include "vtkSDFClassMacros.h" // vtkSDFObjectClassMacro
 
 #include <string> // std::string
 
@@ -24,24 +25,14 @@ class vtkSDFScene;
 
 class SDFTRACECORE_EXPORT vtkSDFDefaultScene : public vtkObject
 {
-public:
-  static vtkSDFDefaultScene* New();
-  vtkTypeMacro(vtkSDFDefaultScene, vtkObject);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFObjectClassMacro(vtkSDFDefaultScene);
 
+public:
   /** The default scene's JSON text. */
   static std::string GetJSON();
 
   /** A new scene read from GetJSON() (the caller owns the reference). */
   VTK_NEWINSTANCE static vtkSDFScene* CreateScene();
-
-protected:
-  vtkSDFDefaultScene() = default;
-  ~vtkSDFDefaultScene() override = default;
-
-private:
-  vtkSDFDefaultScene(const vtkSDFDefaultScene&) = delete;
-  void operator=(const vtkSDFDefaultScene&) = delete;
 };
 
 #endif

@@ -29,6 +29,7 @@
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkObject.h"
+#include "vtkSDFClassMacros.h" // vtkSDFObjectClassMacro
 
 #include <string> // std::string
 
@@ -39,11 +40,9 @@ class vtkSDFNode;
 
 class SDFTRACECORE_EXPORT vtkSDFFieldData : public vtkObject
 {
-public:
-  static vtkSDFFieldData* New();
-  vtkTypeMacro(vtkSDFFieldData, vtkObject);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFObjectClassMacro(vtkSDFFieldData);
 
+public:
   ///@{
   /** Names of the field arrays. */
   static const char* GetSDFArrayName() { return "SDF"; }
@@ -106,14 +105,6 @@ public:
 
   /** Fills output with the 12 triangles of an axis-aligned box. */
   static void MakeBox(const double bounds[6], vtkPolyData* output);
-
-protected:
-  vtkSDFFieldData() = default;
-  ~vtkSDFFieldData() override = default;
-
-private:
-  vtkSDFFieldData(const vtkSDFFieldData&) = delete;
-  void operator=(const vtkSDFFieldData&) = delete;
 };
 
 #endif

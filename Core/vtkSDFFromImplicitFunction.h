@@ -17,6 +17,7 @@
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkObject.h"
+#include "vtkSDFClassMacros.h" // vtkSDFObjectClassMacro
 
 #include <string> // std::string
 
@@ -25,11 +26,9 @@ class vtkSDFNode;
 
 class SDFTRACECORE_EXPORT vtkSDFFromImplicitFunction : public vtkObject
 {
-public:
-  static vtkSDFFromImplicitFunction* New();
-  vtkTypeMacro(vtkSDFFromImplicitFunction, vtkObject);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFObjectClassMacro(vtkSDFFromImplicitFunction);
 
+public:
   /** The SDF of f, or nullptr (see GetLastError()). */
   VTK_NEWINSTANCE vtkSDFNode* Convert(vtkImplicitFunction* f);
 
@@ -37,16 +36,9 @@ public:
   const char* GetLastError() { return this->LastError.c_str(); }
 
 protected:
-  vtkSDFFromImplicitFunction() = default;
-  ~vtkSDFFromImplicitFunction() override = default;
-
   vtkSDFNode* ConvertShape(vtkImplicitFunction* f);
 
   std::string LastError;
-
-private:
-  vtkSDFFromImplicitFunction(const vtkSDFFromImplicitFunction&) = delete;
-  void operator=(const vtkSDFFromImplicitFunction&) = delete;
 };
 
 #endif

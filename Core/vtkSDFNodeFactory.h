@@ -9,30 +9,21 @@
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkObject.h"
+#include "vtkSDFClassMacros.h" // vtkSDFObjectClassMacro
 
 class vtkSDFNode;
 class vtkStringArray;
 
 class SDFTRACECORE_EXPORT vtkSDFNodeFactory : public vtkObject
 {
-public:
-  static vtkSDFNodeFactory* New();
-  vtkTypeMacro(vtkSDFNodeFactory, vtkObject);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFObjectClassMacro(vtkSDFNodeFactory);
 
+public:
   /** A new node of the given type (the caller owns the reference), or nullptr. */
   VTK_NEWINSTANCE static vtkSDFNode* CreateNode(const char* type);
 
   /** Fills names with every known node type. */
   static void GetNodeTypes(vtkStringArray* names);
-
-protected:
-  vtkSDFNodeFactory() = default;
-  ~vtkSDFNodeFactory() override = default;
-
-private:
-  vtkSDFNodeFactory(const vtkSDFNodeFactory&) = delete;
-  void operator=(const vtkSDFNodeFactory&) = delete;
 };
 
 #endif

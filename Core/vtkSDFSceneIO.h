@@ -26,6 +26,7 @@
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkObject.h"
+#include "vtkSDFClassMacros.h" // vtkSDFObjectClassMacro
 
 #include <string> // std::string
 
@@ -34,11 +35,9 @@ class vtkSDFNode;
 
 class SDFTRACECORE_EXPORT vtkSDFSceneIO : public vtkObject
 {
-public:
-  static vtkSDFSceneIO* New();
-  vtkTypeMacro(vtkSDFSceneIO, vtkObject);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkSDFObjectClassMacro(vtkSDFSceneIO);
 
+public:
   ///@{
   /**
    * Reads a node tree from JSON text. Returns nullptr and fills `error` on failure.
@@ -69,14 +68,6 @@ public:
 
   /** Deepest node nesting ReadNode() accepts (deeper input is an error, not a crash). */
   static int GetMaximumDepth() { return 256; }
-
-protected:
-  vtkSDFSceneIO() = default;
-  ~vtkSDFSceneIO() override = default;
-
-private:
-  vtkSDFSceneIO(const vtkSDFSceneIO&) = delete;
-  void operator=(const vtkSDFSceneIO&) = delete;
 };
 
 #endif
