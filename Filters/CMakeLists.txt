@@ -1,5 +1,6 @@
 # Classes are listed in two groups so each engineer edits only their own list.
 set(sampling_classes)   # sources, sampling, meshing, mesh accuracy (Sources.cmake, Sampling.cmake)
+set(sampling_headers)   # their headers that are not classes (Sampling.cmake)
 set(openvdb_classes)    # OpenVDB level-set IO (OpenVDB.cmake), with SDFTRACE_ENABLE_OPENVDB
 include("${CMAKE_CURRENT_SOURCE_DIR}/Sampling.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/Sources.cmake")
@@ -8,7 +9,8 @@ if (SDFTRACE_ENABLE_OPENVDB)
 endif ()
 
 vtk_module_add_module(SDFTrace::Filters
-  CLASSES ${sampling_classes} ${openvdb_classes})
+  CLASSES ${sampling_classes} ${openvdb_classes}
+  NOWRAP_HEADERS ${sampling_headers})
 vtk_module_include(SDFTrace::Filters PRIVATE "${PROJECT_SOURCE_DIR}/Core"
   "${NLOHMANN_JSON_INCLUDE_DIR}")
 if (SDFTRACE_ENABLE_OPENVDB)

@@ -4,3 +4,6 @@ list(APPEND sampling_classes
   vtkSDFMeshAccuracy
   vtkSDFMesher
   vtkSDFSampler)
+# Installed with the public headers (vtkSDFSampler.h and vtkSDFMesher.h include it); the
+# wrappers read it through them.
+list(APPEND sampling_headers vtkSDFGridMacros.h)

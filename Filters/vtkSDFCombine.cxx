@@ -11,6 +11,7 @@
 #include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFNodeFactory.h"
+#include "vtkSDFPipelineInput.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -142,15 +143,8 @@ int vtkSDFCombine::RequestData(
     return 0;
   }
 
-  double time = 0.0;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  else
-  {
-    vtkSDFFieldData::GetTime(vtkDataObject::GetData(inputVector[0], 0), time);
-  }
+  const double time =
+    sdftrace::pipeline::RequestTime(outInfo, vtkDataObject::GetData(inputVector[0], 0));
 
   std::vector<vtkSmartPointer<vtkSDFNode>> owned;
   std::vector<vtkSDFNode*> children;
@@ -192,14 +186,11 @@ int vtkSDFCombine::RequestData(
   // cut what a smooth union adds beyond its inputs' boxes.
   const bool userBox = this->ProxyBounds[0] <= this->ProxyBounds[1];
   const double* limit = (node->ComputeBounds(b) || userBox) ? this->ProxyBounds : region;
-  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
-  if (!vtkSDFFieldData::MakeProxy(node, time, limit, piece, pieces, output, error))
+  if (!sdftrace::pipeline::MakeRequestedProxy(node, time, limit, outInfo, output, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   return 1;
 }
 

@@ -565,16 +565,7 @@ void AddPointNormals(vtkSDFNode* sdf, const Grid& g, vtkPolyData* surface)
 //------------------------------------------------------------------------------
 vtkSDFMesher::vtkSDFMesher()
 {
-  // Optional: an SDF carried as data (vtkSDFFieldData) when SetSDF() was not called.
   this->SetNumberOfInputPorts(1);
-}
-
-//------------------------------------------------------------------------------
-int vtkSDFMesher::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -584,37 +575,7 @@ vtkSDFMesher::~vtkSDFMesher()
 }
 
 //------------------------------------------------------------------------------
-vtkCxxSetObjectMacro(vtkSDFMesher, SDF, vtkSDFNode);
-
-//------------------------------------------------------------------------------
-void vtkSDFMesher::SetModelBounds(double x0, double x1, double y0, double y1, double z0, double z1)
-{
-  const double b[6] = { x0, x1, y0, y1, z0, z1 };
-  this->SetModelBounds(b);
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFMesher::SetModelBounds(const double bounds[6])
-{
-  if (!this->UseSDFBounds && std::equal(bounds, bounds + 6, this->ModelBounds))
-  {
-    return;
-  }
-  std::copy(bounds, bounds + 6, this->ModelBounds);
-  this->UseSDFBounds = false;
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkSDFMesher::GetMTime()
-{
-  vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->SDF)
-  {
-    t = std::max(t, this->SDF->GetMTime());
-  }
-  return t;
-}
+vtkSDFGridPropertiesImplementationMacro(vtkSDFMesher);
 
 //------------------------------------------------------------------------------
 int vtkSDFMesher::RequestInformation(
@@ -622,15 +583,6 @@ int vtkSDFMesher::RequestInformation(
 {
   // Pieces hold disjoint block layers, so any piece request can be met.
   outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkSDFMesher::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  // Every piece of the mesh needs the whole SDF: ask for all of the input.
-  sdftrace::pipeline::RequestWholeInput(inputVector[0]);
   return 1;
 }
 
@@ -652,36 +604,16 @@ int vtkSDFMesher::RequestData(
   output->Initialize();
 
   // SetSDF()'s tree, else the one the input carries (vtkSDFPipelineInput.h).
-  vtkDataObject* input = sdftrace::pipeline::GetInput(inputVector[0]);
+  GridSettings s = SettingsOf(this);
   sdftrace::pipeline::InputSDF in;
+  Grid g;
   std::string error;
-  if (!sdftrace::pipeline::Resolve(this->SDF, input, outInfo, in, error))
+  if (!ResolveGrid(this->SDF, inputVector[0], outInfo, output, s, in, g, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
   vtkSmartPointer<vtkSDFNode> sdf = in.Node;
-
-  GridSettings s;
-  s.UseSDFBounds = this->UseSDFBounds;
-  std::copy(this->ModelBounds, this->ModelBounds + 6, s.ModelBounds);
-  double unused[6];
-  if (sdf && s.UseSDFBounds && in.HaveRegion && !sdf->ComputeBounds(unused))
-  {
-    // An unbounded tree from the input: the region its source stored with it.
-    s.UseSDFBounds = false;
-    std::copy(in.Region, in.Region + 6, s.ModelBounds);
-  }
-  s.BoundsPadding = this->BoundsPadding;
-  std::copy(this->SampleDimensions, this->SampleDimensions + 3, s.SampleDimensions);
-  std::copy(this->Spacing, this->Spacing + 3, s.Spacing);
-  Grid g;
-  if (!ComputeGrid(s, sdf.Get(), g, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  sdftrace::pipeline::PassOn(in, input, output);
   if (!std::isfinite(this->IsoValue))
   {
     vtkErrorMacro(<< "the iso-value must be a finite number");
@@ -756,7 +688,7 @@ int vtkSDFMesher::RequestData(
     return 0;
   }
   output->ShallowCopy(surface);
-  sdftrace::pipeline::PassOn(in, input, output);
+  sdftrace::pipeline::PassOn(in, sdftrace::pipeline::GetInput(inputVector[0]), output);
   return 1;
 }
 
@@ -764,23 +696,13 @@ int vtkSDFMesher::RequestData(
 void vtkSDFMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SDF: " << (this->SDF ? this->SDF->GetNodeType() : "(none)") << "\n";
-  os << indent << "UseSDFBounds: " << this->UseSDFBounds << "\n";
-  os << indent << "ModelBounds: " << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
-     << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4] << ", "
-     << this->ModelBounds[5] << "\n";
-  os << indent << "BoundsPadding: " << this->BoundsPadding << "\n";
-  os << indent << "SampleDimensions: " << this->SampleDimensions[0] << ", "
-     << this->SampleDimensions[1] << ", " << this->SampleDimensions[2] << "\n";
-  os << indent << "Spacing: " << this->Spacing[0] << ", " << this->Spacing[1] << ", "
-     << this->Spacing[2] << "\n";
+  this->PrintGridProperties(os, indent);
   os << indent << "IsoValue: " << this->IsoValue << "\n";
   os << indent << "Sparse: " << this->Sparse << "\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "ComputeNormals: " << this->ComputeNormals << "\n";
   os << indent << "MergePoints: " << this->MergePoints << "\n";
-  os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
   os << indent << "NumberOfBlocks: " << this->NumberOfBlocks << "\n";
   os << indent << "NumberOfBandBlocks: " << this->NumberOfBandBlocks << "\n";
   os << indent << "NumberOfEvaluations: " << this->NumberOfEvaluations << "\n";

@@ -51,8 +51,7 @@
 
 #include "SDFTraceFiltersModule.h" // export macro
 #include "vtkPolyDataAlgorithm.h"
-
-class vtkSDFNode;
+#include "vtkSDFGridMacros.h" // vtkSDFGridPropertiesMacro
 
 class SDFTRACEFILTERS_EXPORT vtkSDFMesher : public vtkPolyDataAlgorithm
 {
@@ -60,29 +59,6 @@ public:
   static vtkSDFMesher* New();
   vtkTypeMacro(vtkSDFMesher, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /** The SDF to mesh (required). */
-  virtual void SetSDF(vtkSDFNode* sdf);
-  vtkGetObjectMacro(SDF, vtkSDFNode);
-  ///@}
-
-  ///@{
-  /** The grid, as in vtkSDFSampler (setting ModelBounds turns UseSDFBounds off). */
-  virtual void SetModelBounds(double x0, double x1, double y0, double y1, double z0, double z1);
-  virtual void SetModelBounds(const double bounds[6]);
-  vtkGetVector6Macro(ModelBounds, double);
-  vtkSetMacro(UseSDFBounds, bool);
-  vtkGetMacro(UseSDFBounds, bool);
-  vtkBooleanMacro(UseSDFBounds, bool);
-  vtkSetMacro(BoundsPadding, double);
-  vtkGetMacro(BoundsPadding, double);
-  vtkSetVector3Macro(SampleDimensions, int);
-  vtkGetVector3Macro(SampleDimensions, int);
-  vtkSetVector3Macro(Spacing, double);
-  vtkGetVector3Macro(Spacing, double);
-  void SetSpacing(double h) { this->SetSpacing(h, h, h); }
-  ///@}
 
   ///@{
   /** The level of the surface (default 0, the SDF's own surface). */
@@ -125,12 +101,6 @@ public:
   ///@}
 
   ///@{
-  /** Largest grid the dense path allocates, in MiB (0: the available physical memory). */
-  vtkSetMacro(MemoryLimit, double);
-  vtkGetMacro(MemoryLimit, double);
-  ///@}
-
-  ///@{
   /**
    * Statistics of the last execution: blocks of the piece, blocks kept (that may hold
    * the surface; all of them on the dense path), SDF evaluations (grid points, plus the
@@ -144,34 +114,26 @@ public:
   vtkGetMacro(GridBytes, vtkIdType);
   ///@}
 
-  /** Includes the SDF's modification time. */
-  vtkMTimeType GetMTime() override;
+  /**
+   * The SDF to mesh (SetSDF(), else the one input port 0 carries), the grid and its
+   * MemoryLimit, as in vtkSDFSampler (vtkSDFGridMacros.h). Ends in the protected section.
+   */
+  vtkSDFGridPropertiesMacro();
 
-protected:
   vtkSDFMesher();
   ~vtkSDFMesher() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
-  vtkSDFNode* SDF = nullptr;
-  double ModelBounds[6] = { -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 };
-  bool UseSDFBounds = true;
-  double BoundsPadding = 0.05;
-  int SampleDimensions[3] = { 64, 64, 64 };
-  double Spacing[3] = { 0.0, 0.0, 0.0 };
   double IsoValue = 0.0;
   bool Sparse = true;
   int BlockSize = 4;
   int BrickSize = 32;
   bool ComputeNormals = true;
   bool MergePoints = true;
-  double MemoryLimit = 0.0;
   vtkIdType NumberOfBlocks = 0;
   vtkIdType NumberOfBandBlocks = 0;
   vtkIdType NumberOfEvaluations = 0;

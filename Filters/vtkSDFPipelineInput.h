@@ -2,8 +2,9 @@
  * @file   vtkSDFPipelineInput.h
  * @brief  Private helpers of the SDFTrace::Filters algorithms that take their SDF either
  *         from SetSDF() or from the data object on an input port (vtkSDFSampler,
- *         vtkSDFMesher, vtkSDFMeshAccuracy): which tree, at which time, and what the
- *         output carries on.
+ *         vtkSDFMesher, vtkSDFMeshAccuracy, vtkSDFCombine, vtkSDFTransformFilter): which
+ *         tree, at which time, and what the output carries on; and the proxy output of the
+ *         algorithms that make an SDF (vtkSDFCombine, vtkSDFTransformFilter, vtkSDFSceneSource).
  *
  * The rules they share: SetSDF()'s tree takes precedence and is used at its own time;
  * otherwise the input's SDF (vtkSDFFieldData) is read at UPDATE_TIME_STEP of the request,
@@ -18,6 +19,7 @@
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkPolyData.h"
 #include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSmartPointer.h"
@@ -45,6 +47,21 @@ inline vtkDataObject* GetInput(vtkInformationVector* port)
   return port->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(port, 0) : nullptr;
 }
 
+/** The time input's SDF is read at: the request's UPDATE_TIME_STEP, else input's "SDFTime". */
+inline double RequestTime(vtkInformation* outInfo, vtkDataObject* input)
+{
+  double time = 0.0;
+  if (outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  else
+  {
+    vtkSDFFieldData::GetTime(input, time);
+  }
+  return time;
+}
+
 /**
  * own (SetSDF()'s tree) when set, else the SDF input carries at the request's time. False
  * with error when input has no readable SDF.
@@ -58,14 +75,7 @@ inline bool Resolve(
     sdf.Node = own;
     return true;
   }
-  if (outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    sdf.Time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  else
-  {
-    vtkSDFFieldData::GetTime(input, sdf.Time);
-  }
+  sdf.Time = RequestTime(outInfo, input);
   sdf.Node = vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, sdf.Time, error));
   if (!sdf.Node)
   {
@@ -96,6 +106,23 @@ inline void PassOn(const InputSDF& sdf, vtkDataObject* input, vtkDataObject* out
     vtkSDFFieldData::PassSDF(input, output);
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sdf.Time);
   }
+}
+
+/**
+ * output as the proxy of node at time (vtkSDFFieldData::MakeProxy, within limit) for the
+ * piece outInfo requests, with time as DATA_TIME_STEP. False with error on failure.
+ */
+inline bool MakeRequestedProxy(vtkSDFNode* node, double time, const double* limit,
+  vtkInformation* outInfo, vtkPolyData* output, std::string& error)
+{
+  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  if (!vtkSDFFieldData::MakeProxy(node, time, limit, piece, pieces, output, error))
+  {
+    return false;
+  }
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+  return true;
 }
 }
 }

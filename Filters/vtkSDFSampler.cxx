@@ -24,17 +24,6 @@ namespace
 {
 using namespace sdftrace::sampling;
 
-GridSettings SettingsOf(vtkSDFSampler* self)
-{
-  GridSettings s;
-  s.UseSDFBounds = self->GetUseSDFBounds();
-  std::copy(self->GetModelBounds(), self->GetModelBounds() + 6, s.ModelBounds);
-  s.BoundsPadding = self->GetBoundsPadding();
-  std::copy(self->GetSampleDimensions(), self->GetSampleDimensions() + 3, s.SampleDimensions);
-  std::copy(self->GetSpacing(), self->GetSpacing() + 3, s.Spacing);
-  return s;
-}
-
 // Evaluates the blocks of the layout that intersect the output extent; each block is
 // either skipped by the narrow-band test (and filled) or evaluated point by point.
 struct SampleBlocks
@@ -167,16 +156,7 @@ struct SampleBlocks
 //------------------------------------------------------------------------------
 vtkSDFSampler::vtkSDFSampler()
 {
-  // Optional: an SDF carried as data (vtkSDFFieldData) when SetSDF() was not called.
   this->SetNumberOfInputPorts(1);
-}
-
-//------------------------------------------------------------------------------
-int vtkSDFSampler::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -186,37 +166,7 @@ vtkSDFSampler::~vtkSDFSampler()
 }
 
 //------------------------------------------------------------------------------
-vtkCxxSetObjectMacro(vtkSDFSampler, SDF, vtkSDFNode);
-
-//------------------------------------------------------------------------------
-void vtkSDFSampler::SetModelBounds(double x0, double x1, double y0, double y1, double z0, double z1)
-{
-  const double b[6] = { x0, x1, y0, y1, z0, z1 };
-  this->SetModelBounds(b);
-}
-
-//------------------------------------------------------------------------------
-void vtkSDFSampler::SetModelBounds(const double bounds[6])
-{
-  if (!this->UseSDFBounds && std::equal(bounds, bounds + 6, this->ModelBounds))
-  {
-    return;
-  }
-  std::copy(bounds, bounds + 6, this->ModelBounds);
-  this->UseSDFBounds = false;
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkSDFSampler::GetMTime()
-{
-  vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->SDF)
-  {
-    t = std::max(t, this->SDF->GetMTime());
-  }
-  return t;
-}
+vtkSDFGridPropertiesImplementationMacro(vtkSDFSampler);
 
 //------------------------------------------------------------------------------
 const char* vtkSDFSampler::GetSMPBackend()
@@ -289,15 +239,6 @@ int vtkSDFSampler::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
-int vtkSDFSampler::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  // The whole SDF is needed whatever part of the grid is asked for.
-  sdftrace::pipeline::RequestWholeInput(inputVector[0]);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
 int vtkSDFSampler::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -314,29 +255,15 @@ int vtkSDFSampler::RequestData(
 
   // SetSDF()'s tree, else the one the input carries (vtkSDFPipelineInput.h).
   GridSettings settings = SettingsOf(this);
-  std::string error;
-  vtkDataObject* input = sdftrace::pipeline::GetInput(inputVector[0]);
   sdftrace::pipeline::InputSDF in;
-  if (!sdftrace::pipeline::Resolve(this->SDF, input, outInfo, in, error))
+  Grid g;
+  std::string error;
+  if (!ResolveGrid(this->SDF, inputVector[0], outInfo, output, settings, in, g, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
   vtkSmartPointer<vtkSDFNode> sdf = in.Node;
-  double unused[6];
-  if (in.HaveRegion && settings.UseSDFBounds && !sdf->ComputeBounds(unused))
-  {
-    // An unbounded tree: the region its source stored with it.
-    settings.UseSDFBounds = false;
-    std::copy(in.Region, in.Region + 6, settings.ModelBounds);
-  }
-  Grid g;
-  if (!sdftrace::sampling::ComputeGrid(settings, sdf, g, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  sdftrace::pipeline::PassOn(in, input, output);
 
   // Only the requested piece; an unset request means the whole grid.
   int ext[6];
@@ -429,21 +356,11 @@ int vtkSDFSampler::RequestData(
 void vtkSDFSampler::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SDF: " << (this->SDF ? this->SDF->GetNodeType() : "(none)") << "\n";
-  os << indent << "UseSDFBounds: " << this->UseSDFBounds << "\n";
-  os << indent << "ModelBounds: " << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
-     << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4] << ", "
-     << this->ModelBounds[5] << "\n";
-  os << indent << "BoundsPadding: " << this->BoundsPadding << "\n";
-  os << indent << "SampleDimensions: " << this->SampleDimensions[0] << ", "
-     << this->SampleDimensions[1] << ", " << this->SampleDimensions[2] << "\n";
-  os << indent << "Spacing: " << this->Spacing[0] << ", " << this->Spacing[1] << ", "
-     << this->Spacing[2] << "\n";
+  this->PrintGridProperties(os, indent);
   os << indent << "ComputeGradients: " << this->ComputeGradients << "\n";
   os << indent << "NarrowBand: " << this->NarrowBand << "\n";
   os << indent << "BandWidth: " << this->BandWidth << "\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";
-  os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
   os << indent << "NumberOfBlocks: " << this->NumberOfBlocks << "\n";
   os << indent << "NumberOfSkippedBlocks: " << this->NumberOfSkippedBlocks << "\n";
 }

@@ -46,8 +46,7 @@
 
 #include "SDFTraceFiltersModule.h" // export macro
 #include "vtkImageAlgorithm.h"
-
-class vtkSDFNode;
+#include "vtkSDFGridMacros.h" // vtkSDFGridPropertiesMacro
 
 class SDFTRACEFILTERS_EXPORT vtkSDFSampler : public vtkImageAlgorithm
 {
@@ -55,46 +54,6 @@ public:
   static vtkSDFSampler* New();
   vtkTypeMacro(vtkSDFSampler, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /** The SDF to sample (required). */
-  virtual void SetSDF(vtkSDFNode* sdf);
-  vtkGetObjectMacro(SDF, vtkSDFNode);
-  ///@}
-
-  ///@{
-  /**
-   * Region sampled. Setting ModelBounds turns UseSDFBounds off. With UseSDFBounds on
-   * (the default) the region is the SDF's ComputeBounds() grown on each side by
-   * BoundsPadding times the largest side, and by at least two voxels, so that a contour
-   * of the grid is closed.
-   */
-  virtual void SetModelBounds(double x0, double x1, double y0, double y1, double z0, double z1);
-  virtual void SetModelBounds(const double bounds[6]);
-  vtkGetVector6Macro(ModelBounds, double);
-  vtkSetMacro(UseSDFBounds, bool);
-  vtkGetMacro(UseSDFBounds, bool);
-  vtkBooleanMacro(UseSDFBounds, bool);
-  vtkSetMacro(BoundsPadding, double);
-  vtkGetMacro(BoundsPadding, double);
-  ///@}
-
-  ///@{
-  /** Number of points along each axis (default 64^3); used when Spacing is 0. */
-  vtkSetVector3Macro(SampleDimensions, int);
-  vtkGetVector3Macro(SampleDimensions, int);
-  ///@}
-
-  ///@{
-  /**
-   * Distance between points (all three positive), or (0, 0, 0) (the default) to use
-   * SampleDimensions. With a spacing the grid starts at the region's minimum corner and
-   * has enough points to cover it.
-   */
-  vtkSetVector3Macro(Spacing, double);
-  vtkGetVector3Macro(Spacing, double);
-  void SetSpacing(double h) { this->SetSpacing(h, h, h); }
-  ///@}
 
   ///@{
   /** Also output "Gradient" (central differences of the SDF at each point). Off by default. */
@@ -125,15 +84,6 @@ public:
   ///@}
 
   ///@{
-  /**
-   * Largest output the filter allocates, in MiB; 0 (the default) means the available
-   * physical memory, which is always an upper limit too.
-   */
-  vtkSetMacro(MemoryLimit, double);
-  vtkGetMacro(MemoryLimit, double);
-  ///@}
-
-  ///@{
   /** Blocks of the last execution: all of them, and those skipped by the narrow band. */
   vtkGetMacro(NumberOfBlocks, vtkIdType);
   vtkGetMacro(NumberOfSkippedBlocks, vtkIdType);
@@ -155,32 +105,26 @@ public:
   static int GetSMPNumberOfThreads();
   ///@}
 
-  /** Includes the SDF's modification time. */
-  vtkMTimeType GetMTime() override;
+  /**
+   * The SDF to sample (SetSDF(), else the one input port 0 carries) and the grid:
+   * ModelBounds or UseSDFBounds with BoundsPadding, SampleDimensions or Spacing,
+   * and the largest output allocated, MemoryLimit (vtkSDFGridMacros.h). Ends in the
+   * protected section.
+   */
+  vtkSDFGridPropertiesMacro();
 
-protected:
   vtkSDFSampler();
   ~vtkSDFSampler() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
-  vtkSDFNode* SDF = nullptr;
-  double ModelBounds[6] = { -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 };
-  bool UseSDFBounds = true;
-  double BoundsPadding = 0.05;
-  int SampleDimensions[3] = { 64, 64, 64 };
-  double Spacing[3] = { 0.0, 0.0, 0.0 };
   bool ComputeGradients = false;
   bool NarrowBand = false;
   double BandWidth = 0.0;
   int BlockSize = 8;
-  double MemoryLimit = 0.0;
   vtkIdType NumberOfBlocks = 0;
   vtkIdType NumberOfSkippedBlocks = 0;
 

@@ -1,5 +1,6 @@
 // vtkSDFSamplingUtilities.h -- private helpers shared by vtkSDFSampler, vtkSDFMesher and
-// vtkSDFMeshAccuracy: the grid a set of sampling settings describes, the one function that
+// vtkSDFMeshAccuracy: the grid a set of sampling settings describes (and the tree it is
+// sampled from), the one function that
 // maps a grid index to the float point evaluated there (so the dense and the sparse paths
 // evaluate bit-identical points), float gradients, memory checks and the threading policy.
 // Not installed; not part of the API.
@@ -8,6 +9,7 @@
 
 #include "vtkFloatArray.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFPipelineInput.h"
 #include "vtkSMPTools.h"
 #include "vtkType.h"
 #include <vtksys/SystemInformation.hxx>
@@ -42,6 +44,19 @@ struct GridSettings
   int SampleDimensions[3] = { 64, 64, 64 };
   double Spacing[3] = { 0.0, 0.0, 0.0 };
 };
+
+/** The settings of a filter with vtkSDFGridPropertiesMacro() (vtkSDFGridMacros.h). */
+template <class Filter>
+GridSettings SettingsOf(Filter* self)
+{
+  GridSettings s;
+  s.UseSDFBounds = self->GetUseSDFBounds();
+  std::copy(self->GetModelBounds(), self->GetModelBounds() + 6, s.ModelBounds);
+  s.BoundsPadding = self->GetBoundsPadding();
+  std::copy(self->GetSampleDimensions(), self->GetSampleDimensions() + 3, s.SampleDimensions);
+  std::copy(self->GetSpacing(), self->GetSpacing() + 3, s.Spacing);
+  return s;
+}
 
 /** The grid: point (i, j, k) of WholeExtent lies at Origin + (i, j, k) * Spacing. */
 struct Grid
@@ -309,6 +324,35 @@ inline bool ComputeGrid(const GridSettings& s, vtkSDFNode* sdf, Grid& grid, std:
     grid.Origin[a] = b[2 * a];
     grid.Spacing[a] = h;
   }
+  return true;
+}
+
+/**
+ * The tree a filter samples, in.Node (SetSDF()'s own, else the one on inputPort:
+ * vtkSDFPipelineInput.h), and its grid g for settings s (for an unbounded tree from the
+ * input, s is changed to the region stored with it); a tree from the input is passed on to
+ * output. False with error when there is no readable SDF or the grid is bad.
+ */
+inline bool ResolveGrid(vtkSDFNode* own, vtkInformationVector* inputPort, vtkInformation* outInfo,
+  vtkDataObject* output, GridSettings& s, sdftrace::pipeline::InputSDF& in, Grid& g,
+  std::string& error)
+{
+  vtkDataObject* input = sdftrace::pipeline::GetInput(inputPort);
+  if (!sdftrace::pipeline::Resolve(own, input, outInfo, in, error))
+  {
+    return false;
+  }
+  double unused[6];
+  if (in.Node && s.UseSDFBounds && in.HaveRegion && !in.Node->ComputeBounds(unused))
+  {
+    s.UseSDFBounds = false;
+    std::copy(in.Region, in.Region + 6, s.ModelBounds);
+  }
+  if (!ComputeGrid(s, in.Node, g, error))
+  {
+    return false;
+  }
+  sdftrace::pipeline::PassOn(in, input, output);
   return true;
 }
 

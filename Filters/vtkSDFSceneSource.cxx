@@ -11,6 +11,7 @@
 #include "vtkSDFDefaultScene.h"
 #include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFPipelineInput.h"
 #include "vtkSDFScene.h"
 #include "vtkSDFSceneIO.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -176,16 +177,14 @@ int vtkSDFSceneSource::RequestData(
   {
     time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
-  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
   std::string error;
-  if (!vtkSDFFieldData::MakeProxy(this->SDF, time, this->ProxyBounds, piece, pieces, output, error))
+  if (!sdftrace::pipeline::MakeRequestedProxy(
+        this->SDF, time, this->ProxyBounds, outInfo, output, error))
   {
     this->LastError = error;
     vtkErrorMacro(<< error);
     return 0;
   }
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   return 1;
 }
 

@@ -11,6 +11,7 @@
 #include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFNodeFactory.h"
+#include "vtkSDFPipelineInput.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -158,15 +159,7 @@ int vtkSDFTransformFilter::RequestData(
   output->Initialize();
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
 
-  double time = 0.0;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  else
-  {
-    vtkSDFFieldData::GetTime(input, time);
-  }
+  const double time = sdftrace::pipeline::RequestTime(outInfo, input);
   std::string error;
   vtkSmartPointer<vtkSDFNode> child =
     vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, time, error));
@@ -190,14 +183,11 @@ int vtkSDFTransformFilter::RequestData(
   {
     limit = region;
   }
-  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
-  if (!vtkSDFFieldData::MakeProxy(node, time, limit, piece, pieces, output, error))
+  if (!sdftrace::pipeline::MakeRequestedProxy(node, time, limit, outInfo, output, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   return 1;
 }
 
