@@ -398,22 +398,13 @@ void Plot(const std::string& csvPath, const std::string& plotPath)
 }
 
 //------------------------------------------------------------------------------
-int CompareCommand(int argc, char** argv)
+// `compare` once its options are read.
+static int RunCompare(CompareOptions& o)
 {
-  CompareOptions o;
-  int status;
-  if (!ParseCompareOptions(argc, argv, o, status))
-  {
-    return status;
-  }
-  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene, o.HaveTime, o.Time);
   if (!scene)
   {
     return 1;
-  }
-  if (o.HaveTime)
-  {
-    scene->SetTime(o.Time);
   }
   const std::string csvPath = o.OutDir + "/compare.csv";
   if (!vtksys::SystemTools::MakeDirectory(o.OutDir) ||
@@ -441,4 +432,10 @@ int CompareCommand(int argc, char** argv)
   }
   Plot(csvPath, o.OutDir + "/plot.png");
   return 0;
+}
+
+//------------------------------------------------------------------------------
+int CompareCommand(int argc, char** argv)
+{
+  return RunWithOptions(argc, argv, ParseCompareOptions, RunCompare);
 }

@@ -2,11 +2,18 @@
 #include "sdftraceIO.h"
 
 #include "vtkErrorCode.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtkXMLWriter.h"
 
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <streambuf>
 #include <vector>
@@ -261,6 +268,15 @@ double NowMs()
     .count();
 }
 
+//------------------------------------------------------------------------------
+std::string Extension(const std::string& path)
+{
+  std::string e = vtksys::SystemTools::GetFilenameLastExtension(path);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e;
+}
+
+//------------------------------------------------------------------------------
 std::string Excerpt(const std::string& s, size_t keep)
 {
   if (s.size() <= keep)
@@ -504,5 +520,14 @@ bool WriteBytesAtomically(const void* data, size_t size, const std::string& targ
 bool WriteTextAtomically(const std::string& text, const std::string& target)
 {
   return WriteBytesAtomically(text.data(), text.size(), target);
+}
+
+//------------------------------------------------------------------------------
+bool WriteImageData(vtkImageData* image, const std::string& target, ErrorCounter& errors)
+{
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  writer->SetDataModeToBinary();
+  return WriteAtomically(writer.Get(), target, errors);
 }
 }

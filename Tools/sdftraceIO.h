@@ -32,6 +32,7 @@
 
 #include <unistd.h>
 
+class vtkImageData;
 class vtkPNGWriter;
 class vtkXMLWriter;
 
@@ -39,6 +40,9 @@ namespace sdftrace_cli
 {
 /** A steady clock in milliseconds, for the timings the commands report. */
 double NowMs();
+
+/** The last extension of a file name, lower case and with its dot (".vti"), or "". */
+std::string Extension(const std::string& path);
 
 /**
  * s, or its first `keep` characters and how many more there were: a message quotes at
@@ -140,6 +144,12 @@ bool CheckWritable(const std::string& target);
  */
 bool WriteAtomically(vtkXMLWriter* writer, const std::string& target, ErrorCounter& errors);
 bool WriteAtomically(vtkPNGWriter* writer, const std::string& target, ErrorCounter& errors);
+
+/**
+ * Writes image to target (.vti) atomically as a VTK XML image with inline base64 data:
+ * ParaView 5.11's reader misparses some appended blocks.
+ */
+bool WriteImageData(vtkImageData* image, const std::string& target, ErrorCounter& errors);
 
 /** Writes size bytes (or text) to target atomically. */
 bool WriteBytesAtomically(const void* data, size_t size, const std::string& target);

@@ -156,6 +156,24 @@ private:
   Option* PositionalOption = nullptr;
   std::vector<std::pair<std::string, std::string>> Exclusions;
 };
+
+/**
+ * A sub-command's entry point: parse (the command's declarations, ending in
+ * OptionParser::Parse) reads argv into Options, then body runs on them. Returns parse's
+ * status when it stops there (0 after --help, 2 after a usage error), else body's.
+ */
+template <class Options>
+int RunWithOptions(
+  int argc, char** argv, bool (*parse)(int, char**, Options&, int&), int (*body)(Options&))
+{
+  Options o;
+  int status;
+  if (!parse(argc, argv, o, status))
+  {
+    return status;
+  }
+  return body(o);
+}
 }
 
 #endif

@@ -29,7 +29,6 @@
 #include "vtkSDFSceneImporter.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataWriter.h"
 
 #include <algorithm>
 #include <cctype>
@@ -270,31 +269,18 @@ bool WriteDepth(vtkRenderWindow* win, vtkCamera* cam, const int size[2], const s
   image->GetPointData()->SetScalars(z);
   image->GetPointData()->AddArray(EyeDepth(z, cam, size));
   AddCamera(image->GetFieldData(), cam, size);
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(image);
-  // Inline base64 data: ParaView's 5.11 reader misparses some appended blocks.
-  writer->SetDataModeToBinary();
-  return WriteAtomically(writer.Get(), path, errors);
+  return WriteImageData(image, path, errors);
 }
 }
 
 //------------------------------------------------------------------------------
-int RenderCommand(int argc, char** argv)
+// `render` once its options are read.
+static int RunRender(RenderOptions& o)
 {
-  RenderOptions o;
-  int status;
-  if (!ParseRenderOptions(argc, argv, o, status))
-  {
-    return status;
-  }
-  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene, o.HaveTime, o.Time);
   if (!scene)
   {
     return 1;
-  }
-  if (o.HaveTime)
-  {
-    scene->SetTime(o.Time);
   }
 
   ErrorCounter errors;
@@ -343,4 +329,10 @@ int RenderCommand(int argc, char** argv)
     std::cout << "sdftrace: wrote " << o.Depth << " (window depth, eye depth and camera)\n";
   }
   return 0;
+}
+
+//------------------------------------------------------------------------------
+int RenderCommand(int argc, char** argv)
+{
+  return RunWithOptions(argc, argv, ParseRenderOptions, RunRender);
 }

@@ -24,7 +24,6 @@
 #include "vtkSDFScene.h"
 #include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <vtksys/SystemTools.hxx>
@@ -40,13 +39,6 @@
 namespace
 {
 using namespace sdftrace_cli;
-
-std::string Extension(const std::string& path)
-{
-  std::string e = vtksys::SystemTools::GetFilenameLastExtension(path);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e;
-}
 
 // Options shared by `sample` and `mesh`.
 struct GridOptions
@@ -89,16 +81,8 @@ bool CheckGridOptions(const OptionParser& p, const GridOptions& o, int& status)
 // writable; nullptr after printing why not.
 vtkSmartPointer<vtkSDFScene> LoadGridScene(const GridOptions& o)
 {
-  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
-  if (!scene || !CheckWritable(o.Out))
-  {
-    return nullptr;
-  }
-  if (o.HaveTime)
-  {
-    scene->SetTime(o.Time);
-  }
-  return scene;
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene, o.HaveTime, o.Time);
+  return scene && CheckWritable(o.Out) ? scene : nullptr;
 }
 
 // Copies the grid options onto a sampler or mesher (same properties).
@@ -332,25 +316,28 @@ bool WriteMesh(vtkPolyData* mesh, const std::string& path, ErrorCounter& errors)
   return ext == ".stl" ? WriteSTL(mesh, path, errors) : WritePLY(mesh, path, errors);
 }
 
-// Messages of the sampler and the mesher name their properties; the user gave options.
-void RenameGridProperties(ErrorCounter& errors)
+// A sampler or mesher of the scene's SDF on the grid of the options, its errors counted
+// by `errors` under the names of the options (the filters' messages name properties).
+template <class Filter>
+vtkSmartPointer<Filter> MakeGridFilter(
+  vtkSDFScene* scene, const GridOptions& o, ErrorCounter& errors)
 {
   errors.Rename("SampleDimensions", "--dims");
   errors.Rename("Spacing", "--spacing");
   errors.Rename("MemoryLimit", "--memory-limit");
   errors.Rename("ModelBounds", "--bounds");
+  auto filter = vtkSmartPointer<Filter>::New();
+  errors.WatchAlgorithm(filter);
+  filter->SetSDF(scene->GetSDF());
+  ApplyGrid(filter.Get(), o);
+  return filter;
 }
 }
 
 //------------------------------------------------------------------------------
-int SampleCommand(int argc, char** argv)
+// `sample` once its options are read.
+static int RunSample(SampleOptions& o)
 {
-  SampleOptions o;
-  int status;
-  if (!ParseSampleOptions(argc, argv, o, status))
-  {
-    return status;
-  }
   vtkSmartPointer<vtkSDFScene> scene = LoadGridScene(o);
   if (!scene)
   {
@@ -358,11 +345,7 @@ int SampleCommand(int argc, char** argv)
   }
 
   ErrorCounter errors;
-  RenameGridProperties(errors);
-  vtkNew<vtkSDFSampler> sampler;
-  errors.WatchAlgorithm(sampler);
-  sampler->SetSDF(scene->GetSDF());
-  ApplyGrid(sampler.Get(), o);
+  vtkSmartPointer<vtkSDFSampler> sampler = MakeGridFilter<vtkSDFSampler>(scene, o, errors);
   sampler->SetComputeGradients(o.Gradient);
   sampler->SetNarrowBand(o.Band > 0.0);
   sampler->SetBandWidth(o.Band);
@@ -374,11 +357,7 @@ int SampleCommand(int argc, char** argv)
   {
     return 1;
   }
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(image);
-  // Inline base64 data: ParaView's 5.11 reader misparses some appended blocks.
-  writer->SetDataModeToBinary();
-  if (!WriteAtomically(writer.Get(), o.Out, errors))
+  if (!WriteImageData(image, o.Out, errors))
   {
     return 1;
   }
@@ -396,14 +375,15 @@ int SampleCommand(int argc, char** argv)
 }
 
 //------------------------------------------------------------------------------
-int MeshCommand(int argc, char** argv)
+int SampleCommand(int argc, char** argv)
 {
-  MeshOptions o;
-  int status;
-  if (!ParseMeshOptions(argc, argv, o, status))
-  {
-    return status;
-  }
+  return RunWithOptions(argc, argv, ParseSampleOptions, RunSample);
+}
+
+//------------------------------------------------------------------------------
+// `mesh` once its options are read.
+static int RunMesh(MeshOptions& o)
+{
   vtkSmartPointer<vtkSDFScene> scene = LoadGridScene(o);
   if (!scene)
   {
@@ -411,11 +391,7 @@ int MeshCommand(int argc, char** argv)
   }
 
   ErrorCounter errors;
-  RenameGridProperties(errors);
-  vtkNew<vtkSDFMesher> mesher;
-  errors.WatchAlgorithm(mesher);
-  mesher->SetSDF(scene->GetSDF());
-  ApplyGrid(mesher.Get(), o);
+  vtkSmartPointer<vtkSDFMesher> mesher = MakeGridFilter<vtkSDFMesher>(scene, o, errors);
   mesher->SetIsoValue(o.Iso);
   mesher->SetSparse(o.Sparse);
   mesher->SetComputeNormals(o.Normals);
@@ -440,4 +416,10 @@ int MeshCommand(int argc, char** argv)
             << mesh->GetNumberOfPoints() << " points, " << (o.Sparse ? "sparse" : "dense") << ", "
             << std::fixed << std::setprecision(1) << ms << " ms)\n";
   return 0;
+}
+
+//------------------------------------------------------------------------------
+int MeshCommand(int argc, char** argv)
+{
+  return RunWithOptions(argc, argv, ParseMeshOptions, RunMesh);
 }

@@ -41,6 +41,18 @@ inline vtkSmartPointer<vtkSDFScene> LoadSceneOrDefault(const std::string& path)
   return importer->GetScene();
 }
 
+/** LoadSceneOrDefault(path), set to `time` when the command was given one (--time). */
+inline vtkSmartPointer<vtkSDFScene> LoadSceneOrDefault(
+  const std::string& path, bool haveTime, double time)
+{
+  vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(path);
+  if (scene && haveTime)
+  {
+    scene->SetTime(time);
+  }
+  return scene;
+}
+
 /**
  * An importer of scene into win, read; nullptr after printing why. Its mapper and actor
  * are then the SDF's, and callers may change them before rendering.

@@ -415,14 +415,9 @@ bool WriteSeries(vtkSDFParticleFilter* filter, FrameWriter* frames, const Simula
 }
 
 //------------------------------------------------------------------------------
-int SimulateCommand(int argc, char** argv)
+// `simulate` once its options are read.
+static int RunSimulate(SimulateOptions& o)
 {
-  SimulateOptions o;
-  int status;
-  if (!ParseSimulateOptions(argc, argv, o, status))
-  {
-    return status;
-  }
   vtkSmartPointer<vtkSDFScene> scene = LoadSceneOrDefault(o.Scene);
   if (!scene)
   {
@@ -471,4 +466,10 @@ int SimulateCommand(int argc, char** argv)
             << " ground plane" << (planes == 1 ? "" : "s") << "); wrote " << pvdPath << ", "
             << counts.Steps << " .vtp files and " << counts.Frames << " frames\n";
   return 0;
+}
+
+//------------------------------------------------------------------------------
+int SimulateCommand(int argc, char** argv)
+{
+  return RunWithOptions(argc, argv, ParseSimulateOptions, RunSimulate);
 }

@@ -23,7 +23,6 @@
 #include "vtkSDFNode.h"
 #include "vtkSDFScene.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLImageDataWriter.h"
 
 #ifdef SDFTRACE_HAVE_OPENVDB
 #include "vtkSDFOpenVDBReader.h"
@@ -44,13 +43,6 @@
 namespace
 {
 using namespace sdftrace_cli;
-
-std::string Extension(const std::string& path)
-{
-  std::string e = vtksys::SystemTools::GetFilenameLastExtension(path);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e;
-}
 
 struct VdbOptions
 {
@@ -128,14 +120,9 @@ bool ParseVdbImportOptions(int argc, char** argv, VdbImportOptions& o, int& stat
 }
 
 //------------------------------------------------------------------------------
-int VdbCommand(int argc, char** argv)
+// `vdb` once its options are read.
+static int RunVdb(VdbOptions& o)
 {
-  VdbOptions o;
-  int status;
-  if (!ParseVdbOptions(argc, argv, o, status))
-  {
-    return status;
-  }
   static const int compressions[] = { vtkSDFOpenVDBWriter::NONE, vtkSDFOpenVDBWriter::ZIP,
     vtkSDFOpenVDBWriter::BLOSC };
 
@@ -178,14 +165,15 @@ int VdbCommand(int argc, char** argv)
 }
 
 //------------------------------------------------------------------------------
-int VdbImportCommand(int argc, char** argv)
+int VdbCommand(int argc, char** argv)
 {
-  VdbImportOptions o;
-  int status;
-  if (!ParseVdbImportOptions(argc, argv, o, status))
-  {
-    return status;
-  }
+  return RunWithOptions(argc, argv, ParseVdbOptions, RunVdb);
+}
+
+//------------------------------------------------------------------------------
+// `vdb-import` once its options are read.
+static int RunVdbImport(VdbImportOptions& o)
+{
   if (!CheckWritable(o.Out))
   {
     return 1;
@@ -208,11 +196,7 @@ int VdbImportCommand(int argc, char** argv)
     return 1;
   }
 
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(image);
-  // Inline base64 data: ParaView 5.11's reader misparses some appended blocks.
-  writer->SetDataModeToBinary();
-  if (!WriteAtomically(writer.Get(), o.Out, errors))
+  if (!WriteImageData(image, o.Out, errors))
   {
     return 1;
   }
@@ -221,6 +205,12 @@ int VdbImportCommand(int argc, char** argv)
   std::cout << "sdftrace: wrote " << o.Out << " (grid '" << reader->GetReadGridName() << "', "
             << dims[0] << " x " << dims[1] << " x " << dims[2] << " points)\n";
   return 0;
+}
+
+//------------------------------------------------------------------------------
+int VdbImportCommand(int argc, char** argv)
+{
+  return RunWithOptions(argc, argv, ParseVdbImportOptions, RunVdbImport);
 }
 
 #else
