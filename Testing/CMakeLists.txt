@@ -34,6 +34,8 @@ function (sdftrace_add_gtest name)
   cmake_parse_arguments(PARSE_ARGV 1 _t "" "" "SOURCES;LIBRARIES;LABELS")
   add_executable(${name} ${_t_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${_t_LIBRARIES})
+  # The helpers every test folder shares (SDFTestOutput.h).
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/Core")
   target_compile_definitions(${name} PRIVATE
     "SDFTRACE_TEST_DATA_DIR=\"${SDFTRACE_TEST_DATA_DIR}\""
     "SDFTRACE_SCENES_DIR=\"${SDFTRACE_SCENES_DIR}\""

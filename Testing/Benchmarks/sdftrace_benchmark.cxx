@@ -94,6 +94,61 @@ Timing TimeFrames(vtkRenderWindow* win, int frames)
   }
   return { (Now() - t0) / frames, (CpuNow() - c0) / frames };
 }
+
+// Sphere-tracing steps per pixel that a STEPS render of a size x size window shows (red is
+// steps / maxSteps; black pixels miss): how many pixels hit, their mean and 99th percentile.
+struct StepCounts
+{
+  size_t Hits = 0;
+  double Mean = 0;
+  double P99 = 0;
+};
+
+// Colours mapper's pixels by sphere-tracing steps through a grey ramp (0 black, the maximum
+// white), as ReadSteps reads them back; returns the maximum.
+int ShowSteps(vtkSDFMapper* mapper)
+{
+  const int maxSteps = mapper->GetMaximumSteps();
+  vtkNew<vtkLookupTable> grey;
+  grey->SetNumberOfTableValues(256);
+  grey->SetRange(0, maxSteps);
+  for (int i = 0; i < 256; ++i)
+  {
+    grey->SetTableValue(i, i / 255.0, i / 255.0, i / 255.0, 1.0);
+  }
+  mapper->SetLookupTable(grey);
+  mapper->SetColoringModeToSteps();
+  mapper->SetColorRange(0, maxSteps);
+  return maxSteps;
+}
+
+StepCounts ReadSteps(vtkRenderWindow* win, int size, int maxSteps)
+{
+  vtkNew<vtkUnsignedCharArray> pixels;
+  win->GetPixelData(0, 0, size - 1, size - 1, 1, pixels);
+  std::vector<double> steps;
+  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+  {
+    const double v = pixels->GetComponent(i, 0);
+    if (v > 0)
+    {
+      steps.push_back(v / 255.0 * maxSteps);
+    }
+  }
+  StepCounts c;
+  c.Hits = steps.size();
+  if (!steps.empty())
+  {
+    std::sort(steps.begin(), steps.end());
+    for (double v : steps)
+    {
+      c.Mean += v;
+    }
+    c.Mean /= steps.size();
+    c.P99 = steps[static_cast<size_t>(0.99 * (steps.size() - 1))];
+  }
+  return c;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -184,17 +239,7 @@ void StepsRow(const char* name, vtkSDFNode* sdf, double time, int size)
   vtkNew<vtkSDFMapper> mapper;
   mapper->SetSDF(sdf);
   mapper->SetTime(time);
-  const int maxSteps = mapper->GetMaximumSteps();
-  vtkNew<vtkLookupTable> grey;
-  grey->SetNumberOfTableValues(256);
-  grey->SetRange(0, maxSteps);
-  for (int i = 0; i < 256; ++i)
-  {
-    grey->SetTableValue(i, i / 255.0, i / 255.0, i / 255.0, 1.0);
-  }
-  mapper->SetLookupTable(grey);
-  mapper->SetColoringModeToSteps();
-  mapper->SetColorRange(0, maxSteps);
+  const int maxSteps = ShowSteps(mapper);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetAmbient(1.0);
@@ -218,25 +263,9 @@ void StepsRow(const char* name, vtkSDFNode* sdf, double time, int size)
     ren->ResetCamera(b);
   }
   const Timing frame = TimeFrames(win, 5);
-  vtkNew<vtkUnsignedCharArray> pixels;
-  win->GetPixelData(0, 0, size - 1, size - 1, 1, pixels);
-  std::vector<double> steps;
-  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
-  {
-    const double v = pixels->GetComponent(i, 0);
-    if (v > 0)
-    {
-      steps.push_back(v / 255.0 * maxSteps);
-    }
-  }
-  std::sort(steps.begin(), steps.end());
-  double mean = 0;
-  for (double s : steps)
-  {
-    mean += s;
-  }
-  mean = steps.empty() ? 0 : mean / steps.size();
-  const double p99 = steps.empty() ? 0 : steps[static_cast<size_t>(0.99 * (steps.size() - 1))];
+  const StepCounts steps = ReadSteps(win, size, maxSteps);
+  const double mean = steps.Mean;
+  const double p99 = steps.P99;
 
   const double c0 = ThreadCpuNow();
   const sdftest::CPUTraceImage cpu = sdftest::SDFCPUTracer::Trace(sdf, ren, actor->GetMatrix());
@@ -258,7 +287,7 @@ void StepsRow(const char* name, vtkSDFNode* sdf, double time, int size)
   }
   std::printf("| %s | %.2f | %.0f | %.2f | %.2f | %.4f | %.1f | %.1f | %.0f |\n", name, mean, p99,
     hits ? hitSteps / hits : 0.0, rays ? raySteps / rays : 0.0,
-    static_cast<double>(steps.size()) / (static_cast<double>(size) * size), frame.Wall, frame.Cpu,
+    static_cast<double>(steps.Hits) / (static_cast<double>(size) * size), frame.Wall, frame.Cpu,
     cpuMs);
 }
 
@@ -376,17 +405,7 @@ int main(int argc, char** argv)
   mapper->InlineConstantsOff();
 
   // Steps per pixel: a STEPS render through a grey ramp, unlit so colour = table value.
-  const int maxSteps = mapper->GetMaximumSteps();
-  vtkNew<vtkLookupTable> grey;
-  grey->SetNumberOfTableValues(256);
-  grey->SetRange(0, maxSteps);
-  for (int i = 0; i < 256; ++i)
-  {
-    grey->SetTableValue(i, i / 255.0, i / 255.0, i / 255.0, 1.0);
-  }
-  mapper->SetLookupTable(grey);
-  mapper->SetColoringModeToSteps();
-  mapper->SetColorRange(0, maxSteps);
+  const int maxSteps = ShowSteps(mapper);
   vtkProperty* prop = importer->GetSDFActor()->GetProperty();
   prop->SetAmbient(1.0);
   prop->SetDiffuse(0.0);
@@ -395,25 +414,9 @@ int main(int argc, char** argv)
   ren->AddActor(importer->GetSDFActor());
   ren->SetBackground(0, 0, 0);
   win->Render();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  win->GetPixelData(0, 0, size - 1, size - 1, 1, pixels);
-  std::vector<double> steps;
-  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
-  {
-    const double v = pixels->GetComponent(i, 0);
-    if (v > 0)
-    {
-      steps.push_back(v / 255.0 * maxSteps);
-    }
-  }
-  std::sort(steps.begin(), steps.end());
-  double mean = 0;
-  for (double s : steps)
-  {
-    mean += s;
-  }
-  mean = steps.empty() ? 0 : mean / steps.size();
-  const double p99 = steps.empty() ? 0 : steps[static_cast<size_t>(0.99 * (steps.size() - 1))];
+  const StepCounts steps = ReadSteps(win, size, maxSteps);
+  const double mean = steps.Mean;
+  const double p99 = steps.P99;
 
   // Marching-cubes mesh of the same SDF at the scene's time, rendered by VTK.
   vtkSDFNode* sdf = scene->GetSDF();

@@ -69,6 +69,17 @@ double Now()
     .count();
 }
 
+// A sampler or mesher of sdf on the n^3 grid over box b.
+template <class Filter>
+vtkSmartPointer<Filter> OnGrid(vtkSDFNode* sdf, const double b[6], int n)
+{
+  auto filter = vtkSmartPointer<Filter>::New();
+  filter->SetSDF(sdf);
+  filter->SetModelBounds(b);
+  filter->SetSampleDimensions(n, n, n);
+  return filter;
+}
+
 double ResidentMiB()
 {
   long pages = 0, resident = 0;
@@ -279,10 +290,7 @@ int main(int argc, char** argv)
       double b[6];
       bounds(n, b);
       const double t0 = Now();
-      vtkNew<vtkSDFSampler> sampler;
-      sampler->SetSDF(sdf);
-      sampler->SetModelBounds(b);
-      sampler->SetSampleDimensions(n, n, n);
+      vtkSmartPointer<vtkSDFSampler> sampler = OnGrid<vtkSDFSampler>(sdf, b, n);
       sampler->SetNarrowBand(band);
       sampler->Update();
       r.Ms = Now() - t0;
@@ -304,10 +312,7 @@ int main(int argc, char** argv)
       double b[6];
       bounds(n, b);
       const double t0 = Now();
-      vtkNew<vtkSDFMesher> mesher;
-      mesher->SetSDF(sdf);
-      mesher->SetModelBounds(b);
-      mesher->SetSampleDimensions(n, n, n);
+      vtkSmartPointer<vtkSDFMesher> mesher = OnGrid<vtkSDFMesher>(sdf, b, n);
       mesher->SetSparse(sparse);
       mesher->ComputeNormalsOff(); // flying edges computes none either
       mesher->MergePointsOff();    // nor merges; the sparse seams' duplicates stay
@@ -329,10 +334,7 @@ int main(int argc, char** argv)
       double b[6];
       bounds(n, b);
       const double t0 = Now();
-      vtkNew<vtkSDFSampler> sampler;
-      sampler->SetSDF(sdf);
-      sampler->SetModelBounds(b);
-      sampler->SetSampleDimensions(n, n, n);
+      vtkSmartPointer<vtkSDFSampler> sampler = OnGrid<vtkSDFSampler>(sdf, b, n);
       vtkNew<vtkFlyingEdges3D> fe;
       fe->SetInputConnection(sampler->GetOutputPort());
       fe->SetValue(0, 0.0);

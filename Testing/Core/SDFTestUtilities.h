@@ -7,6 +7,9 @@
 #ifndef SDFTestUtilities_h
 #define SDFTestUtilities_h
 
+#include "SDFTestNodes.h"
+#include "SDFTestOutput.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
@@ -58,15 +61,7 @@
 
 namespace sdftest
 {
-using dvec3 = glm::dvec3;
-using NodePtr = vtkSmartPointer<vtkSDFNode>;
 constexpr double Pi = 3.14159265358979323846;
-
-template <class T>
-vtkSmartPointer<T> Make()
-{
-  return vtkSmartPointer<T>::New();
-}
 
 //------------------------------------------------------------------------------
 // Evaluation through the public vtkImplicitFunction API (what VTK filters call).
@@ -359,104 +354,7 @@ inline glm::dmat3 Rotation(dvec3 axis, double degrees)
 }
 
 //------------------------------------------------------------------------------
-// Node builders.
-
-inline vtkSmartPointer<vtkSDFSphere> Sphere(dvec3 c, double r)
-{
-  auto n = Make<vtkSDFSphere>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetRadius(r);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFBox> Box(dvec3 c, dvec3 h)
-{
-  auto n = Make<vtkSDFBox>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetSize(h.x, h.y, h.z);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFRoundedBox> RoundedBox(dvec3 c, dvec3 h, double r)
-{
-  auto n = Make<vtkSDFRoundedBox>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetSize(h.x, h.y, h.z);
-  n->SetRadius(r);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFTorus> Torus(dvec3 c, double R, double r)
-{
-  auto n = Make<vtkSDFTorus>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetMajorRadius(R);
-  n->SetMinorRadius(r);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFCapsule> Capsule(dvec3 a, dvec3 b, double r)
-{
-  auto n = Make<vtkSDFCapsule>();
-  n->SetPointA(a.x, a.y, a.z);
-  n->SetPointB(b.x, b.y, b.z);
-  n->SetRadius(r);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFCappedCylinder> CappedCylinder(dvec3 c, double r, double h)
-{
-  auto n = Make<vtkSDFCappedCylinder>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetRadius(r);
-  n->SetHalfHeight(h);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFCylinder> Cylinder(dvec3 c, double r)
-{
-  auto n = Make<vtkSDFCylinder>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetRadius(r);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFCone> Cone(dvec3 c, double h, double r1, double r2)
-{
-  auto n = Make<vtkSDFCone>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetHalfHeight(h);
-  n->SetRadius1(r1);
-  n->SetRadius2(r2);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFPlane> Plane(dvec3 normal, double offset)
-{
-  auto n = Make<vtkSDFPlane>();
-  n->SetNormal(normal.x, normal.y, normal.z);
-  n->SetOffset(offset);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFEllipsoid> Ellipsoid(dvec3 c, dvec3 r)
-{
-  auto n = Make<vtkSDFEllipsoid>();
-  n->SetCenter(c.x, c.y, c.z);
-  n->SetRadii(r.x, r.y, r.z);
-  return n;
-}
-
-inline vtkSmartPointer<vtkSDFBlobs> Blobs(const std::vector<dvec3>& centres, double threshold)
-{
-  auto n = Make<vtkSDFBlobs>();
-  n->SetThreshold(threshold);
-  for (const dvec3& c : centres)
-  {
-    n->AddCenter(c.x, c.y, c.z);
-  }
-  return n;
-}
+// Node builders beyond those of SDFTestNodes.h.
 
 /** A grid of n^3 samples of the sphere's exact distance over the cube [-h, h]^3. */
 inline vtkSmartPointer<vtkSDFGrid> SphereGrid(dvec3 c, double r, double h, int n)
@@ -494,60 +392,6 @@ inline vtkSmartPointer<vtkSDFImplicitFunction> QuadricSphere(dvec3 c, double r, 
   return n;
 }
 
-/** Any node type with the given children. */
-template <class T>
-vtkSmartPointer<T> With(std::initializer_list<vtkSDFNode*> children)
-{
-  auto n = Make<T>();
-  for (vtkSDFNode* c : children)
-  {
-    n->AddChild(c);
-  }
-  return n;
-}
-
-/** A fold family's node with its operation set (e.g. vtkSDFBoolean::INTERSECTION). */
-template <class T>
-vtkSmartPointer<T> MakeOp(int operation)
-{
-  auto n = Make<T>();
-  n->SetOperation(operation);
-  return n;
-}
-
-/** A fold family's node with its operation and children. */
-template <class T>
-vtkSmartPointer<T> WithOp(int operation, std::initializer_list<vtkSDFNode*> children)
-{
-  auto n = MakeOp<T>(operation);
-  for (vtkSDFNode* c : children)
-  {
-    n->AddChild(c);
-  }
-  return n;
-}
-
-template <class T>
-vtkSmartPointer<T> Param(vtkSmartPointer<T> n, const char* name, double v)
-{
-  n->SetParameter(name, v);
-  return n;
-}
-
-template <class T>
-vtkSmartPointer<T> Param(vtkSmartPointer<T> n, const char* name, dvec3 v)
-{
-  n->SetParameter(name, v.x, v.y, v.z);
-  return n;
-}
-
-template <class T>
-vtkSmartPointer<T> Expr(vtkSmartPointer<T> n, const char* name, int c, const char* e)
-{
-  n->SetParameterExpression(name, c, e);
-  return n;
-}
-
 /** The default scene's parts (sphere, twisted rounded box, time-varying blend) by min, the
  * blend beside the twist rather than inside it as in Examples/scenes/default.json. */
 inline NodePtr SeedScene()
@@ -561,52 +405,6 @@ inline NodePtr SeedScene()
   blend->SetParameterExpression("factor", 0, "sin(t)*0.5+0.5");
   return With<vtkSDFBoolean>({ lifted, twist, blend });
 }
-
-//------------------------------------------------------------------------------
-/** Collects the ErrorEvent messages of one object while it lives. */
-class ErrorCatcher
-{
-public:
-  explicit ErrorCatcher(vtkObject* object, unsigned long event = vtkCommand::ErrorEvent)
-    : Object(object)
-  {
-    this->Command = vtkSmartPointer<vtkCallbackCommand>::New();
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(&ErrorCatcher::Callback);
-    this->Tag = object->AddObserver(event, this->Command);
-  }
-  ~ErrorCatcher() { this->Object->RemoveObserver(this->Tag); }
-  ErrorCatcher(const ErrorCatcher&) = delete;
-  ErrorCatcher& operator=(const ErrorCatcher&) = delete;
-
-  size_t Count() const { return this->Messages.size(); }
-  bool Contains(const std::string& s) const
-  {
-    return std::any_of(this->Messages.begin(), this->Messages.end(),
-      [&](const std::string& m) { return m.find(s) != std::string::npos; });
-  }
-  std::string All() const
-  {
-    std::string all;
-    for (const std::string& m : this->Messages)
-    {
-      all += m;
-    }
-    return all;
-  }
-  void Clear() { this->Messages.clear(); }
-  std::vector<std::string> Messages;
-
-private:
-  static void Callback(vtkObject*, unsigned long, void* self, void* data)
-  {
-    static_cast<ErrorCatcher*>(self)->Messages.emplace_back(
-      data ? static_cast<const char*>(data) : "");
-  }
-  vtkObject* Object;
-  vtkSmartPointer<vtkCallbackCommand> Command;
-  unsigned long Tag = 0;
-};
 
 //------------------------------------------------------------------------------
 /**

@@ -1,6 +1,8 @@
 // Tests of the JSON scene format: vtkSDFSceneIO (node trees), vtkSDFScene (whole scenes:
 // trees, time and sections) and vtkSDFDefaultScene (the embedded default scene). Expected values
 // are worked out by hand from the closed-form distances where they are simple.
+#include "SDFTestOutput.h"
+
 #include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
@@ -37,46 +39,8 @@ namespace
 namespace fs = std::filesystem;
 using NodePtr = vtkSmartPointer<vtkSDFNode>;
 
-// Counts what reaches VTK's output window: reading bad node JSON must print nothing,
-// while scene errors go through vtkErrorMacro.
-class CountingOutputWindow : public vtkOutputWindow
-{
-public:
-  static CountingOutputWindow* New();
-  vtkTypeMacro(CountingOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override
-  {
-    ++this->Count;
-    this->Last = text ? text : "";
-  }
-  int Count = 0;
-  std::string Last;
-};
-vtkStandardNewMacro(CountingOutputWindow);
-
-// Installs a CountingOutputWindow for the lifetime of the guard.
-class OutputCapture
-{
-public:
-  OutputCapture()
-    : Verbosity(vtkLogger::GetCurrentVerbosityCutoff())
-  {
-    vtkOutputWindow::SetInstance(this->Window);
-    // Errors are also logged to stderr; the expected ones would only be noise.
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  ~OutputCapture()
-  {
-    vtkOutputWindow::SetInstance(nullptr);
-    vtkLogger::SetStderrVerbosity(this->Verbosity);
-  }
-  int Count() const { return this->Window->Count; }
-  const std::string& Last() const { return this->Window->Last; }
-
-private:
-  vtkNew<CountingOutputWindow> Window;
-  vtkLogger::Verbosity Verbosity;
-};
+using sdftest::OutputCapture;
+using sdftest::ReadText;
 
 NodePtr Read(const std::string& json, std::string& error, const std::string& path = "/sdf")
 {
@@ -103,21 +67,10 @@ std::vector<std::string> NodeTypes()
   return out;
 }
 
-std::string ReadText(const fs::path& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A fresh directory under the test output directory.
 fs::path TempDir(const std::string& name)
 {
-  fs::path dir = fs::path(SDFTRACE_TEST_OUTPUT_DIR) / ("sceneio-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return sdftest::FreshOutputDirectory("sceneio-" + name);
 }
 
 std::vector<std::string> Listing(const fs::path& dir)

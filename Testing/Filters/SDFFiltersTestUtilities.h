@@ -1,10 +1,14 @@
-// SDFFiltersTestUtilities.h -- helpers of the Filters unit tests: an error catcher that
-// keeps expected errors off the output window, and the scenes the tests sample.
+// SDFFiltersTestUtilities.h -- helpers of the Filters unit tests: the scenes they sample
+// (their error catcher is Testing/Core/SDFTestOutput.h's).
 #ifndef SDFFiltersTestUtilities_h
 #define SDFFiltersTestUtilities_h
 
+#include "SDFTestOutput.h"
+
+#include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataSet.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkPolyData.h"
@@ -16,53 +20,25 @@
 #include "vtkSDFTorus.h"
 #include "vtkSmartPointer.h"
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
 namespace sdftest
 {
-/** Records the error (and warning) events of the objects it watches. */
-class ErrorCatcher
+/**
+ * Updates alg (marked modified first) and expects an error containing text among those
+ * errors caught since the call, and an empty output.
+ */
+inline void ExpectUpdateError(vtkAlgorithm* alg, ErrorCatcher& errors, const char* text)
 {
-public:
-  void Watch(vtkObject* o)
-  {
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetClientData(this);
-    cb->SetCallback(&ErrorCatcher::Callback);
-    o->AddObserver(vtkCommand::ErrorEvent, cb);
-    o->AddObserver(vtkCommand::WarningEvent, cb);
-  }
-  bool Has(const std::string& text) const
-  {
-    for (const auto& m : this->Messages)
-    {
-      if (m.find(text) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-  std::string All() const
-  {
-    std::string s;
-    for (const auto& m : this->Messages)
-    {
-      s += m + "\n";
-    }
-    return s;
-  }
-  void Clear() { this->Messages.clear(); }
-  std::vector<std::string> Messages;
-
-private:
-  static void Callback(vtkObject*, unsigned long, void* self, void* data)
-  {
-    static_cast<ErrorCatcher*>(self)->Messages.push_back(
-      data ? static_cast<const char*>(data) : "(no message)");
-  }
-};
+  errors.Clear();
+  alg->Modified();
+  alg->Update();
+  EXPECT_TRUE(errors.Contains(text)) << "expected '" << text << "', got:\n" << errors.All();
+  EXPECT_EQ(vtkDataSet::SafeDownCast(alg->GetOutputDataObject(0))->GetNumberOfPoints(), 0);
+}
 
 /** The embedded default scene's SDF at time t (t = 0.4 twists the column: L > 1). */
 inline vtkSmartPointer<vtkSDFNode> DefaultSDF(double t = 0.4)

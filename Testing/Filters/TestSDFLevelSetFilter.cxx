@@ -202,7 +202,7 @@ TEST(SDFLevelSetFilter, BadInputsAreErrors)
     errors.Watch(levelSet->GetExecutive());
     levelSet->SetInputData(c.image);
     levelSet->Update();
-    EXPECT_TRUE(errors.Has(c.message)) << errors.All();
+    EXPECT_TRUE(errors.Contains(c.message)) << errors.All();
     EXPECT_EQ(levelSet->GetOutput()->GetNumberOfPoints(), 0);
     EXPECT_FALSE(vtkSDFFieldData::HasSDF(levelSet->GetOutput()));
   }

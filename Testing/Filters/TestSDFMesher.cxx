@@ -345,14 +345,7 @@ TEST(SDFMesher, BadInputsAreErrors)
   vtkNew<vtkSDFMesher> mesher;
   errors.Watch(mesher);
   errors.Watch(mesher->GetExecutive());
-  auto expectError = [&](const char* text)
-  {
-    errors.Clear();
-    mesher->Modified();
-    mesher->Update();
-    EXPECT_TRUE(errors.Has(text)) << "expected '" << text << "', got:\n" << errors.All();
-    EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
-  };
+  auto expectError = [&](const char* text) { sdftest::ExpectUpdateError(mesher, errors, text); };
   expectError("no SDF");
   auto sdf = sdftest::Sphere(0, 0, 0, 1);
   mesher->SetSDF(sdf);
@@ -400,7 +393,7 @@ TEST(SDFMesher, BadInputsAreErrors)
   vtkNew<vtkPolyData> empty;
   acc->SetInputData(empty);
   acc->Update();
-  EXPECT_TRUE(accErrors.Has("no SDF")) << accErrors.All();
+  EXPECT_TRUE(accErrors.Contains("no SDF")) << accErrors.All();
 }
 
 TEST(SDFMesher, PrintSelf)
@@ -439,7 +432,7 @@ TEST(SDFMesher, SDFFromTheInput)
   vtkNew<vtkPolyData> plain;
   fromInput->SetInputData(plain);
   fromInput->Update();
-  EXPECT_TRUE(errors.Has("carries no SDF")) << errors.All();
+  EXPECT_TRUE(errors.Contains("carries no SDF")) << errors.All();
   EXPECT_EQ(fromInput->GetOutput()->GetNumberOfCells(), 0);
 }
 

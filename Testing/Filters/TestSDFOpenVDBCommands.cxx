@@ -2,6 +2,8 @@
 // tool dispatches to (Tools/sdftraceVdbCommands.cxx): outputs and every bad argument.
 #include "sdftraceCommands.h"
 
+#include "SDFTestOutput.h"
+
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -20,16 +22,8 @@
 
 namespace
 {
-std::string OutputPath(const std::string& name)
-{
-  return std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/" + name;
-}
-
-bool FileExists(const std::string& path)
-{
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
+using sdftest::FileExists;
+using sdftest::OutputPath;
 
 int RunCommand(int (*command)(int, char**), std::vector<std::string> args)
 {

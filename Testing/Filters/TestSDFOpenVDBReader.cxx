@@ -1,6 +1,8 @@
 // vtkSDFOpenVDBReader and vtkSDFGrid: write -> vdb_print -> read back equals the grid;
 // choice of grid; every bad input is a VTK error; the grid node's trilinear values,
 // exterior bound, Lipschitz constant and GLSL texture.
+#include "SDFTestOutput.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -38,32 +40,9 @@
 
 namespace
 {
-std::string OutputPath(const std::string& name)
-{
-  return std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/" + name;
-}
-
-/** Collects the ErrorEvent messages of one object while it lives. */
-class Errors
-{
-public:
-  explicit Errors(vtkObject* o)
-    : Object(o)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* data)
-      { static_cast<Errors*>(self)->Text += std::string(static_cast<const char*>(data)) + "\n"; });
-    this->Tag = o->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-  ~Errors() { this->Object->RemoveObserver(this->Tag); }
-  bool Has(const std::string& s) const { return this->Text.find(s) != std::string::npos; }
-  std::string Text;
-
-private:
-  vtkObject* Object;
-  vtkNew<vtkCallbackCommand> Command;
-  unsigned long Tag = 0;
-};
+using sdftest::ErrorCatcher;
+using sdftest::FileExists;
+using sdftest::OutputPath;
 
 std::string WriteSphere(const std::string& name, double h, const char* gridName = "sphere")
 {
@@ -256,10 +235,10 @@ TEST_F(OpenVDBReader, ChoosesTheFirstLevelSetOrTheNamedGrid)
   vtkNew<vtkCallbackCommand> quiet;
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
   {
-    Errors e(reader);
+    ErrorCatcher e(reader);
     reader->SetGridName("zzz");
     reader->Update();
-    EXPECT_TRUE(e.Has("no grid named 'zzz'")) << e.Text;
+    EXPECT_TRUE(e.Contains("no grid named 'zzz'")) << e.All();
     EXPECT_EQ(reader->GetSDF(), nullptr);
   }
   reader->SetGridName("a");
@@ -365,7 +344,7 @@ TEST_P(OpenVDBReaderErrors, IsAClearError)
   // The executive's "returned failure" note would only repeat the reader's error.
   vtkNew<vtkCallbackCommand> quiet;
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
-  Errors e(reader);
+  ErrorCatcher e(reader);
   if (!c.Name.empty())
   {
     reader->SetFileName(OutputPath(c.Name).c_str());
@@ -374,12 +353,12 @@ TEST_P(OpenVDBReaderErrors, IsAClearError)
   const auto start = std::chrono::steady_clock::now();
   reader->Update();
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
-  EXPECT_TRUE(e.Has(c.Message)) << e.Text;
-  EXPECT_LT(e.Text.size(), 1000u) << "an excerpt, not the file's garbage";
+  EXPECT_TRUE(e.Contains(c.Message)) << e.All();
+  EXPECT_LT(e.All().size(), 1000u) << "an excerpt, not the file's garbage";
   EXPECT_NE(reader->GetErrorCode(), 0u);
   EXPECT_EQ(reader->GetSDF(), nullptr);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  std::cout << e.Text;
+  std::cout << e.All();
 }
 
 INSTANTIATE_TEST_SUITE_P(BadInputs, OpenVDBReaderErrors,
@@ -547,9 +526,9 @@ TEST(SDFGrid, BadImagesAreErrors)
 {
   vtkNew<vtkSDFGrid> grid;
   {
-    Errors e(grid);
+    ErrorCatcher e(grid);
     grid->Update();
-    EXPECT_TRUE(e.Has("no image")) << e.Text;
+    EXPECT_TRUE(e.Contains("no image")) << e.All();
     double b[6];
     EXPECT_FALSE(grid->ComputeBounds(b));
     EXPECT_GT(grid->EvaluateFunction(0.0, 0.0, 0.0), 1e20);
@@ -558,23 +537,23 @@ TEST(SDFGrid, BadImagesAreErrors)
   flat->SetDimensions(9, 7, 1);
   flat->GetPointData()->GetScalars()->SetNumberOfTuples(63);
   {
-    Errors e(grid);
+    ErrorCatcher e(grid);
     grid->SetImage(flat);
     grid->Update();
-    EXPECT_TRUE(e.Has("at least 2 points")) << e.Text;
+    EXPECT_TRUE(e.Contains("at least 2 points")) << e.All();
   }
   {
-    Errors e(grid);
+    ErrorCatcher e(grid);
     grid->SetImage(LinearImage(1, 0, 0, 0));
     grid->SetArrayName("nope");
     grid->Update();
-    EXPECT_TRUE(e.Has("no point array 'nope'")) << e.Text;
+    EXPECT_TRUE(e.Contains("no point array 'nope'")) << e.All();
   }
   {
-    Errors e(grid);
+    ErrorCatcher e(grid);
     grid->SetArrayName("f");
     grid->Update();
-    EXPECT_TRUE(e.Text.empty()) << e.Text;
+    EXPECT_TRUE(e.All().empty()) << e.All();
   }
 }
 }
@@ -593,10 +572,10 @@ TEST_F(OpenVDBReader, ImageLargerThanTheMemoryLimitIsRefused)
   reader->SetFileName(path.c_str());
   reader->SetMemoryLimit(0.01);
   {
-    Errors e(reader);
+    ErrorCatcher e(reader);
     reader->Update();
-    EXPECT_TRUE(e.Has("more than the memory limit of 0.01 MiB")) << e.Text;
-    EXPECT_TRUE(e.Has("voxels")) << e.Text;
+    EXPECT_TRUE(e.Contains("more than the memory limit of 0.01 MiB")) << e.All();
+    EXPECT_TRUE(e.Contains("voxels")) << e.All();
     EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
   }
   reader->SetMemoryLimit(0.0);

@@ -2,6 +2,8 @@
 // tools::createLevelSetSphere, voxel for voxel; file metadata and compression; atomic
 // writes (also on a full disk, as a file-size limit), the output string, and every bad
 // input.
+#include "SDFTestOutput.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
@@ -35,16 +37,9 @@
 
 namespace
 {
-std::string OutputPath(const std::string& name)
-{
-  return std::string(SDFTRACE_TEST_OUTPUT_DIR) + "/" + name;
-}
-
-bool FileExists(const std::string& path)
-{
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
+using sdftest::ErrorCatcher;
+using sdftest::FileExists;
+using sdftest::OutputPath;
 
 long FileSize(const std::string& path)
 {
@@ -71,34 +66,22 @@ std::vector<std::string> FilesStartingWith(const std::string& prefix)
   return names;
 }
 
-/** Collects the ErrorEvent messages of one object while it lives. */
-class Errors
-{
-public:
-  explicit Errors(vtkObject* o)
-    : Object(o)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* data)
-      { static_cast<Errors*>(self)->Text += std::string(static_cast<const char*>(data)) + "\n"; });
-    this->Tag = o->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-  ~Errors() { this->Object->RemoveObserver(this->Tag); }
-  bool Has(const std::string& s) const { return this->Text.find(s) != std::string::npos; }
-  std::string Text;
-
-private:
-  vtkObject* Object;
-  vtkNew<vtkCallbackCommand> Command;
-  unsigned long Tag = 0;
-};
-
 vtkSmartPointer<vtkSDFSphere> UnitSphere()
 {
   auto s = vtkSmartPointer<vtkSDFSphere>::New();
   s->SetCenter(0, 0, 0);
   s->SetRadius(1.0);
   return s;
+}
+
+/** A writer of sdf with voxel size h to path. */
+vtkSmartPointer<vtkSDFOpenVDBWriter> WriterOf(vtkSDFNode* sdf, double h, const std::string& path)
+{
+  auto writer = vtkSmartPointer<vtkSDFOpenVDBWriter>::New();
+  writer->SetSDF(sdf);
+  writer->SetVoxelSize(h);
+  writer->SetFileName(path.c_str());
+  return writer;
 }
 
 openvdb::FloatGrid::Ptr ReadFloatGrid(const std::string& path, const std::string& name)
@@ -267,10 +250,7 @@ TEST_F(OpenVDBWriter, BoundsOfTwistedScene)
   ASSERT_GT(twist->GetLocalLipschitz(), 1.0);
   const double h = 0.04;
   const std::string path = OutputPath("twist.vdb");
-  vtkNew<vtkSDFOpenVDBWriter> writer;
-  writer->SetSDF(twist);
-  writer->SetVoxelSize(h);
-  writer->SetFileName(path.c_str());
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(twist, h, path);
   ASSERT_EQ(writer->Write(), 1);
   openvdb::FloatGrid::Ptr g = ReadFloatGrid(path, "sdf");
   ASSERT_TRUE(g);
@@ -305,14 +285,11 @@ TEST_F(OpenVDBWriter, UnboundedSDFNeedsARegion)
   plane->SetNormal(0, 1, 0);
   plane->SetOffset(0.2);
   const std::string path = OutputPath("plane.vdb");
-  vtkNew<vtkSDFOpenVDBWriter> writer;
-  writer->SetSDF(plane);
-  writer->SetVoxelSize(0.1);
-  writer->SetFileName(path.c_str());
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(plane, 0.1, path);
   {
-    Errors e(writer);
+    ErrorCatcher e(writer);
     EXPECT_EQ(writer->Write(), 0);
-    EXPECT_TRUE(e.Has("unbounded")) << e.Text;
+    EXPECT_TRUE(e.Contains("unbounded")) << e.All();
   }
   writer->SetRegion(-1, 1, -1, 1, -1, 1);
   ASSERT_EQ(writer->Write(), 1);
@@ -331,17 +308,17 @@ TEST_F(OpenVDBWriter, BadInputsAreErrors)
   const std::string path = OutputPath("bad.vdb");
   std::remove(path.c_str());
   vtkNew<vtkSDFOpenVDBWriter> writer;
-  Errors e(writer);
+  ErrorCatcher e(writer);
 
   writer->SetFileName(path.c_str());
   writer->SetVoxelSize(0.1);
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_TRUE(e.Has("No SDF")) << e.Text;
+  EXPECT_TRUE(e.Contains("No SDF")) << e.All();
 
   writer->SetSDF(sphere);
   writer->SetFileName(nullptr);
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_TRUE(e.Has("file name")) << e.Text;
+  EXPECT_TRUE(e.Contains("file name")) << e.All();
 
   writer->SetFileName(path.c_str());
   for (double h : { 0.0, -1.0, std::nan("") })
@@ -349,34 +326,34 @@ TEST_F(OpenVDBWriter, BadInputsAreErrors)
     writer->SetVoxelSize(h);
     EXPECT_EQ(writer->Write(), 0);
   }
-  EXPECT_TRUE(e.Has("voxel size must be a positive number")) << e.Text;
+  EXPECT_TRUE(e.Contains("voxel size must be a positive number")) << e.All();
   writer->SetVoxelSize(0.1);
 
   writer->SetHalfWidth(1.0);
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_TRUE(e.Has("half width")) << e.Text;
+  EXPECT_TRUE(e.Contains("half width")) << e.All();
   writer->SetHalfWidth(3.0);
 
   writer->SetGridName("");
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_TRUE(e.Has("grid name")) << e.Text;
+  EXPECT_TRUE(e.Contains("grid name")) << e.All();
   writer->SetGridName("sdf");
 
   writer->SetVoxelSize(1e-6);
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_TRUE(e.Has("MaximumCandidateLeaves")) << e.Text;
+  EXPECT_TRUE(e.Contains("MaximumCandidateLeaves")) << e.All();
   writer->SetVoxelSize(0.1);
 
   writer->SetRegion(5, 6, 5, 6, 5, 6); // does not meet the sphere's bounds
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_TRUE(e.Has("empty")) << e.Text;
+  EXPECT_TRUE(e.Contains("empty")) << e.All();
   writer->SetRegion(0, -1, 0, -1, 0, -1);
 
   if (!vtkSDFOpenVDBWriter::IsBloscAvailable())
   {
     writer->SetCompressionToBlosc();
     EXPECT_EQ(writer->Write(), 0);
-    EXPECT_TRUE(e.Has("Blosc")) << e.Text;
+    EXPECT_TRUE(e.Contains("Blosc")) << e.All();
     writer->SetCompressionToZip();
   }
   EXPECT_FALSE(FileExists(path));
@@ -385,14 +362,14 @@ TEST_F(OpenVDBWriter, BadInputsAreErrors)
   for (const std::string bad : { std::string("/nonexistent-sdftrace-dir/x.vdb"),
          OutputPath("bad.vdb/inside.vdb"), std::string(SDFTRACE_TEST_OUTPUT_DIR) })
   {
-    e.Text.clear();
+    e.Clear();
     if (bad.find("bad.vdb/") != std::string::npos)
     {
       std::ofstream(path) << "a file, not a directory";
     }
     writer->SetFileName(bad.c_str());
     EXPECT_EQ(writer->Write(), 0) << bad;
-    EXPECT_TRUE(e.Has("Cannot write " + bad)) << e.Text;
+    EXPECT_TRUE(e.Contains("Cannot write " + bad)) << e.All();
   }
   std::remove(path.c_str());
 }
@@ -402,17 +379,14 @@ TEST_F(OpenVDBWriter, FailedWriteKeepsThePreviousFile)
 {
   const std::string path = OutputPath("keep.vdb");
   auto sphere = UnitSphere();
-  vtkNew<vtkSDFOpenVDBWriter> writer;
-  writer->SetSDF(sphere);
-  writer->SetVoxelSize(0.1);
-  writer->SetFileName(path.c_str());
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(sphere, 0.1, path);
   ASSERT_EQ(writer->Write(), 1);
   const long size = FileSize(path);
   ASSERT_GT(size, 0);
   // A failure before writing and a failure of the rename (the target is a directory)
   // both leave the old file and no temporary.
   {
-    Errors e(writer);
+    ErrorCatcher e(writer);
     writer->SetHalfWidth(0.5);
     EXPECT_EQ(writer->Write(), 0);
   }
@@ -421,10 +395,10 @@ TEST_F(OpenVDBWriter, FailedWriteKeepsThePreviousFile)
   const std::string dir = OutputPath("keepdir.vdb");
   mkdir(dir.c_str(), 0755);
   {
-    Errors e(writer);
+    ErrorCatcher e(writer);
     writer->SetFileName(dir.c_str());
     EXPECT_EQ(writer->Write(), 0);
-    EXPECT_TRUE(e.Has("Cannot write")) << e.Text;
+    EXPECT_TRUE(e.Contains("Cannot write")) << e.All();
   }
   rmdir(dir.c_str());
   EXPECT_TRUE(FilesStartingWith("keepdir.vdb.tmp").empty());
@@ -463,19 +437,16 @@ TEST_F(OpenVDBWriter, FullDiskIsAnErrorAndKeepsThePreviousFile)
 {
   const std::string path = OutputPath("full.vdb");
   auto sphere = UnitSphere();
-  vtkNew<vtkSDFOpenVDBWriter> writer;
-  writer->SetSDF(sphere);
-  writer->SetVoxelSize(0.02);
-  writer->SetFileName(path.c_str());
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(sphere, 0.02, path);
   ASSERT_EQ(writer->Write(), 1);
   const long size = FileSize(path);
   ASSERT_GT(size, 64 * 1024);
   std::ofstream(path, std::ios::trunc) << "old";
   {
-    Errors e(writer);
+    ErrorCatcher e(writer);
     FileSizeLimit limit(64 * 1024);
     EXPECT_EQ(writer->Write(), 0);
-    EXPECT_TRUE(e.Has("Cannot write " + path + ": File too large")) << e.Text;
+    EXPECT_TRUE(e.Contains("Cannot write " + path + ": File too large")) << e.All();
   }
   EXPECT_EQ(FileSize(path), 3);
   EXPECT_TRUE(FilesStartingWith("full.vdb.tmp").empty());
@@ -485,10 +456,7 @@ TEST_F(OpenVDBWriter, OutputStringHoldsTheFile)
 {
   const std::string path = OutputPath("string.vdb");
   auto sphere = UnitSphere();
-  vtkNew<vtkSDFOpenVDBWriter> writer;
-  writer->SetSDF(sphere);
-  writer->SetVoxelSize(0.1);
-  writer->SetFileName(path.c_str());
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(sphere, 0.1, path);
   ASSERT_EQ(writer->Write(), 1);
   std::ifstream f(path, std::ios::binary);
   const std::string file((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -539,10 +507,10 @@ TEST_F(OpenVDBWriter, SDFFromTheInputWritesWhatSetSDFWrites)
   // An input without an SDF is an error naming it.
   fromInput->SetSDF(nullptr);
   fromInput->SetInputData(vtkSmartPointer<vtkPolyData>::New());
-  Errors e(fromInput);
+  ErrorCatcher e(fromInput);
   fromInput->WriteToOutputStringOn();
   EXPECT_EQ(fromInput->Write(), 0);
-  EXPECT_TRUE(e.Has("No SDF to write: the input carries no SDF")) << e.Text;
+  EXPECT_TRUE(e.Contains("No SDF to write: the input carries no SDF")) << e.All();
 }
 
 TEST_F(OpenVDBWriter, VoxelSizeBeyondTheFloatRangeIsRefused)
@@ -554,10 +522,10 @@ TEST_F(OpenVDBWriter, VoxelSizeBeyondTheFloatRangeIsRefused)
   writer->SetFileName(path.c_str());
   for (double h : { 1e300, 1e38 })
   {
-    Errors e(writer);
+    ErrorCatcher e(writer);
     writer->SetVoxelSize(h);
     EXPECT_EQ(writer->Write(), 0) << h;
-    EXPECT_TRUE(e.Has("float range")) << e.Text;
+    EXPECT_TRUE(e.Contains("float range")) << e.All();
   }
   EXPECT_FALSE(FileExists(path));
 }

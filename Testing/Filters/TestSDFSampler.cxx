@@ -309,14 +309,7 @@ TEST(SDFSampler, BadInputsAreErrors)
   vtkNew<vtkSDFSampler> sampler;
   errors.Watch(sampler);
   errors.Watch(sampler->GetExecutive());
-  auto expectError = [&](const char* text)
-  {
-    errors.Clear();
-    sampler->Modified();
-    sampler->Update();
-    EXPECT_TRUE(errors.Has(text)) << "expected '" << text << "', got:\n" << errors.All();
-    EXPECT_EQ(sampler->GetOutput()->GetNumberOfPoints(), 0);
-  };
+  auto expectError = [&](const char* text) { sdftest::ExpectUpdateError(sampler, errors, text); };
 
   expectError("no SDF");
 
@@ -417,13 +410,13 @@ TEST(SDFSampler, SDFFromTheInput)
   errors.Watch(fromInput->GetExecutive());
   fromInput->SetSpacing(0.5);
   fromInput->Update();
-  EXPECT_TRUE(errors.Has("a Spacing needs ModelBounds")) << errors.All();
+  EXPECT_TRUE(errors.Contains("a Spacing needs ModelBounds")) << errors.All();
   errors.Clear();
   fromInput->SetSpacing(0, 0, 0);
   vtkNew<vtkPolyData> plain;
   fromInput->SetInputData(plain);
   fromInput->Update();
-  EXPECT_TRUE(errors.Has("carries no SDF")) << errors.All();
+  EXPECT_TRUE(errors.Contains("carries no SDF")) << errors.All();
 }
 
 TEST(SDFSampler, InputSDFFollowsTheRequestedTimeAndIsCarriedOn)

@@ -1,6 +1,8 @@
 // Tests of the SDF sources and SDF-to-SDF filters (vtkSDFSceneSource,
 // vtkSDFPrimitiveSource, vtkSDFCombine, vtkSDFTransformFilter) and of the field data
 // they carry (vtkSDFFieldData): the box, the JSON, the time, pieces and errors.
+#include "SDFTestOutput.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
@@ -37,30 +39,15 @@ namespace
 {
 using NodePtr = vtkSmartPointer<vtkSDFNode>;
 
-// Catches the ErrorEvents of an algorithm and of its executive (which reports a
-// failed request), so that expected errors are checked instead of printed.
-class ErrorCatcher
+// The ErrorEvents of an algorithm and of its executive (which reports a failed request),
+// so that expected errors are checked instead of printed.
+struct ErrorCatcher : sdftest::ErrorCatcher
 {
-public:
   explicit ErrorCatcher(vtkAlgorithm* alg)
+    : sdftest::ErrorCatcher(alg)
   {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long, void* cd, void* data)
-      {
-        auto* self = static_cast<ErrorCatcher*>(cd);
-        self->Messages.emplace_back(data ? static_cast<const char*>(data) : "");
-      });
-    alg->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    alg->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    this->Watch(alg->GetExecutive(), vtkCommand::ErrorEvent);
   }
-  bool Contains(const std::string& s) const
-  {
-    return std::any_of(this->Messages.begin(), this->Messages.end(),
-      [&](const std::string& m) { return m.find(s) != std::string::npos; });
-  }
-  std::vector<std::string> Messages;
-  vtkNew<vtkCallbackCommand> Command;
 };
 
 NodePtr ReadOutput(vtkAlgorithm* alg, double time = 0.0)

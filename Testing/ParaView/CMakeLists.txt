@@ -48,27 +48,20 @@ add_test(NAME sdftrace.paraview.render
 set_tests_properties(sdftrace.paraview.render PROPERTIES
   FIXTURES_REQUIRED sdftrace_paraview_reference)
 
-# A saved state with SDF proxies reloads and renders the same frame.
-add_test(NAME sdftrace.paraview.state
-  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
-    "${CMAKE_CURRENT_SOURCE_DIR}/test_state.py" ${_pv_args})
-
-# Sampling, meshing, mesh accuracy and OpenVDB proxies after the SDF Scene source.
-add_test(NAME sdftrace.paraview.pipeline
-  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
-    "${CMAKE_CURRENT_SOURCE_DIR}/test_pipeline.py" ${_pv_args})
-
-# An image of distances (SDF Sample of a sphere) through SDF Level Set, shown as SDF
-# Surface, renders like the analytic sphere.
-add_test(NAME sdftrace.paraview.level_set
-  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
-    "${CMAKE_CURRENT_SOURCE_DIR}/test_level_set.py" ${_pv_args})
-
-# The SDF Surface in ParaView's view: cell and point selection by its traced pixels,
-# translucency under depth peeling, eye-dome lighting and multisampling against meshes.
-add_test(NAME sdftrace.paraview.integration
-  COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
-    "${CMAKE_CURRENT_SOURCE_DIR}/test_integration.py" ${_pv_args})
+# One pvbatch script each, sdftrace.paraview.<name> runs test_<name>.py:
+# - state: a saved state with SDF proxies reloads and renders the same frame;
+# - pipeline: sampling, meshing, mesh accuracy and OpenVDB proxies after the SDF Scene
+#   source;
+# - level_set: an image of distances (SDF Sample of a sphere) through SDF Level Set, shown
+#   as SDF Surface, renders like the analytic sphere;
+# - integration: the SDF Surface in ParaView's view: cell and point selection by its traced
+#   pixels, translucency under depth peeling, eye-dome lighting and multisampling against
+#   meshes.
+foreach (_pv_test IN ITEMS state pipeline level_set integration)
+  add_test(NAME sdftrace.paraview.${_pv_test}
+    COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_${_pv_test}.py" ${_pv_args})
+endforeach ()
 
 set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
   sdftrace.paraview.state sdftrace.paraview.pipeline sdftrace.paraview.level_set

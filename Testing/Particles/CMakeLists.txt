@@ -8,9 +8,8 @@ set(_sdftrace_particle_libs
   VTK::RenderingOpenGL2
   VTK::InteractionStyle
   VTK::FiltersSources
-  VTK::IOImage)
-
-find_package(X11 QUIET)
+  VTK::IOImage
+  sdftrace_test_xdisplay) # Testing/Rendering/SDFXDisplay.h
 
 foreach (_test
     TestSDFParticleFilter
@@ -19,10 +18,6 @@ foreach (_test
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFParticleTestUtilities.cxx
     LIBRARIES ${_sdftrace_particle_libs} LABELS particles)
   vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-  if (X11_FOUND)
-    target_link_libraries(${_test} PRIVATE X11::X11)
-    target_compile_definitions(${_test} PRIVATE SDFTRACE_TEST_HAVE_X11)
-  endif ()
 endforeach ()
 
 # The simulate command, called as a function, from the tool's library of commands.
@@ -33,10 +28,6 @@ if ("simulate" IN_LIST _sdftrace_commands)
     LIBRARIES sdftrace_commands ${_sdftrace_particle_libs} VTK::IOXML LABELS particles)
   vtk_module_autoinit(TARGETS TestSDFSimulateCommand
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-  if (X11_FOUND)
-    target_link_libraries(TestSDFSimulateCommand PRIVATE X11::X11)
-    target_compile_definitions(TestSDFSimulateCommand PRIVATE SDFTRACE_TEST_HAVE_X11)
-  endif ()
 endif ()
 
 # The Python example (Examples/Python/particles_default_scene.py), with the `sdftrace`

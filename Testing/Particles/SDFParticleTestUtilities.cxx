@@ -1,5 +1,7 @@
 // Helpers of the particle tests (see SDFParticleTestUtilities.h).
 #include "SDFParticleTestUtilities.h"
+#include "SDFTestNodes.h"
+#include "SDFXDisplay.h"
 
 #include "vtkCellArray.h"
 #include "vtkFloatingPointExceptions.h"
@@ -11,35 +13,8 @@
 #include <cfenv>
 #include <cstdlib>
 
-#ifdef SDFTRACE_TEST_HAVE_X11
-#include <X11/Xlib.h>
-
-#include <chrono>
-#include <thread>
-#endif
-
 namespace sdfptest
 {
-
-void HoldXDisplay()
-{
-#ifdef SDFTRACE_TEST_HAVE_X11
-  static Display* held = nullptr;
-  if (held || !std::getenv("DISPLAY"))
-  {
-    return;
-  }
-  // Retry for up to 5 s: rides out a reset left by the previous test process.
-  for (int attempt = 0; attempt < 200 && !held; ++attempt)
-  {
-    held = XOpenDisplay(nullptr);
-    if (!held)
-    {
-      std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    }
-  }
-#endif
-}
 
 void PrepareProcess(bool gpu)
 {
@@ -47,60 +22,43 @@ void PrepareProcess(bool gpu)
   std::feclearexcept(FE_ALL_EXCEPT);
   if (gpu)
   {
-    HoldXDisplay();
+    sdftest::HoldXDisplay();
   }
 }
 
 //------------------------------------------------------------------------------
+using sdftest::Box;
+using sdftest::dvec3;
+using sdftest::Plane;
+using sdftest::Sphere;
+using sdftest::With;
+using sdftest::WithOp;
+
 vtkSmartPointer<vtkSDFNode> FloorScene()
 {
-  auto plane = vtkSmartPointer<vtkSDFPlane>::New();
-  plane->SetNormal(0, 1, 0);
-  plane->SetOffset(0);
-  return plane;
+  return Plane(dvec3(0, 1, 0), 0);
 }
 
 vtkSmartPointer<vtkSDFNode> SphereOnFloorScene()
 {
-  auto sphere = vtkSmartPointer<vtkSDFSphere>::New();
-  sphere->SetCenter(0, 0.5, 0);
-  sphere->SetRadius(0.5);
-  auto u = vtkSmartPointer<vtkSDFBoolean>::New();
-  u->AddChild(FloorScene());
-  u->AddChild(sphere);
-  return u;
+  return With<vtkSDFBoolean>({ FloorScene(), Sphere(dvec3(0, 0.5, 0), 0.5) });
 }
 
 vtkSmartPointer<vtkSDFNode> RoomScene(double half)
 {
-  auto outer = vtkSmartPointer<vtkSDFBox>::New();
-  outer->SetCenter(0, half, 0);
-  outer->SetSize(half + 0.2, half + 0.2, half + 0.2);
-  auto inner = vtkSmartPointer<vtkSDFBox>::New();
-  inner->SetCenter(0, half, 0);
-  inner->SetSize(half, half, half);
-  auto room = vtkSmartPointer<vtkSDFBoolean>::New();
-  room->SetOperationToDifference();
-  room->AddChild(outer);
-  room->AddChild(inner);
-  return room;
+  return WithOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE,
+    { Box(dvec3(0, half, 0), dvec3(half + 0.2)), Box(dvec3(0, half, 0), dvec3(half)) });
 }
 
 vtkSmartPointer<vtkSDFNode> PlateScene(double halfThickness)
 {
-  auto plate = vtkSmartPointer<vtkSDFBox>::New();
-  plate->SetCenter(0, 0, 0);
-  plate->SetSize(2, halfThickness, 2);
-  return plate;
+  return Box(dvec3(0, 0, 0), dvec3(2, halfThickness, 2));
 }
 
 vtkSmartPointer<vtkSDFNode> SlopeScene(double degrees)
 {
   const double a = degrees * 3.14159265358979323846 / 180.0;
-  auto plane = vtkSmartPointer<vtkSDFPlane>::New();
-  plane->SetNormal(-std::sin(a), std::cos(a), 0);
-  plane->SetOffset(0);
-  return plane;
+  return Plane(dvec3(-std::sin(a), std::cos(a), 0), 0);
 }
 
 //------------------------------------------------------------------------------
@@ -233,41 +191,5 @@ vtkSmartPointer<vtkSDFParticleFilter> MakeFilter(vtkSDFNode* sdf, bool gpu)
   f->SetSubSteps(4);
   f->SetNumberOfTimeSteps(600);
   return f;
-}
-
-//------------------------------------------------------------------------------
-ErrorCatcher::ErrorCatcher(vtkObject* object)
-  : Object(object)
-{
-  this->Command->SetClientData(this);
-  this->Command->SetCallback(&ErrorCatcher::Callback);
-  this->Tag = object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-}
-
-ErrorCatcher::~ErrorCatcher()
-{
-  this->Object->RemoveObserver(this->Tag);
-}
-
-bool ErrorCatcher::Contains(const std::string& s) const
-{
-  return std::any_of(this->Messages.begin(), this->Messages.end(),
-    [&](const std::string& m) { return m.find(s) != std::string::npos; });
-}
-
-std::string ErrorCatcher::All() const
-{
-  std::string all;
-  for (const std::string& m : this->Messages)
-  {
-    all += m + "\n";
-  }
-  return all;
-}
-
-void ErrorCatcher::Callback(vtkObject*, unsigned long, void* client, void* call)
-{
-  auto* self = static_cast<ErrorCatcher*>(client);
-  self->Messages.emplace_back(call ? static_cast<const char*>(call) : "");
 }
 }

@@ -10,6 +10,8 @@
 #ifndef SDFParticleTestUtilities_h
 #define SDFParticleTestUtilities_h
 
+#include "SDFTestOutput.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -36,10 +38,6 @@
 
 namespace sdfptest
 {
-
-/** Holds one X connection for the life of the process (an X server without -noreset
- * resets between clients and drops VTK's next connection). No-op without X. */
-void HoldXDisplay();
 
 /** Disables floating-point traps (Mesa) and, for the GPU, holds the X display. */
 void PrepareProcess(bool gpu);
@@ -138,27 +136,8 @@ void WritePNG(const std::vector<unsigned char>& rgb, int w, int h, const std::st
 /** A filter on the given path with the defaults the tests share. */
 vtkSmartPointer<vtkSDFParticleFilter> MakeFilter(vtkSDFNode* sdf, bool gpu);
 
-//------------------------------------------------------------------------------
-/** Collects the ErrorEvent messages of one object while it lives. */
-class ErrorCatcher
-{
-public:
-  explicit ErrorCatcher(vtkObject* object);
-  ~ErrorCatcher();
-  ErrorCatcher(const ErrorCatcher&) = delete;
-  ErrorCatcher& operator=(const ErrorCatcher&) = delete;
-
-  size_t Count() const { return this->Messages.size(); }
-  bool Contains(const std::string& s) const;
-  std::string All() const;
-
-private:
-  static void Callback(vtkObject*, unsigned long, void* client, void* call);
-  vtkObject* Object;
-  vtkNew<vtkCallbackCommand> Command;
-  unsigned long Tag = 0;
-  std::vector<std::string> Messages;
-};
+/** The shared catcher (Testing/Core/SDFTestOutput.h). */
+using sdftest::ErrorCatcher;
 }
 
 #endif

@@ -14,8 +14,15 @@ set(_sdftrace_render_libs
   VTK::InteractionStyle)
 
 # With X, each test process holds one X connection so that a server started without
-# -noreset does not reset between windows (SDFXDisplay.cxx).
+# -noreset does not reset between windows (SDFXDisplay.h): the rendering and the particle
+# tests link this library.
 find_package(X11 QUIET)
+add_library(sdftrace_test_xdisplay STATIC SDFXDisplay.cxx)
+target_include_directories(sdftrace_test_xdisplay PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+if (X11_FOUND)
+  target_link_libraries(sdftrace_test_xdisplay PRIVATE X11::X11)
+  target_compile_definitions(sdftrace_test_xdisplay PRIVATE SDFTRACE_TEST_HAVE_X11)
+endif ()
 
 # One executable per area; CTest runs every test case in its own process.
 foreach (_test
@@ -34,13 +41,9 @@ foreach (_test
     TestSDFSceneImporter   # scene files into a render window and back (importer, exporter)
     TestSDFPicker          # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
     TestSDFSceneShader)    # vtkSDFSceneShader: what the GPU samples, what is uploaded when
-  sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx SDFXDisplay.cxx
-    LIBRARIES ${_sdftrace_render_libs} LABELS rendering)
+  sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx
+    LIBRARIES ${_sdftrace_render_libs} sdftrace_test_xdisplay LABELS rendering)
   vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-  if (X11_FOUND)
-    target_link_libraries(${_test} PRIVATE X11::X11)
-    target_compile_definitions(${_test} PRIVATE SDFTRACE_TEST_HAVE_X11)
-  endif ()
 endforeach ()
 # The helper's probe draws and reads back with OpenGL itself.
 target_link_libraries(TestSDFSceneShader PRIVATE VTK::glew VTK::opengl)

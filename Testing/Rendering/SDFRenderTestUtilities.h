@@ -38,6 +38,10 @@
 #include "vtkSDFTorus.h"
 #include "vtkSDFTwist.h"
 
+#include "SDFTestNodes.h"
+#include "SDFTestOutput.h"
+#include "SDFXDisplay.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,13 +53,6 @@
 
 namespace sdftest
 {
-
-/**
- * Holds one X connection for the life of the process (SDFXDisplay.cxx): an X server
- * started without -noreset, as xvfb-run starts it, resets when its last client leaves and
- * drops the connections that arrive meanwhile, and VTK then aborts.
- */
-void HoldXDisplay();
 
 /** Base fixture: no floating-point traps inside Mesa; a stable X connection. */
 class RenderTest : public ::testing::Test
@@ -297,85 +294,24 @@ inline void FlatMaterial(vtkProperty* p, double r, double g, double b)
 }
 
 //------------------------------------------------------------------------------
-/** Collects the ErrorEvent messages of one object while it lives. */
-class ErrorCatcher
-{
-public:
-  explicit ErrorCatcher(vtkObject* object)
-    : Object(object)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(&ErrorCatcher::Callback);
-    this->Tag = object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-  ~ErrorCatcher() { this->Object->RemoveObserver(this->Tag); }
-  ErrorCatcher(const ErrorCatcher&) = delete;
-  ErrorCatcher& operator=(const ErrorCatcher&) = delete;
-
-  size_t Count() const { return this->Messages.size(); }
-  bool Contains(const std::string& s) const
-  {
-    return std::any_of(this->Messages.begin(), this->Messages.end(),
-      [&](const std::string& m) { return m.find(s) != std::string::npos; });
-  }
-  std::string All() const
-  {
-    std::string all;
-    for (const std::string& m : this->Messages)
-    {
-      all += m + "\n";
-    }
-    return all;
-  }
-
-private:
-  static void Callback(vtkObject*, unsigned long, void* client, void* call)
-  {
-    auto* self = static_cast<ErrorCatcher*>(client);
-    self->Messages.emplace_back(call ? static_cast<const char*>(call) : "");
-  }
-  vtkObject* Object;
-  vtkNew<vtkCallbackCommand> Command;
-  unsigned long Tag = 0;
-  std::vector<std::string> Messages;
-};
-
-//------------------------------------------------------------------------------
 // Small scenes (about unit size, centred at the origin).
 
 inline vtkSmartPointer<vtkSDFNode> SphereScene(double r = 1.0)
 {
-  auto s = vtkSmartPointer<vtkSDFSphere>::New();
-  s->SetCenter(0, 0, 0);
-  s->SetRadius(r);
-  return s;
+  return Sphere(dvec3(0.0), r);
 }
 
 /** A cube with its middle carved out by a sphere: only the eight corners' rims remain. */
 inline vtkSmartPointer<vtkSDFNode> CSGScene()
 {
-  auto box = vtkSmartPointer<vtkSDFBox>::New();
-  box->SetCenter(0, 0, 0);
-  box->SetSize(0.8, 0.8, 0.8);
-  auto ball = vtkSmartPointer<vtkSDFSphere>::New();
-  ball->SetCenter(0, 0, 0);
-  ball->SetRadius(1.0);
-  auto diff = vtkSmartPointer<vtkSDFBoolean>::New();
-  diff->SetOperationToDifference();
-  diff->AddChild(box);
-  diff->AddChild(ball);
-  return diff;
+  return WithOp<vtkSDFBoolean>(
+    vtkSDFBoolean::DIFFERENCE, { Box(dvec3(0.0), dvec3(0.8)), Sphere(dvec3(0.0), 1.0) });
 }
 
 /** A tall rounded box twisted about Y (Lipschitz constant above 1). */
 inline vtkSmartPointer<vtkSDFNode> TwistScene(double rate = 1.2)
 {
-  auto rb = vtkSmartPointer<vtkSDFRoundedBox>::New();
-  rb->SetCenter(0, 0, 0);
-  rb->SetSize(0.45, 1.0, 0.45);
-  rb->SetRadius(0.1);
-  auto twist = vtkSmartPointer<vtkSDFTwist>::New();
-  twist->AddChild(rb);
+  auto twist = With<vtkSDFTwist>({ RoundedBox(dvec3(0.0), dvec3(0.45, 1.0, 0.45), 0.1) });
   twist->SetRate(rate);
   return twist;
 }
@@ -383,17 +319,8 @@ inline vtkSmartPointer<vtkSDFNode> TwistScene(double rate = 1.2)
 /** A blend of a rounded box and a torus, half way (a smaller default-scene morph). */
 inline vtkSmartPointer<vtkSDFNode> BlendScene()
 {
-  auto rb = vtkSmartPointer<vtkSDFRoundedBox>::New();
-  rb->SetCenter(0, 0, 0);
-  rb->SetSize(0.9, 0.45, 0.45);
-  rb->SetRadius(0.1);
-  auto torus = vtkSmartPointer<vtkSDFTorus>::New();
-  torus->SetCenter(0, 0, 0);
-  torus->SetMajorRadius(0.75);
-  torus->SetMinorRadius(0.3);
-  auto blend = vtkSmartPointer<vtkSDFBlend>::New();
-  blend->AddChild(rb);
-  blend->AddChild(torus);
+  auto blend = With<vtkSDFBlend>(
+    { RoundedBox(dvec3(0.0), dvec3(0.9, 0.45, 0.45), 0.1), Torus(dvec3(0.0), 0.75, 0.3) });
   blend->SetFactor(0.5);
   return blend;
 }
@@ -401,11 +328,7 @@ inline vtkSmartPointer<vtkSDFNode> BlendScene()
 /** Two merged blobs (a distance bound with Lipschitz constant above 1). */
 inline vtkSmartPointer<vtkSDFNode> BlobsScene()
 {
-  auto blobs = vtkSmartPointer<vtkSDFBlobs>::New();
-  blobs->SetThreshold(-0.36);
-  blobs->AddCenter(-0.45, 0.0, 0.0);
-  blobs->AddCenter(0.45, 0.1, 0.0);
-  return blobs;
+  return Blobs({ dvec3(-0.45, 0.0, 0.0), dvec3(0.45, 0.1, 0.0) }, -0.36);
 }
 }
 

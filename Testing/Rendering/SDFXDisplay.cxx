@@ -5,7 +5,7 @@
 // server connection". Holding a connection keeps the server from resetting between this
 // process's windows, and retrying here rides out a reset left by the previous test
 // process. Built without X (a VTK for OSMesa or EGL), this does nothing.
-#include "SDFRenderTestUtilities.h"
+#include "SDFXDisplay.h"
 
 #ifdef SDFTRACE_TEST_HAVE_X11
 #include <X11/Xlib.h>

@@ -39,9 +39,11 @@ std::string BaselinePath(const std::string& name)
   return std::string(SDFTRACE_TEST_DATA_DIR) + "/" + name + ".png";
 }
 
-bool FileExists(const std::string& path)
+/** Whether SDFTRACE_UPDATE_BASELINES=1 asks to write the baselines instead of comparing. */
+bool UpdatingBaselines()
 {
-  return std::ifstream(path).good();
+  const char* update = std::getenv("SDFTRACE_UPDATE_BASELINES");
+  return update && std::string(update) == "1";
 }
 
 /** Compares the window with a baseline (vtkTesting); false with the tester's report. */
@@ -69,8 +71,7 @@ bool FileExists(const std::string& path)
 void CheckBaseline(vtkRenderWindow* win, const std::string& name)
 {
   const std::string path = BaselinePath(name);
-  const char* update = std::getenv("SDFTRACE_UPDATE_BASELINES");
-  if (update && std::string(update) == "1")
+  if (UpdatingBaselines())
   {
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(win);
@@ -88,46 +89,53 @@ void CheckBaseline(vtkRenderWindow* win, const std::string& name)
   EXPECT_TRUE(MatchesBaseline(win, name));
 }
 
+/** Renders win and checks it against the baseline name. */
+void RenderAndCheck(vtkRenderWindow* win, const std::string& name)
+{
+  win->Render();
+  CheckBaseline(win, name);
+}
+
 //------------------------------------------------------------------------------
 // Scenes.
+
+/** The renderer of win, on the baselines' dark background. */
+vtkSmartPointer<vtkRenderer> DarkRenderer(vtkRenderWindow* win)
+{
+  auto ren = AddRenderer(win);
+  ren->SetBackground(0.1, 0.1, 0.15);
+  return ren;
+}
+
+/** The active camera at eye, looking at focal with Y up, clipped to what ren shows. */
+void LookAt(vtkRenderer* ren, const dvec3& eye, const dvec3& focal)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(eye.x, eye.y, eye.z);
+  cam->SetFocalPoint(focal.x, focal.y, focal.z);
+  cam->SetViewUp(0, 1, 0);
+  ren->ResetCameraClippingRange();
+}
 
 /** A cube minus a ball (orange minus blue), ringed by a green torus: per-node colours. */
 vtkSmartPointer<vtkRenderWindow> NodesScene()
 {
-  auto box = vtkSmartPointer<vtkSDFRoundedBox>::New();
-  box->SetCenter(0, 0, 0);
-  box->SetSize(0.7, 0.7, 0.7);
-  box->SetRadius(0.05);
+  auto box = RoundedBox(dvec3(0.0), dvec3(0.7), 0.05);
   box->SetColor(1.0, 0.55, 0.1);
-  auto ball = vtkSmartPointer<vtkSDFSphere>::New();
-  ball->SetCenter(0, 0, 0);
-  ball->SetRadius(0.9);
+  auto ball = Sphere(dvec3(0.0), 0.9);
   ball->SetColor(0.2, 0.4, 1.0);
-  auto diff = vtkSmartPointer<vtkSDFBoolean>::New();
-  diff->SetOperationToDifference();
-  diff->AddChild(box);
-  diff->AddChild(ball);
-  auto torus = vtkSmartPointer<vtkSDFTorus>::New();
-  torus->SetCenter(0, 0, 0);
-  torus->SetMajorRadius(1.15);
-  torus->SetMinorRadius(0.12);
+  auto torus = Torus(dvec3(0.0), 1.15, 0.12);
   torus->SetColor(0.2, 0.85, 0.3);
-  auto scene = vtkSmartPointer<vtkSDFBoolean>::New();
-  scene->AddChild(diff);
-  scene->AddChild(torus);
+  auto scene =
+    With<vtkSDFBoolean>({ WithOp<vtkSDFBoolean>(vtkSDFBoolean::DIFFERENCE, { box, ball }), torus });
 
   auto win = MakeWindow(200, 200);
-  auto ren = AddRenderer(win);
-  ren->SetBackground(0.1, 0.1, 0.15);
+  auto ren = DarkRenderer(win);
   vtkSDFMapper* mapper = nullptr;
   auto actor = SDFActor(scene, &mapper);
   mapper->SetColoringModeToNodes();
   ren->AddActor(actor);
-  vtkCamera* cam = ren->GetActiveCamera();
-  cam->SetPosition(3.0, 2.7, 4.3);
-  cam->SetFocalPoint(0, 0, 0);
-  cam->SetViewUp(0, 1, 0);
-  ren->ResetCameraClippingRange();
+  LookAt(ren, dvec3(3.0, 2.7, 4.3), dvec3(0, 0, 0));
   return win;
 }
 
@@ -135,8 +143,7 @@ vtkSmartPointer<vtkRenderWindow> NodesScene()
 vtkSmartPointer<vtkRenderWindow> StepsScene()
 {
   auto win = MakeWindow(200, 200);
-  auto ren = AddRenderer(win);
-  ren->SetBackground(0.1, 0.1, 0.15);
+  auto ren = DarkRenderer(win);
   auto scene = TwistScene(1.5);
   vtkSDFMapper* mapper = nullptr;
   auto actor = SDFActor(scene, &mapper);
@@ -147,35 +154,18 @@ vtkSmartPointer<vtkRenderWindow> StepsScene()
   lut->Build();
   mapper->SetLookupTable(lut);
   ren->AddActor(actor);
-  vtkCamera* cam = ren->GetActiveCamera();
-  cam->SetPosition(3.6, 1.6, 3.6);
-  cam->SetFocalPoint(0, 0, 0);
-  cam->SetViewUp(0, 1, 0);
-  ren->ResetCameraClippingRange();
+  LookAt(ren, dvec3(3.6, 1.6, 3.6), dvec3(0, 0, 0));
   return win;
 }
 
 /** A sphere and a torus over a slab, lit by a scene light: soft shadows and occlusion. */
 vtkSmartPointer<vtkRenderWindow> ShadowScene(bool shadows = true)
 {
-  auto slab = vtkSmartPointer<vtkSDFBox>::New();
-  slab->SetCenter(0, -0.6, 0);
-  slab->SetSize(1.6, 0.1, 1.6);
-  auto ball = vtkSmartPointer<vtkSDFSphere>::New();
-  ball->SetCenter(-0.4, 0.0, 0.2);
-  ball->SetRadius(0.45);
-  auto torus = vtkSmartPointer<vtkSDFTorus>::New();
-  torus->SetCenter(0.55, -0.3, -0.3);
-  torus->SetMajorRadius(0.35);
-  torus->SetMinorRadius(0.12);
-  auto scene = vtkSmartPointer<vtkSDFBoolean>::New();
-  scene->AddChild(slab);
-  scene->AddChild(ball);
-  scene->AddChild(torus);
+  auto scene = With<vtkSDFBoolean>({ Box(dvec3(0, -0.6, 0), dvec3(1.6, 0.1, 1.6)),
+    Sphere(dvec3(-0.4, 0.0, 0.2), 0.45), Torus(dvec3(0.55, -0.3, -0.3), 0.35, 0.12) });
 
   auto win = MakeWindow(200, 200);
-  auto ren = AddRenderer(win);
-  ren->SetBackground(0.1, 0.1, 0.15);
+  auto ren = DarkRenderer(win);
   vtkSDFMapper* mapper = nullptr;
   auto actor = SDFActor(scene, &mapper);
   mapper->SetShadows(shadows);
@@ -189,19 +179,13 @@ vtkSmartPointer<vtkRenderWindow> ShadowScene(bool shadows = true)
   light->SetPosition(-1.5, 3.0, 1.5);
   light->SetFocalPoint(0.0, -0.6, 0.0);
   ren->AddLight(light);
-  vtkCamera* cam = ren->GetActiveCamera();
-  cam->SetPosition(0.7, 3.0, 4.8);
-  cam->SetFocalPoint(0, -0.3, 0);
-  cam->SetViewUp(0, 1, 0);
-  ren->ResetCameraClippingRange();
+  LookAt(ren, dvec3(0.7, 3.0, 4.8), dvec3(0, -0.3, 0));
   return win;
 }
 
 TEST_F(SDFMapperBaseline, NodeColours)
 {
-  auto win = NodesScene();
-  win->Render();
-  CheckBaseline(win, "SDFMapperNodes");
+  RenderAndCheck(NodesScene(), "SDFMapperNodes");
 }
 
 // The same scene in a window with VTK's default multisampling: antialiased silhouettes
@@ -210,22 +194,17 @@ TEST_F(SDFMapperBaseline, NodeColoursMultisampled)
 {
   auto win = NodesScene();
   win->SetMultiSamples(8);
-  win->Render();
-  CheckBaseline(win, "SDFMapperNodesMultisampled");
+  RenderAndCheck(win, "SDFMapperNodesMultisampled");
 }
 
 TEST_F(SDFMapperBaseline, StepHeatMap)
 {
-  auto win = StepsScene();
-  win->Render();
-  CheckBaseline(win, "SDFMapperSteps");
+  RenderAndCheck(StepsScene(), "SDFMapperSteps");
 }
 
 TEST_F(SDFMapperBaseline, ShadowsAndOcclusion)
 {
-  auto win = ShadowScene();
-  win->Render();
-  CheckBaseline(win, "SDFMapperShadows");
+  RenderAndCheck(ShadowScene(), "SDFMapperShadows");
 }
 
 // InlineConstants: the shadow scene's picture is the same with the constants written
@@ -233,8 +212,7 @@ TEST_F(SDFMapperBaseline, ShadowsAndOcclusion)
 // rebuilds the shader: the edited scene renders as it does with uniforms, not as before.
 TEST_F(SDFMapperBaseline, InlinedConstantsRenderTheSameAndFollowEdits)
 {
-  const char* update = std::getenv("SDFTRACE_UPDATE_BASELINES");
-  if (update && std::string(update) == "1")
+  if (UpdatingBaselines())
   {
     GTEST_SKIP() << "updating baselines";
   }
@@ -277,8 +255,7 @@ TEST_F(SDFMapperBaseline, InlinedConstantsRenderTheSameAndFollowEdits)
 // occlusion, and the step heat map against the per-node baseline.
 TEST_F(SDFMapperBaseline, DetectsDifferences)
 {
-  const char* update = std::getenv("SDFTRACE_UPDATE_BASELINES");
-  if (update && std::string(update) == "1")
+  if (UpdatingBaselines())
   {
     GTEST_SKIP() << "updating baselines";
   }

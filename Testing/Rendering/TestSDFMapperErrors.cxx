@@ -88,14 +88,8 @@ TEST_F(SDFMapperErrors, NoSDF)
 // the view without an error, and the spheres' front halves stand in front of it.
 TEST_F(SDFMapperErrors, UnboundedSDFWithoutProxyBounds)
 {
-  const Frame f = RenderWithBadMapper(
-    [](vtkSDFMapper* m)
-    {
-      auto plane = vtkSmartPointer<vtkSDFPlane>::New();
-      plane->SetNormal(0.0, 0.0, 1.0);
-      plane->SetOffset(0.0);
-      m->SetSDF(plane);
-    });
+  const Frame f =
+    RenderWithBadMapper([](vtkSDFMapper* m) { m->SetSDF(Plane(dvec3(0.0, 0.0, 1.0), 0.0)); });
   EXPECT_EQ(f.Errors, 0u) << f.Messages;
   EXPECT_EQ(int(ColourAt(f, 0.0)[0]), 255) << "the plane is missing";
   EXPECT_EQ(int(f.Image.At(2, 2)[0]), 255) << "the plane does not reach the corner";
@@ -108,10 +102,7 @@ TEST_F(SDFMapperErrors, UnboundedSDFWithProxyBounds)
   const Frame f = RenderWithBadMapper(
     [](vtkSDFMapper* m)
     {
-      auto plane = vtkSmartPointer<vtkSDFPlane>::New();
-      plane->SetNormal(0.0, 0.0, 1.0);
-      plane->SetOffset(0.0);
-      m->SetSDF(plane);
+      m->SetSDF(Plane(dvec3(0.0, 0.0, 1.0), 0.0));
       m->SetProxyBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
     });
   EXPECT_EQ(f.Errors, 0u) << f.Messages;

@@ -33,58 +33,10 @@ using namespace sdftest;
 namespace fs = std::filesystem;
 using SDFSceneImporter = RenderTest;
 
-// Counts what reaches VTK's output window: each fault is reported once.
-class CountingOutputWindow : public vtkOutputWindow
-{
-public:
-  static CountingOutputWindow* New();
-  vtkTypeMacro(CountingOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override
-  {
-    ++this->Count;
-    this->Last = text ? text : "";
-  }
-  int Count = 0;
-  std::string Last;
-};
-vtkStandardNewMacro(CountingOutputWindow);
-
-class OutputCapture
-{
-public:
-  OutputCapture()
-    : Verbosity(vtkLogger::GetCurrentVerbosityCutoff())
-  {
-    vtkOutputWindow::SetInstance(this->Window);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  ~OutputCapture()
-  {
-    vtkOutputWindow::SetInstance(nullptr);
-    vtkLogger::SetStderrVerbosity(this->Verbosity);
-  }
-  int Count() const { return this->Window->Count; }
-  const std::string& Last() const { return this->Window->Last; }
-
-private:
-  vtkNew<CountingOutputWindow> Window;
-  vtkLogger::Verbosity Verbosity;
-};
-
-std::string ReadText(const fs::path& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+// A fresh directory under the test output directory.
 fs::path TempDir(const std::string& name)
 {
-  fs::path dir = fs::path(SDFTRACE_TEST_OUTPUT_DIR) / ("importer-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return sdftest::FreshOutputDirectory("importer-" + name);
 }
 
 vtkSmartPointer<vtkSDFScene> SceneFrom(const std::string& json)
