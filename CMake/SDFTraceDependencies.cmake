@@ -80,26 +80,30 @@ if (_sdftrace_vtk_missing OR NOT VTK_FOUND)
     "SDFTRACE_ENABLE_PARAVIEW, SDFTRACE_BUILD_TESTING).")
 endif ()
 
+# sdftrace_find_header(<var> <header> <message>...): the folder holding <header> in the
+# cache variable <var>, or a fatal error saying <message> (its parts joined).
+function (sdftrace_find_header var header)
+  find_path(${var} ${header} DOC "Folder holding ${header}")
+  if (NOT ${var})
+    string(CONCAT _why ${ARGN})
+    message(FATAL_ERROR "${_why}")
+  endif ()
+endfunction ()
+
 # --- GLM (header only; a public dependency of SDFTrace::Core: vtkSDFNode.h uses it) ----
 find_package(glm CONFIG QUIET)
 if (NOT TARGET glm::glm)
-  find_path(GLM_INCLUDE_DIR glm/glm.hpp DOC "Folder holding glm/glm.hpp")
-  if (NOT GLM_INCLUDE_DIR)
-    message(FATAL_ERROR
-      "SDFTrace: GLM (glm/glm.hpp) was not found: the shared GLSL/C++ definitions need "
-      "it. On Debian 12 install libglm-dev; elsewhere set glm_DIR or GLM_INCLUDE_DIR.")
-  endif ()
+  sdftrace_find_header(GLM_INCLUDE_DIR glm/glm.hpp
+    "SDFTrace: GLM (glm/glm.hpp) was not found: the shared GLSL/C++ definitions need "
+    "it. On Debian 12 install libglm-dev; elsewhere set glm_DIR or GLM_INCLUDE_DIR.")
   add_library(glm::glm INTERFACE IMPORTED)
   set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIR}")
 endif ()
 
 # --- nlohmann/json (header only, private to Core and Filters) ------------------------
-find_path(NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp DOC "Folder holding nlohmann/json.hpp")
-if (NOT NLOHMANN_JSON_INCLUDE_DIR)
-  message(FATAL_ERROR
-    "SDFTrace: nlohmann/json (nlohmann/json.hpp) was not found: the JSON scenes need it. "
-    "On Debian 12 install nlohmann-json3-dev; elsewhere set NLOHMANN_JSON_INCLUDE_DIR.")
-endif ()
+sdftrace_find_header(NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp
+  "SDFTrace: nlohmann/json (nlohmann/json.hpp) was not found: the JSON scenes need it. "
+  "On Debian 12 install nlohmann-json3-dev; elsewhere set NLOHMANN_JSON_INCLUDE_DIR.")
 
 # --- OpenVDB, for the level-set IO of SDFTrace::Filters -------------------------------
 # OpenVDB ships no CMake package, only FindOpenVDB.cmake (Debian: in

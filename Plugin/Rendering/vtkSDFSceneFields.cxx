@@ -93,6 +93,18 @@ Value Text(const std::string& s)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// A field of the given kind, with nothing else set.
+Spec KindSpec(const char* name, Kind type)
+{
+  Spec s;
+  s.Name = name;
+  s.Type = type;
+  return s;
+}
+}
+
 Spec NumberSpec(const char* name, const Range& range)
 {
   Spec s;
@@ -111,9 +123,7 @@ Spec VectorSpec(const char* name, int count, const Range& range)
 
 Spec IntegerSpec(const char* name, int minimum)
 {
-  Spec s;
-  s.Name = name;
-  s.Type = Kind::Integer;
+  Spec s = KindSpec(name, Kind::Integer);
   s.Minimum = minimum;
   return s;
 }
@@ -129,10 +139,7 @@ Spec IntegerVectorSpec(const char* name, int count, int minimum, const char* wor
 
 Spec BooleanSpec(const char* name)
 {
-  Spec s;
-  s.Name = name;
-  s.Type = Kind::Boolean;
-  return s;
+  return KindSpec(name, Kind::Boolean);
 }
 
 Spec DirectionSpec(const char* name)
@@ -144,9 +151,7 @@ Spec DirectionSpec(const char* name)
 
 Spec ChoiceSpec(const char* name, const char* what, std::vector<const char*> names, int offset)
 {
-  Spec s;
-  s.Name = name;
-  s.Type = Kind::Choice;
+  Spec s = KindSpec(name, Kind::Choice);
   s.What = what;
   s.Names = std::move(names);
   s.Offset = offset;
@@ -155,26 +160,17 @@ Spec ChoiceSpec(const char* name, const char* what, std::vector<const char*> nam
 
 Spec ShadowModeSpec(const char* name)
 {
-  Spec s;
-  s.Name = name;
-  s.Type = Kind::ShadowMode;
-  return s;
+  return KindSpec(name, Kind::ShadowMode);
 }
 
 Spec FileNameSpec(const char* name)
 {
-  Spec s;
-  s.Name = name;
-  s.Type = Kind::FileName;
-  return s;
+  return KindSpec(name, Kind::FileName);
 }
 
 Spec ExternalSpec(const char* name)
 {
-  Spec s;
-  s.Name = name;
-  s.Type = Kind::External;
-  return s;
+  return KindSpec(name, Kind::External);
 }
 
 //------------------------------------------------------------------------------
