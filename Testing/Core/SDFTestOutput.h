@@ -171,6 +171,32 @@ inline std::filesystem::path FreshOutputDirectory(const std::string& name)
 }
 #endif
 
+/** The text of each ```json block of the Markdown file at path, in order. */
+inline std::vector<std::string> JsonBlocks(const std::filesystem::path& path)
+{
+  std::ifstream in(path);
+  std::vector<std::string> blocks;
+  std::string line;
+  bool inBlock = false;
+  while (std::getline(in, line))
+  {
+    if (!inBlock && line.rfind("```json", 0) == 0)
+    {
+      inBlock = true;
+      blocks.emplace_back();
+    }
+    else if (inBlock && line.rfind("```", 0) == 0)
+    {
+      inBlock = false;
+    }
+    else if (inBlock)
+    {
+      blocks.back() += line + "\n";
+    }
+  }
+  return blocks;
+}
+
 /** The whole content of the file at path ("" when it cannot be read). */
 inline std::string ReadText(const std::filesystem::path& path)
 {

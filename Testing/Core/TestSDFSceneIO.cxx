@@ -997,55 +997,35 @@ TEST(SDFScene, ExampleSceneValues)
 TEST(SDFScene, DocumentationExamplesRead)
 {
   const fs::path doc = fs::path(SDFTRACE_SCENES_DIR) / ".." / ".." / "docs" / "scene-format.md";
-  std::ifstream in(doc);
-  ASSERT_TRUE(in) << doc;
-  std::string line, block;
-  bool inBlock = false;
-  int blocks = 0;
+  ASSERT_TRUE(fs::exists(doc)) << doc;
+  const std::vector<std::string> blocks = sdftest::JsonBlocks(doc);
   std::map<std::string, bool> typesSeen;
-  while (std::getline(in, line))
+  for (const std::string& block : blocks)
   {
-    if (!inBlock && line.rfind("```json", 0) == 0)
+    std::string error;
+    if (block.find("\"sdf\"") == std::string::npos && block.find("\"type\"") != std::string::npos &&
+      block.find_first_not_of(" \n") == block.find("{\"type\""))
     {
-      inBlock = true;
-      block.clear();
+      NodePtr node = Read(block, error);
+      EXPECT_TRUE(node) << error << "\n" << block;
+      if (node)
+      {
+        typesSeen[node->GetNodeType()] = true;
+      }
       continue;
     }
-    if (inBlock && line.rfind("```", 0) == 0)
+    std::string scene = block;
+    if (block.find("\"sdf\"") == std::string::npos)
     {
-      inBlock = false;
-      ++blocks;
-      std::string error;
-      if (block.find("\"sdf\"") == std::string::npos &&
-        block.find("\"type\"") != std::string::npos &&
-        block.find_first_not_of(" \n") == block.find("{\"type\""))
-      {
-        NodePtr node = Read(block, error);
-        EXPECT_TRUE(node) << error << "\n" << block;
-        if (node)
-        {
-          typesSeen[node->GetNodeType()] = true;
-        }
-        continue;
-      }
-      std::string scene = block;
-      if (block.find("\"sdf\"") == std::string::npos)
-      {
-        // A section snippet {"camera": {...}}: give it an SDF.
-        const size_t open = scene.find('{');
-        ASSERT_NE(open, std::string::npos) << block;
-        scene.insert(open + 1, R"J("sdf": {"type": "sphere"}, )J");
-      }
-      vtkNew<vtkSDFScene> s;
-      EXPECT_TRUE(s->ReadFromString(scene)) << s->GetLastError() << "\n" << block;
-      continue;
+      // A section snippet {"camera": {...}}: give it an SDF.
+      const size_t open = scene.find('{');
+      ASSERT_NE(open, std::string::npos) << block;
+      scene.insert(open + 1, R"J("sdf": {"type": "sphere"}, )J");
     }
-    if (inBlock)
-    {
-      block += line + "\n";
-    }
+    vtkNew<vtkSDFScene> s;
+    EXPECT_TRUE(s->ReadFromString(scene)) << s->GetLastError() << "\n" << block;
   }
-  EXPECT_GT(blocks, 30);
+  EXPECT_GT(blocks.size(), 30u);
   for (const auto& example : Examples())
   {
     EXPECT_TRUE(typesSeen.count(example.first))

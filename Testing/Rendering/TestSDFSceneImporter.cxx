@@ -733,40 +733,22 @@ TEST_F(SDFSceneImporter, ExporterErrors)
 TEST_F(SDFSceneImporter, DocumentationSectionsImport)
 {
   const fs::path doc = fs::path(SDFTRACE_SCENES_DIR) / ".." / ".." / "docs" / "scene-format.md";
-  std::ifstream in(doc);
-  ASSERT_TRUE(in) << doc;
-  std::string line, block;
-  bool inBlock = false;
+  ASSERT_TRUE(fs::exists(doc)) << doc;
   int scenes = 0;
-  while (std::getline(in, line))
+  for (std::string block : JsonBlocks(doc))
   {
-    if (!inBlock && line.rfind("```json", 0) == 0)
+    if (block.find_first_not_of(" \n") == block.find("{\"type\""))
     {
-      inBlock = true;
-      block.clear();
-      continue;
+      continue; // a node
     }
-    if (inBlock && line.rfind("```", 0) == 0)
+    if (block.find("\"sdf\"") == std::string::npos)
     {
-      inBlock = false;
-      if (block.find_first_not_of(" \n") == block.find("{\"type\""))
-      {
-        continue; // a node
-      }
-      if (block.find("\"sdf\"") == std::string::npos)
-      {
-        block.insert(block.find('{') + 1, R"J("sdf": {"type": "sphere"}, )J");
-      }
-      vtkNew<vtkSDFSceneImporter> importer;
-      importer->SetScene(SceneFrom(block));
-      EXPECT_TRUE(importer->ReadScene()) << importer->GetLastError() << "\n" << block;
-      ++scenes;
-      continue;
+      block.insert(block.find('{') + 1, R"J("sdf": {"type": "sphere"}, )J");
     }
-    if (inBlock)
-    {
-      block += line + "\n";
-    }
+    vtkNew<vtkSDFSceneImporter> importer;
+    importer->SetScene(SceneFrom(block));
+    EXPECT_TRUE(importer->ReadScene()) << importer->GetLastError() << "\n" << block;
+    ++scenes;
   }
   EXPECT_GE(scenes, 8);
 }
