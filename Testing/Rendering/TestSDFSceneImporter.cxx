@@ -33,58 +33,10 @@ using namespace sdftest;
 namespace fs = std::filesystem;
 using SDFSceneImporter = RenderTest;
 
-// Counts what reaches VTK's output window: each fault is reported once.
-class CountingOutputWindow : public vtkOutputWindow
-{
-public:
-  static CountingOutputWindow* New();
-  vtkTypeMacro(CountingOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override
-  {
-    ++this->Count;
-    this->Last = text ? text : "";
-  }
-  int Count = 0;
-  std::string Last;
-};
-vtkStandardNewMacro(CountingOutputWindow);
-
-class OutputCapture
-{
-public:
-  OutputCapture()
-    : Verbosity(vtkLogger::GetCurrentVerbosityCutoff())
-  {
-    vtkOutputWindow::SetInstance(this->Window);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  ~OutputCapture()
-  {
-    vtkOutputWindow::SetInstance(nullptr);
-    vtkLogger::SetStderrVerbosity(this->Verbosity);
-  }
-  int Count() const { return this->Window->Count; }
-  const std::string& Last() const { return this->Window->Last; }
-
-private:
-  vtkNew<CountingOutputWindow> Window;
-  vtkLogger::Verbosity Verbosity;
-};
-
-std::string ReadText(const fs::path& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+// A fresh directory under the test output directory.
 fs::path TempDir(const std::string& name)
 {
-  fs::path dir = fs::path(SDFTRACE_TEST_OUTPUT_DIR) / ("importer-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return sdftest::FreshOutputDirectory("importer-" + name);
 }
 
 vtkSmartPointer<vtkSDFScene> SceneFrom(const std::string& json)
@@ -781,40 +733,22 @@ TEST_F(SDFSceneImporter, ExporterErrors)
 TEST_F(SDFSceneImporter, DocumentationSectionsImport)
 {
   const fs::path doc = fs::path(SDFTRACE_SCENES_DIR) / ".." / ".." / "docs" / "scene-format.md";
-  std::ifstream in(doc);
-  ASSERT_TRUE(in) << doc;
-  std::string line, block;
-  bool inBlock = false;
+  ASSERT_TRUE(fs::exists(doc)) << doc;
   int scenes = 0;
-  while (std::getline(in, line))
+  for (std::string block : JsonBlocks(doc))
   {
-    if (!inBlock && line.rfind("```json", 0) == 0)
+    if (block.find_first_not_of(" \n") == block.find("{\"type\""))
     {
-      inBlock = true;
-      block.clear();
-      continue;
+      continue; // a node
     }
-    if (inBlock && line.rfind("```", 0) == 0)
+    if (block.find("\"sdf\"") == std::string::npos)
     {
-      inBlock = false;
-      if (block.find_first_not_of(" \n") == block.find("{\"type\""))
-      {
-        continue; // a node
-      }
-      if (block.find("\"sdf\"") == std::string::npos)
-      {
-        block.insert(block.find('{') + 1, R"J("sdf": {"type": "sphere"}, )J");
-      }
-      vtkNew<vtkSDFSceneImporter> importer;
-      importer->SetScene(SceneFrom(block));
-      EXPECT_TRUE(importer->ReadScene()) << importer->GetLastError() << "\n" << block;
-      ++scenes;
-      continue;
+      block.insert(block.find('{') + 1, R"J("sdf": {"type": "sphere"}, )J");
     }
-    if (inBlock)
-    {
-      block += line + "\n";
-    }
+    vtkNew<vtkSDFSceneImporter> importer;
+    importer->SetScene(SceneFrom(block));
+    EXPECT_TRUE(importer->ReadScene()) << importer->GetLastError() << "\n" << block;
+    ++scenes;
   }
   EXPECT_GE(scenes, 8);
 }
