@@ -22,7 +22,7 @@ import numpy
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sdf_pv_test as T  # noqa: E402
 
-from paraview.simple import (CreateView, Delete, Hide, Plane, Render,  # noqa: E402
+from paraview.simple import (CreateView, Delete, Plane, Render,  # noqa: E402
                              SaveScreenshot, Show, Sphere)
 from paraview.vtk import vtkCollection  # noqa: E402
 
