@@ -88,8 +88,8 @@ set(private_sources
   vtkSDFText.cxx)
 vtk_module_add_module(SDFTrace::Core
   CLASSES ${classes}
-  NOWRAP_HEADERS vtkSDFClassMacros.h
-  SOURCES ${private_sources} ${shader_sources} ${scene_sources}
+  NOWRAP_HEADERS vtkSDFAtomicFile.h vtkSDFClassMacros.h
+  SOURCES vtkSDFAtomicFile.cxx ${private_sources} ${shader_sources} ${scene_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers} ${scene_headers})
 # GLM is public (vtkSDFNode.h takes glm vectors): consumers find it through
 # SDFTraceConfig.cmake. nlohmann/json is private, header only.

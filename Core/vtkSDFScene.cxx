@@ -1,6 +1,7 @@
 #include "vtkSDFScene.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkSDFAtomicFile.h"
 #include "vtkSDFJSON.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFNodeReader.h"
@@ -9,8 +10,6 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -181,45 +180,6 @@ bool ParseScene(const std::string& text, Document& doc, std::string& error)
     return false;
   }
 }
-
-// Writes text to a temporary file beside path, then renames it over path: readers see
-// the old file or the new one, never a part. Empty on success, else the reason.
-std::string WriteAtomically(const char* path, const std::string& text)
-{
-  namespace fs = std::filesystem;
-  static std::atomic<unsigned> counter{ 0 };
-  std::ostringstream suffix;
-  suffix << ".tmp-" << std::hex
-         << static_cast<unsigned long long>(
-              std::chrono::steady_clock::now().time_since_epoch().count())
-         << "-" << counter++;
-  const fs::path target(path);
-  fs::path temp = target;
-  temp += suffix.str();
-  std::error_code ec;
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out)
-    {
-      return "cannot create a file in its directory";
-    }
-    out << text;
-    out.close();
-    if (out.fail())
-    {
-      fs::remove(temp, ec);
-      return "writing failed; the file is unchanged";
-    }
-  }
-  fs::rename(temp, target, ec);
-  if (ec)
-  {
-    const std::string reason = ec.message();
-    fs::remove(temp, ec);
-    return "cannot replace the file: " + reason;
-  }
-  return std::string();
-}
 }
 
 struct vtkSDFScene::Internals
@@ -358,10 +318,11 @@ bool vtkSDFScene::WriteToFile(const char* path)
   {
     return this->Fail(std::string(path) + ": the scene has no sdf node; nothing written");
   }
-  const std::string error = WriteAtomically(path, this->WriteToString());
-  if (!error.empty())
+  const std::string text = this->WriteToString();
+  std::string why;
+  if (!vtkSDFAtomicFile::WriteBytes(text.data(), text.size(), path, why))
   {
-    return this->Fail(std::string(path) + ": " + error);
+    return this->Fail(std::string(path) + ": cannot write the file: " + why);
   }
   this->Internal->LastError.clear();
   return true;

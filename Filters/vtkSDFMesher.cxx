@@ -590,46 +590,33 @@ int vtkSDFMesher::RequestInformation(
 int vtkSDFMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkPolyData* output = vtkPolyData::GetData(outInfo);
   this->NumberOfBlocks = 0;
   this->NumberOfBandBlocks = 0;
   this->NumberOfEvaluations = 0;
   this->GridBytes = 0;
-  if (!output)
-  {
-    vtkErrorMacro(<< "no output polydata");
-    return 0;
-  }
-  output->Initialize();
-
-  // SetSDF()'s tree, else the one the input carries (vtkSDFPipelineInput.h).
-  GridSettings s = SettingsOf(this);
-  sdftrace::pipeline::InputSDF in;
-  Grid g;
-  std::string error;
-  if (!ResolveGrid(this->SDF, inputVector[0], outInfo, output, s, in, g, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  vtkSmartPointer<vtkSDFNode> sdf = in.Node;
   if (!std::isfinite(this->IsoValue))
   {
     vtkErrorMacro(<< "the iso-value must be a finite number");
     return 0;
   }
-  sdf->Update();
+  GridRequest<vtkPolyData> r;
+  if (!r.Start(this, inputVector, outputVector))
+  {
+    vtkErrorMacro(<< r.Error);
+    return 0;
+  }
+  r.In.Node->Update();
 
   // This piece's block layers along z.
   int piece = 0;
   int pieces = 1;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()))
+  if (r.OutInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()))
   {
-    piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-    pieces = std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
+    piece = r.OutInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    pieces =
+      std::max(1, r.OutInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   }
-  const Layout layout(g, this->BlockSize, this->BrickSize, piece, pieces);
+  const Layout layout(r.G, this->BlockSize, this->BrickSize, piece, pieces);
   const vtkIdType bricks =
     static_cast<vtkIdType>(layout.Bricks[0]) * layout.Bricks[1] * layout.Bricks[2];
   if (bricks == 0)
@@ -647,22 +634,22 @@ int vtkSDFMesher::RequestData(
     {
       if (this->Sparse)
       {
-        surface = ContourSparse(sdf.Get(), g, layout, this->IsoValue, this->MemoryLimit, error,
-          this->NumberOfBandBlocks, this->NumberOfEvaluations, this->GridBytes);
+        surface = ContourSparse(r.In.Node.Get(), r.G, layout, this->IsoValue, this->MemoryLimit,
+          r.Error, this->NumberOfBandBlocks, this->NumberOfEvaluations, this->GridBytes);
         if (!surface)
         {
-          vtkErrorMacro(<< "cannot mesh sparsely: " << error);
+          vtkErrorMacro(<< "cannot mesh sparsely: " << r.Error);
           failed = true;
           return;
         }
       }
       else
       {
-        surface = ContourDense(sdf.Get(), g, s, layout, this->IsoValue, this->MemoryLimit, error,
-          this->NumberOfEvaluations, this->GridBytes);
+        surface = ContourDense(r.In.Node.Get(), r.G, r.Settings, layout, this->IsoValue,
+          this->MemoryLimit, r.Error, this->NumberOfEvaluations, this->GridBytes);
         if (!surface)
         {
-          vtkErrorMacro(<< error);
+          vtkErrorMacro(<< r.Error);
           failed = true;
           return;
         }
@@ -680,15 +667,15 @@ int vtkSDFMesher::RequestData(
       }
       if (this->ComputeNormals && surface->GetNumberOfPoints() > 0)
       {
-        AddPointNormals(sdf.Get(), g, surface);
+        AddPointNormals(r.In.Node.Get(), r.G, surface);
       }
     });
   if (failed)
   {
     return 0;
   }
-  output->ShallowCopy(surface);
-  sdftrace::pipeline::PassOn(in, sdftrace::pipeline::GetInput(inputVector[0]), output);
+  r.Data->ShallowCopy(surface);
+  sdftrace::pipeline::PassOn(r.In, sdftrace::pipeline::GetInput(inputVector[0]), r.Data);
   return 1;
 }
 

@@ -7,6 +7,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkSDFAtomicFile.h"
 #include "vtkSDFFieldData.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFOpenVDBPieces.h"
@@ -30,15 +31,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace
 {
@@ -79,48 +76,15 @@ bool WriteArchive(
   return true;
 }
 
-// Writes beside target, checks every write, the close and fsync, then renames: readers
-// never see a partial file and a failure keeps an old target. False with why.
+// Writes through a checked temporary file renamed onto target (vtkSDFAtomicFile):
+// readers never see a partial file and a failure keeps an old target. False with why.
 bool WriteFileAtomically(
   openvdb::GridBase::ConstPtr grid, uint32_t flags, const std::string& target, std::string& why)
 {
-  const std::string tmp = target + ".tmp" + std::to_string(static_cast<long>(getpid()));
+  vtkSDFAtomicFile file;
+  if (!file.Open(target) || !WriteArchive(grid, flags, file.GetStream(), why) || !file.Commit())
   {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os)
-    {
-      why = std::strerror(errno);
-      return false;
-    }
-    errno = 0;
-    if (WriteArchive(grid, flags, os, why))
-    {
-      os.close();
-      if (!os)
-      {
-        why = errno ? std::strerror(errno) : "closing the file failed";
-      }
-    }
-  }
-  if (why.empty())
-  {
-    const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || fsync(fd) != 0)
-    {
-      why = std::strerror(errno);
-    }
-    if (fd >= 0)
-    {
-      ::close(fd);
-    }
-  }
-  if (why.empty() && std::rename(tmp.c_str(), target.c_str()) != 0)
-  {
-    why = std::strerror(errno);
-  }
-  if (!why.empty())
-  {
-    std::remove(tmp.c_str());
+    why = why.empty() ? file.GetError() : why;
     return false;
   }
   return true;

@@ -242,27 +242,18 @@ int vtkSDFSampler::RequestInformation(
 int vtkSDFSampler::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* output = vtkImageData::GetData(outInfo);
   this->NumberOfBlocks = 0;
   this->NumberOfSkippedBlocks = 0;
-  if (!output)
+  GridRequest<vtkImageData> r;
+  if (!r.Start(this, inputVector, outputVector))
   {
-    vtkErrorMacro(<< "no output image");
+    vtkErrorMacro(<< r.Error);
     return 0;
   }
-  output->Initialize();
-
-  // SetSDF()'s tree, else the one the input carries (vtkSDFPipelineInput.h).
-  GridSettings settings = SettingsOf(this);
-  sdftrace::pipeline::InputSDF in;
-  Grid g;
-  std::string error;
-  if (!ResolveGrid(this->SDF, inputVector[0], outInfo, output, settings, in, g, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
+  vtkImageData* output = r.Data;
+  vtkInformation* outInfo = r.OutInfo;
+  const Grid& g = r.G;
+  sdftrace::pipeline::InputSDF& in = r.In;
   vtkSmartPointer<vtkSDFNode> sdf = in.Node;
 
   // Only the requested piece; an unset request means the whole grid.
@@ -287,11 +278,11 @@ int vtkSDFSampler::RequestData(
   const double points =
     static_cast<double>(ext[1] - ext[0] + 1) * (ext[3] - ext[2] + 1) * (ext[5] - ext[4] + 1);
   const double bytes = points * sizeof(float) * (this->ComputeGradients ? 4.0 : 1.0);
-  if (!CheckMemory(bytes, this->MemoryLimit, error))
+  if (!CheckMemory(bytes, this->MemoryLimit, r.Error))
   {
     vtkErrorMacro(<< "cannot sample " << (ext[1] - ext[0] + 1) << " x " << (ext[3] - ext[2] + 1)
                   << " x " << (ext[5] - ext[4] + 1)
-                  << " points (SampleDimensions, Spacing): " << error);
+                  << " points (SampleDimensions, Spacing): " << r.Error);
     return 0;
   }
 

@@ -357,6 +357,39 @@ inline bool ResolveGrid(vtkSDFNode* own, vtkInformationVector* inputPort, vtkInf
 }
 
 /**
+ * One RequestData of a grid filter (vtkSDFSampler, vtkSDFMesher): its output (of type
+ * Output) emptied, the filter's settings, and the tree it samples with its grid, as
+ * ResolveGrid() finds them.
+ */
+template <class Output>
+struct GridRequest
+{
+  Output* Data = nullptr;
+  vtkInformation* OutInfo = nullptr;
+  GridSettings Settings;
+  sdftrace::pipeline::InputSDF In;
+  Grid G;
+  std::string Error;
+
+  /** False with Error when the output, the tree or the grid is missing or bad. */
+  template <class Filter>
+  bool Start(Filter* self, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  {
+    this->OutInfo = outputVector->GetInformationObject(0);
+    this->Data = Output::GetData(this->OutInfo);
+    if (!this->Data)
+    {
+      this->Error = "no output data object of the expected type";
+      return false;
+    }
+    this->Data->Initialize();
+    this->Settings = SettingsOf(self);
+    return ResolveGrid(self->GetSDF(), inputVector[0], this->OutInfo, this->Data, this->Settings,
+      this->In, this->G, this->Error);
+  }
+};
+
+/**
  * Gives `array` (its components set) `tuples` tuples of uninitialized memory that the
  * kernel may back with 2 MiB pages. A big grid written for the first time otherwise takes
  * one page fault per 4 KiB, which on a virtual machine costs about as much as sampling the

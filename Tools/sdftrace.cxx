@@ -36,7 +36,7 @@ int main(int argc, char** argv)
     ListCommands(std::cerr);
     return 2;
   }
-  sdftrace_cli::InstallSignalCleanup();
+  vtkSDFAtomicFile::InstallSignalCleanup();
   const std::string command = argv[1];
   for (const sdftrace_cli::Command& c : sdftrace_cli::GetCommands())
   {

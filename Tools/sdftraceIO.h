@@ -1,10 +1,9 @@
 // sdftraceIO.h -- what every sdftrace sub-command needs to write its outputs: a counter
 // of the VTK errors of the objects a command drives (so that any of them exits non-zero),
-// writes through a temporary file beside the target that is checked to the last byte,
-// flushed to disk and renamed into place (a failed or interrupted write never leaves a
-// half-written output and keeps an old one), the removal of those temporary files when
-// the process is killed by SIGINT, SIGTERM or SIGHUP, and a clock for the timings the
-// commands print. (Options are read by sdftraceOptionParser.h.)
+// writes through Core's vtkSDFAtomicFile (a temporary file beside the target, checked to
+// the last byte, flushed to disk and renamed into place: a failed or interrupted write
+// never leaves a half-written output and keeps an old one) that say why they failed, and
+// a clock for the timings the commands print. (Options are read by sdftraceOptionParser.h.)
 #ifndef sdftraceIO_h
 #define sdftraceIO_h
 
@@ -13,6 +12,7 @@
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"
+#include "vtkSDFAtomicFile.h"
 
 #include <cerrno>
 #include <chrono>
@@ -81,54 +81,21 @@ struct ErrorCounter
 };
 
 /**
- * From now on SIGINT, SIGTERM and SIGHUP first remove the temporary files of the
- * AtomicFiles still open, then end the process as the signal would have (its exit
- * status names the signal); SIGXFSZ is ignored, so that a write beyond the file-size
- * limit (ulimit -f) fails like a full disk instead of killing the process. Signals
- * ignored when the process started stay ignored. Called once by main().
+ * The one way an output is written (vtkSDFAtomicFile: a temporary file beside the target,
+ * checked to the last byte, flushed and renamed), saying "sdftrace: cannot write
+ * 'TARGET': why" when Open() or Commit() fails.
  */
-void InstallSignalCleanup();
-
-/**
- * A file written under a temporary name beside its target ("<stem>.tmp<pid><ext>") and
- * renamed onto it by Commit() once every byte is known to be on disk. Until then the
- * temporary name is removed by the destructor, by Abort() and by the handlers of
- * InstallSignalCleanup(). Errors are printed ("sdftrace: cannot write 'TARGET': why").
- */
-class AtomicFile
+class AtomicFile : public vtkSDFAtomicFile
 {
 public:
-  AtomicFile();
-  ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  /** Creates the temporary file; false after saying why (e.g. a missing directory). */
-  bool Open(const std::string& target);
-  const std::string& GetTemporaryName() const;
-
-  /**
-   * The temporary file as a seekable stream. It never enters a failed state, so that a
-   * writer streaming into it does not take its own (in VTK 9.2 sometimes crashing)
-   * error path; the first failed write is remembered and reported by Commit().
-   */
-  std::ostream& GetStream();
-  /** Appends bytes (through the stream's buffer). */
-  void Write(const void* data, size_t size);
-
-  /**
-   * Flushes the stream, fails on any failed write, fsync()s and closes the file, checks
-   * its size against expectedSize when that is not negative (for a writer that wrote
-   * the temporary file by name), then renames it onto the target. False after saying
-   * why; the temporary file is gone and an existing target is untouched.
-   */
-  bool Commit(long long expectedSize = -1);
-  /** Removes the temporary file (nothing when not open). */
-  void Abort();
+  bool Open(const std::string& target) { return this->Said(vtkSDFAtomicFile::Open(target)); }
+  bool Commit(long long expectedSize = -1)
+  {
+    return this->Said(vtkSDFAtomicFile::Commit(expectedSize));
+  }
 
 private:
-  struct Internals;
-  std::unique_ptr<Internals> Internal;
+  bool Said(bool ok);
 };
 
 /**

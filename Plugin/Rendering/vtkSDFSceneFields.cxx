@@ -1,5 +1,7 @@
 #include "vtkSDFSceneFields.h"
 
+#include "vtkSDFJSON.h" // Core's JSON helpers (not installed)
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -9,24 +11,9 @@ namespace vtkSDFSceneFields
 {
 namespace
 {
+using sdftrace::json::FormatNumber;
+using sdftrace::json::NumberJson;
 const double Huge = std::numeric_limits<double>::max();
-
-std::string FormatNumber(double v)
-{
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-// Integral values are written without a fraction, as vtkSDFSceneIO does.
-Json NumberJson(double v)
-{
-  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9007199254740992.0)
-  {
-    return Json(static_cast<std::int64_t>(v));
-  }
-  return Json(v);
-}
 
 const char* const ShadowModes[] = { "off", "soft", "map", "both" };
 }
@@ -234,12 +221,7 @@ std::string Item(const std::string& path, size_t i)
 
 std::string TypeName(const Json& j)
 {
-  return j.is_boolean() ? "a boolean"
-    : j.is_null()       ? "null"
-    : j.is_object()     ? "an object"
-    : j.is_array()      ? "an array"
-    : j.is_string()     ? "a string"
-                        : "a number";
+  return sdftrace::json::TypeName(j);
 }
 
 //------------------------------------------------------------------------------

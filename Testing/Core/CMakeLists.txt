@@ -8,4 +8,5 @@ include(SceneIOTests.cmake)
 # Bad inputs of the scene readers and expressions (sizes, nesting, long values, UTF-8).
 sdftrace_add_gtest(TestSDFSceneLimits SOURCES TestSDFSceneLimits.cxx LIBRARIES SDFTrace::Core LABELS core)
 sdftrace_add_gtest(TestSDFFromVTK SOURCES TestSDFFromVTK.cxx LIBRARIES SDFTrace::Core VTK::CommonTransforms LABELS core)
+sdftrace_add_gtest(TestSDFAtomicFile SOURCES TestSDFAtomicFile.cxx LIBRARIES SDFTrace::Core LABELS core)
 sdftrace_add_gtest(TestSDFLocalBounds SOURCES TestSDFLocalBounds.cxx LIBRARIES SDFTrace::Core LABELS core)

@@ -19,9 +19,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -205,6 +207,46 @@ inline std::string ReadText(const std::filesystem::path& path)
   s << in.rdbuf();
   return s.str();
 }
+
+/** The names in dir, sorted. */
+inline std::vector<std::string> Listing(const std::filesystem::path& dir)
+{
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+  {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/**
+ * A file-size limit (RLIMIT_FSIZE) for one scope, with SIGXFSZ ignored: writes beyond it
+ * fail with EFBIG as on a full disk instead of ending the process. Restores both.
+ */
+class FileSizeLimit
+{
+public:
+  explicit FileSizeLimit(rlim_t bytes)
+  {
+    getrlimit(RLIMIT_FSIZE, &this->Saved);
+    this->SavedHandler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit = this->Saved;
+    limit.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit()
+  {
+    setrlimit(RLIMIT_FSIZE, &this->Saved);
+    std::signal(SIGXFSZ, this->SavedHandler);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+private:
+  rlimit Saved{};
+  void (*SavedHandler)(int) = nullptr;
+};
 
 /** Whether something exists at path. */
 inline bool FileExists(const std::string& path)

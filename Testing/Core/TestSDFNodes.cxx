@@ -30,6 +30,27 @@ std::array<double, 6> SampleBox(vtkSDFNode* n)
   }
   return ScaledBox(b, 3.0, 0.5);
 }
+
+// Runs check(c, n, box) for each catalogue case with a closed form (with exactOnly, an
+// exact one): n is the case's node at its time, box where to sample it. Returns how many.
+template <class Check>
+int ForEachClosedForm(bool exactOnly, Check check)
+{
+  int run = 0;
+  for (const Case& c : Catalogue())
+  {
+    if (!c.Distance || (exactOnly && !c.Exact))
+    {
+      continue;
+    }
+    SCOPED_TRACE(c.Name);
+    NodePtr n = c.Build();
+    n->SetTime(c.Time);
+    check(c, n.Get(), SampleBox(n));
+    ++run;
+  }
+  return run;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -54,33 +75,24 @@ TEST(SDFFactory, CreatesEveryTypeByName)
 // inside and outside the surface.
 TEST(SDFNodes, ValuesMatchClosedForms)
 {
-  int checked = 0;
-  for (const Case& c : Catalogue())
-  {
-    if (!c.Distance)
+  const int checked = ForEachClosedForm(false,
+    [](const Case& c, vtkSDFNode* n, const std::array<double, 6>& box)
     {
-      continue;
-    }
-    SCOPED_TRACE(c.Name);
-    NodePtr n = c.Build();
-    n->SetTime(c.Time);
-    const auto box = SampleBox(n);
-    Sampler s(1234);
-    int inside = 0;
-    for (int i = 0; i < 3000; ++i)
-    {
-      const dvec3 p = s.InBox(box.data());
-      const double expected = c.Distance(p);
-      const double value = Eval(n, p);
-      inside += expected < 0.0;
-      ASSERT_NEAR(value, expected, Tolerance(p, expected))
-        << "at " << p.x << " " << p.y << " " << p.z;
-    }
-    // The sampling must see both sides of the surface for the check to mean anything.
-    EXPECT_GT(inside, 10);
-    EXPECT_LT(inside, 2990);
-    ++checked;
-  }
+      Sampler s(1234);
+      int inside = 0;
+      for (int i = 0; i < 3000; ++i)
+      {
+        const dvec3 p = s.InBox(box.data());
+        const double expected = c.Distance(p);
+        const double value = Eval(n, p);
+        inside += expected < 0.0;
+        ASSERT_NEAR(value, expected, Tolerance(p, expected))
+          << "at " << p.x << " " << p.y << " " << p.z;
+      }
+      // The sampling must see both sides of the surface for the check to mean anything.
+      EXPECT_GT(inside, 10);
+      EXPECT_LT(inside, 2990);
+    });
   EXPECT_GE(checked, 17);
 }
 
@@ -517,47 +529,38 @@ TEST(SDFNodes, BendRotatesAboutZByRateTimesX)
 // inside regions) are skipped.
 TEST(SDFNodes, GradientOfExactNodesIsUnit)
 {
-  int checked = 0;
-  for (const Case& c : Catalogue())
-  {
-    if (!c.Exact || !c.Distance)
+  const int checked = ForEachClosedForm(true,
+    [](const Case& c, vtkSDFNode* n, const std::array<double, 6>& box)
     {
-      continue;
-    }
-    SCOPED_TRACE(c.Name);
-    NodePtr n = c.Build();
-    n->SetTime(c.Time);
-    const auto box = SampleBox(n);
-    Sampler s(21);
-    int used = 0;
-    for (int i = 0; i < 2000; ++i)
-    {
-      const dvec3 p = s.InBox(box.data());
-      dvec3 ref;
-      bool smooth = true;
-      const double f0 = c.Distance(p);
-      for (int k = 0; k < 3; ++k)
+      Sampler s(21);
+      int used = 0;
+      for (int i = 0; i < 2000; ++i)
       {
-        dvec3 e(0.0);
-        e[k] = 1e-6;
-        ref[k] = (c.Distance(p + e) - c.Distance(p - e)) / 2e-6;
-        dvec3 E(0.0);
-        E[k] = 2e-3;
-        const double second = c.Distance(p + E) + c.Distance(p - E) - 2 * f0;
-        smooth = smooth && std::abs(second) < 2e-5;
+        const dvec3 p = s.InBox(box.data());
+        dvec3 ref;
+        bool smooth = true;
+        const double f0 = c.Distance(p);
+        for (int k = 0; k < 3; ++k)
+        {
+          dvec3 e(0.0);
+          e[k] = 1e-6;
+          ref[k] = (c.Distance(p + e) - c.Distance(p - e)) / 2e-6;
+          dvec3 E(0.0);
+          E[k] = 2e-3;
+          const double second = c.Distance(p + E) + c.Distance(p - E) - 2 * f0;
+          smooth = smooth && std::abs(second) < 2e-5;
+        }
+        if (!smooth || std::abs(glm::length(ref) - 1.0) > 1e-6)
+        {
+          continue;
+        }
+        const dvec3 g = Gradient(n, p);
+        ASSERT_NEAR(glm::length(g), 1.0, 1e-3) << p.x << " " << p.y << " " << p.z;
+        ASSERT_GT(glm::dot(g, ref) / glm::length(g), 1.0 - 1e-3);
+        ++used;
       }
-      if (!smooth || std::abs(glm::length(ref) - 1.0) > 1e-6)
-      {
-        continue;
-      }
-      const dvec3 g = Gradient(n, p);
-      ASSERT_NEAR(glm::length(g), 1.0, 1e-3) << p.x << " " << p.y << " " << p.z;
-      ASSERT_GT(glm::dot(g, ref) / glm::length(g), 1.0 - 1e-3);
-      ++used;
-    }
-    EXPECT_GT(used, 1000);
-    ++checked;
-  }
+      EXPECT_GT(used, 1000);
+    });
   EXPECT_GE(checked, 15);
 }
 

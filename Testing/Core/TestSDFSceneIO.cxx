@@ -73,16 +73,7 @@ fs::path TempDir(const std::string& name)
   return sdftest::FreshOutputDirectory("sceneio-" + name);
 }
 
-std::vector<std::string> Listing(const fs::path& dir)
-{
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir))
-  {
-    names.push_back(e.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using sdftest::Listing;
 
 // One example per node type (the same as in docs/scene-format.md), with time
 // expressions and colours in some of them.
@@ -848,14 +839,14 @@ TEST(SDFScene, WriteToFileIsAtomic)
   // A directory that does not exist: a clean failure, nothing created.
   const fs::path missing = dir / "missing" / "scene.json";
   EXPECT_FALSE(scene->WriteToFile(missing.string().c_str()));
-  EXPECT_NE(std::string(scene->GetLastError()).find("cannot create a file"), std::string::npos)
+  EXPECT_NE(std::string(scene->GetLastError()).find("missing' does not exist"), std::string::npos)
     << scene->GetLastError();
   EXPECT_FALSE(fs::exists(dir / "missing"));
 
-  // A target that cannot be replaced (a directory): the temporary file is removed.
+  // A target that is a directory: refused, nothing created beside it or in it.
   fs::create_directory(dir / "adir");
   EXPECT_FALSE(scene->WriteToFile((dir / "adir").string().c_str()));
-  EXPECT_NE(std::string(scene->GetLastError()).find("cannot replace the file"), std::string::npos)
+  EXPECT_NE(std::string(scene->GetLastError()).find("it is a directory"), std::string::npos)
     << scene->GetLastError();
   EXPECT_EQ(Listing(dir), std::vector<std::string>{ "adir" });
   EXPECT_TRUE(fs::is_empty(dir / "adir"));

@@ -84,6 +84,16 @@ vtkSmartPointer<vtkSDFOpenVDBWriter> WriterOf(vtkSDFNode* sdf, double h, const s
   return writer;
 }
 
+// A writer of the unit sphere at voxel size h that has written `name` once; size is the
+// file's size.
+vtkSmartPointer<vtkSDFOpenVDBWriter> SphereWritten(const std::string& name, double h, long& size)
+{
+  const std::string path = OutputPath(name);
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(UnitSphere(), h, path);
+  size = writer->Write() == 1 ? FileSize(path) : -1;
+  return writer;
+}
+
 openvdb::FloatGrid::Ptr ReadFloatGrid(const std::string& path, const std::string& name)
 {
   openvdb::io::File file(path);
@@ -233,7 +243,7 @@ TEST_F(OpenVDBWriter, MetadataNameAndCompression)
     }
     EXPECT_FALSE(acc.isValueOn(surface.offsetBy(4, 0, 0)));
   }
-  EXPECT_TRUE(FilesStartingWith("ball_0.vdb.tmp").empty());
+  EXPECT_TRUE(FilesStartingWith("ball_0.tmp").empty());
 }
 
 //------------------------------------------------------------------------------
@@ -378,10 +388,8 @@ TEST_F(OpenVDBWriter, BadInputsAreErrors)
 TEST_F(OpenVDBWriter, FailedWriteKeepsThePreviousFile)
 {
   const std::string path = OutputPath("keep.vdb");
-  auto sphere = UnitSphere();
-  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(sphere, 0.1, path);
-  ASSERT_EQ(writer->Write(), 1);
-  const long size = FileSize(path);
+  long size = 0;
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = SphereWritten("keep.vdb", 0.1, size);
   ASSERT_GT(size, 0);
   // A failure before writing and a failure of the rename (the target is a directory)
   // both leave the old file and no temporary.
@@ -401,45 +409,20 @@ TEST_F(OpenVDBWriter, FailedWriteKeepsThePreviousFile)
     EXPECT_TRUE(e.Contains("Cannot write")) << e.All();
   }
   rmdir(dir.c_str());
-  EXPECT_TRUE(FilesStartingWith("keepdir.vdb.tmp").empty());
+  EXPECT_TRUE(FilesStartingWith("keepdir.tmp").empty());
   EXPECT_TRUE(ReadFloatGrid(path, "sdf"));
 }
 }
 
 namespace
 {
-//------------------------------------------------------------------------------
-// A file-size limit (RLIMIT_FSIZE) with SIGXFSZ ignored: writes beyond it fail with EFBIG
-// as on a full disk. Restores both on scope exit.
-class FileSizeLimit
-{
-public:
-  explicit FileSizeLimit(rlim_t bytes)
-  {
-    getrlimit(RLIMIT_FSIZE, &this->Saved);
-    this->SavedHandler = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limit = this->Saved;
-    limit.rlim_cur = bytes;
-    setrlimit(RLIMIT_FSIZE, &limit);
-  }
-  ~FileSizeLimit()
-  {
-    setrlimit(RLIMIT_FSIZE, &this->Saved);
-    std::signal(SIGXFSZ, this->SavedHandler);
-  }
-
-private:
-  rlimit Saved;
-  void (*SavedHandler)(int);
-};
+using sdftest::FileSizeLimit;
 
 TEST_F(OpenVDBWriter, FullDiskIsAnErrorAndKeepsThePreviousFile)
 {
   const std::string path = OutputPath("full.vdb");
-  auto sphere = UnitSphere();
-  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = WriterOf(sphere, 0.02, path);
-  ASSERT_EQ(writer->Write(), 1);
-  const long size = FileSize(path);
+  long size = 0;
+  vtkSmartPointer<vtkSDFOpenVDBWriter> writer = SphereWritten("full.vdb", 0.02, size);
   ASSERT_GT(size, 64 * 1024);
   std::ofstream(path, std::ios::trunc) << "old";
   {
@@ -449,7 +432,7 @@ TEST_F(OpenVDBWriter, FullDiskIsAnErrorAndKeepsThePreviousFile)
     EXPECT_TRUE(e.Contains("Cannot write " + path + ": File too large")) << e.All();
   }
   EXPECT_EQ(FileSize(path), 3);
-  EXPECT_TRUE(FilesStartingWith("full.vdb.tmp").empty());
+  EXPECT_TRUE(FilesStartingWith("full.tmp").empty());
 }
 
 TEST_F(OpenVDBWriter, OutputStringHoldsTheFile)

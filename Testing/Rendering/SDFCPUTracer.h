@@ -149,14 +149,8 @@ public:
       for (int i = 0; i < w; ++i)
       {
         // The pixel centre on the near plane, in world and then view coordinates.
-        double ndc[4] = { 2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, -1.0, 1.0 };
         double nearWC[4];
-        clipToWorld->MultiplyPoint(ndc, nearWC);
-        for (int k = 0; k < 3; ++k)
-        {
-          nearWC[k] /= nearWC[3];
-        }
-        nearWC[3] = 1.0;
+        PixelPoint(clipToWorld, w, h, i, j, -1.0, nearWC);
         double nearVC[4];
         view->MultiplyPoint(nearWC, nearVC);
         double oVC[4] = { 0.0, 0.0, 0.0, 1.0 };
@@ -421,24 +415,40 @@ public:
    */
   static double EyeDistance(vtkRenderer* ren, int i, int j, double depth)
   {
-    int w, h, x0, y0;
-    ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-    vtkCamera* cam = ren->GetActiveCamera();
+    int w, h;
     vtkNew<vtkMatrix4x4> clipToWorld;
-    vtkMatrix4x4::Invert(
-      cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1), clipToWorld);
-    double ndc[4] = { 2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, 2.0 * depth - 1.0,
-      1.0 };
+    ClipToWorld(ren, w, h, clipToWorld);
     double wc[4];
-    clipToWorld->MultiplyPoint(ndc, wc);
+    PixelPoint(clipToWorld, w, h, i, j, 2.0 * depth - 1.0, wc);
+    double vc[4];
+    ren->GetActiveCamera()->GetViewTransformMatrix()->MultiplyPoint(wc, vc);
+    return -vc[2];
+  }
+
+  /** The viewport size of `ren` (w x h) and its clip-to-world matrix. */
+  static void ClipToWorld(vtkRenderer* ren, int& w, int& h, vtkMatrix4x4* clipToWorld)
+  {
+    int x0, y0;
+    ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+    vtkMatrix4x4::Invert(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+                           ren->GetTiledAspectRatio(), -1, 1),
+      clipToWorld);
+  }
+
+  /**
+   * The world point (homogeneous, w = 1) of the centre of pixel (i, j) of a w x h viewport
+   * at normalized depth ndcZ (-1 near plane, 1 far plane).
+   */
+  static void PixelPoint(
+    vtkMatrix4x4* clipToWorld, int w, int h, int i, int j, double ndcZ, double world[4])
+  {
+    const double ndc[4] = { 2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, ndcZ, 1.0 };
+    clipToWorld->MultiplyPoint(ndc, world);
     for (int k = 0; k < 3; ++k)
     {
-      wc[k] /= wc[3];
+      world[k] /= world[3];
     }
-    wc[3] = 1.0;
-    double vc[4];
-    cam->GetViewTransformMatrix()->MultiplyPoint(wc, vc);
-    return -vc[2];
+    world[3] = 1.0;
   }
 };
 }

@@ -85,6 +85,42 @@ inline vtkSmartPointer<vtkRenderer> AddRenderer(vtkRenderWindow* win)
   return ren;
 }
 
+/**
+ * A 200 x 200 window with one renderer whose camera looks from `eye` at the origin with a
+ * 30 degree view angle: the fixture of the picking tests.
+ */
+struct ViewScene
+{
+  vtkSmartPointer<vtkRenderWindow> Window = MakeWindow(200, 200);
+  vtkSmartPointer<vtkRenderer> Renderer = AddRenderer(Window);
+
+  ViewScene(const double eye[3], const double up[3])
+  {
+    vtkCamera* cam = this->Renderer->GetActiveCamera();
+    cam->SetPosition(eye[0], eye[1], eye[2]);
+    cam->SetFocalPoint(0.0, 0.0, 0.0);
+    cam->SetViewUp(up[0], up[1], up[2]);
+    cam->SetViewAngle(30.0);
+  }
+  vtkCamera* Camera() { return this->Renderer->GetActiveCamera(); }
+  /** Renders once (the renderer's aspect and the mappers' state), with a fixed range. */
+  void Render(double near = 1.0, double far = 20.0)
+  {
+    this->Camera()->SetClippingRange(near, far);
+    this->Window->Render();
+    this->Camera()->SetClippingRange(near, far);
+  }
+  /** Display coordinates of a world point. */
+  void ToDisplay(double x, double y, double z, double d[2])
+  {
+    this->Renderer->SetWorldPoint(x, y, z, 1.0);
+    this->Renderer->WorldToDisplay();
+    const double* p = this->Renderer->GetDisplayPoint();
+    d[0] = p[0];
+    d[1] = p[1];
+  }
+};
+
 /** RGB image of the whole window, rows from the bottom. */
 struct RGBImage
 {

@@ -25,16 +25,17 @@ using namespace sdftest;
 using SDFMapperCellPicker = RenderTest;
 
 /** A torus (in the XZ plane) seen from +Y, a mesh sphere below it, both in view. */
-struct Scene
+struct Scene : ViewScene
 {
-  vtkSmartPointer<vtkRenderWindow> Window = MakeWindow(200, 200);
-  vtkSmartPointer<vtkRenderer> Renderer = AddRenderer(Window);
+  static constexpr double Eye[3] = { 0.0, 6.0, 0.0 };
+  static constexpr double Up[3] = { 0.0, 0.0, -1.0 };
   vtkSmartPointer<vtkSDFTorus> Torus = vtkSmartPointer<vtkSDFTorus>::New();
   vtkSmartPointer<vtkActor> TorusActor;
   vtkSmartPointer<vtkActor> Mesh = MeshSphereActor(0.0, -2.0, 0.0, 0.4, 128);
 
   /** The torus through SetSDF, or as pipeline data: a box polydata carrying its JSON. */
   explicit Scene(bool throughInput)
+    : ViewScene(Eye, Up)
   {
     this->Torus->SetCenter(0.0, 0.0, 0.0);
     this->Torus->SetMajorRadius(0.75);
@@ -57,22 +58,7 @@ struct Scene
     }
     this->Renderer->AddActor(this->TorusActor);
     this->Renderer->AddActor(this->Mesh);
-    vtkCamera* cam = this->Renderer->GetActiveCamera();
-    cam->SetPosition(0.0, 6.0, 0.0);
-    cam->SetFocalPoint(0.0, 0.0, 0.0);
-    cam->SetViewUp(0.0, 0.0, -1.0);
-    cam->SetViewAngle(30.0);
-    cam->SetClippingRange(1.0, 20.0);
-    this->Window->Render();
-    cam->SetClippingRange(1.0, 20.0);
-  }
-
-  void ToDisplay(double x, double y, double z, double d[2])
-  {
-    this->Renderer->SetWorldPoint(x, y, z, 1.0);
-    this->Renderer->WorldToDisplay();
-    d[0] = this->Renderer->GetDisplayPoint()[0];
-    d[1] = this->Renderer->GetDisplayPoint()[1];
+    this->Render();
   }
 };
 }

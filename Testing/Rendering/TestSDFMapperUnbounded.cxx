@@ -2,6 +2,7 @@
 // traced to the far clipping plane. Checked against the closed-form ray-plane
 // intersection per pixel (hit or miss, and eye distance), in perspective and parallel
 // projection; the mapper's bounds are the bounded part; an empty SDF is one error.
+#include "SDFCPUTracer.h"
 #include "SDFRenderTestUtilities.h"
 
 #include "vtkMatrix4x4.h"
@@ -37,12 +38,10 @@ std::ostream& operator<<(std::ostream& os, const PlaneAgreement& a)
 PlaneAgreement CompareWithPlane(
   vtkRenderer* ren, const std::vector<float>& depth, const RGBImage& image, double height)
 {
-  int w, h, x0, y0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  vtkCamera* cam = ren->GetActiveCamera();
+  int w, h;
   vtkNew<vtkMatrix4x4> clipToWorld;
-  vtkMatrix4x4::Invert(
-    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1), clipToWorld);
+  SDFCPUTracer::ClipToWorld(ren, w, h, clipToWorld);
+  vtkCamera* cam = ren->GetActiveCamera();
   const double* range = cam->GetClippingRange();
   double view[3];
   cam->GetDirectionOfProjection(view);
@@ -53,16 +52,8 @@ PlaneAgreement CompareWithPlane(
     {
       // The pixel centre's ray: from its point on the near plane to its point on the far.
       double ends[2][4];
-      for (int e = 0; e < 2; ++e)
-      {
-        double ndc[4] = { 2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, e ? 1.0 : -1.0,
-          1.0 };
-        clipToWorld->MultiplyPoint(ndc, ends[e]);
-        for (int k = 0; k < 3; ++k)
-        {
-          ends[e][k] /= ends[e][3];
-        }
-      }
+      SDFCPUTracer::PixelPoint(clipToWorld, w, h, i, j, -1.0, ends[0]);
+      SDFCPUTracer::PixelPoint(clipToWorld, w, h, i, j, 1.0, ends[1]);
       // Where the segment crosses y = height, and that point's eye distance; a ray that
       // starts inside the solid (below the ground) hits where it starts, on the near plane.
       const double y0p = ends[0][1] - height;

@@ -30,39 +30,18 @@ using namespace sdftest;
 
 using SDFPicker = RenderTest;
 
-/** A window with one renderer whose camera looks from (0, 0, 6) at the origin. */
-struct Scene
+/** The picking fixture (ViewScene) looking from (0, 0, 6), with an SDF picker. */
+struct Scene : ViewScene
 {
-  vtkSmartPointer<vtkRenderWindow> Window = MakeWindow(200, 200);
-  vtkSmartPointer<vtkRenderer> Renderer = AddRenderer(Window);
   vtkNew<vtkSDFPicker> Picker;
+  static constexpr double Eye[3] = { 0.0, 0.0, 6.0 };
+  static constexpr double Up[3] = { 0.0, 1.0, 0.0 };
 
   Scene()
+    : ViewScene(Eye, Up)
   {
-    vtkCamera* cam = this->Renderer->GetActiveCamera();
-    cam->SetPosition(0.0, 0.0, 6.0);
-    cam->SetFocalPoint(0.0, 0.0, 0.0);
-    cam->SetViewUp(0.0, 1.0, 0.0);
-    cam->SetViewAngle(30.0);
-  }
-  vtkCamera* Camera() { return this->Renderer->GetActiveCamera(); }
-  /** Renders once (the renderer's aspect and the mappers' state), with a fixed range. */
-  void Render(double near = 1.0, double far = 20.0)
-  {
-    this->Camera()->SetClippingRange(near, far);
-    this->Window->Render();
-    this->Camera()->SetClippingRange(near, far);
   }
   int Pick(double x, double y) { return this->Picker->Pick(x, y, 0.0, this->Renderer); }
-  /** Display coordinates of a world point. */
-  void ToDisplay(double x, double y, double z, double d[2])
-  {
-    this->Renderer->SetWorldPoint(x, y, z, 1.0);
-    this->Renderer->WorldToDisplay();
-    const double* p = this->Renderer->GetDisplayPoint();
-    d[0] = p[0];
-    d[1] = p[1];
-  }
   int PickAt(double x, double y, double z)
   {
     double d[2];

@@ -719,7 +719,7 @@ TEST_F(SDFSceneImporter, ExporterErrors)
   ren->AddActor(SDFActor(SphereScene()));
   exporter->SetFileName((dir / "missing" / "x.json").string().c_str());
   exporter->Write();
-  EXPECT_NE(std::string(exporter->GetLastError()).find("cannot create a file"), std::string::npos)
+  EXPECT_NE(std::string(exporter->GetLastError()).find("does not exist"), std::string::npos)
     << exporter->GetLastError();
   exporter->SetFileName((dir / "sphere.json").string().c_str());
   exporter->Write();

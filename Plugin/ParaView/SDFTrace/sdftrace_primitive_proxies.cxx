@@ -9,6 +9,7 @@
 // ParaView without any XML of its own. The file is written to a temporary name and
 // renamed, so a failed run leaves no partial XML.
 #include "vtkNew.h"
+#include "vtkSDFAtomicFile.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFNodeFactory.h"
 #include "vtkSDFPrimitive.h"
@@ -17,7 +18,6 @@
 
 #include <cctype>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -176,23 +176,12 @@ int main(int argc, char** argv)
   }
   os << "  </ProxyGroup>\n</ServerManagerConfiguration>\n";
   const std::string path = argv[1];
-  const std::string temporary = path + ".tmp";
+  const std::string text = os.str();
+  std::string why = count == 0 ? "no primitive is registered" : "";
+  if (!why.empty() || !vtkSDFAtomicFile::WriteBytes(text.data(), text.size(), path, why))
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << os.str();
-    out.close();
-    if (!out || count == 0)
-    {
-      std::fprintf(stderr, "sdftrace_primitive_proxies: cannot write %s\n", temporary.c_str());
-      std::remove(temporary.c_str());
-      return 1;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    std::fprintf(stderr, "sdftrace_primitive_proxies: cannot rename %s to %s\n", temporary.c_str(),
-      path.c_str());
-    std::remove(temporary.c_str());
+    std::fprintf(
+      stderr, "sdftrace_primitive_proxies: cannot write %s: %s\n", path.c_str(), why.c_str());
     return 1;
   }
   return 0;
