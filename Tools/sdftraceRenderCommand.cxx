@@ -57,6 +57,8 @@ struct RenderOptions
   bool HaveTime = false;
   double Time = 0.0;
   int Coloring = -1;
+  bool HaveColorRange = false;
+  double ColorRange[2] = { 0.0, 0.0 };
   int Shadows = -1; // off, on (soft), soft, map, both; -1: the scene's
   bool HaveAO = false;
   bool AO = false;
@@ -108,6 +110,10 @@ bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
   p.Number("--time", "T", &o.Time, "scene time (animated parameters)").Seen(&o.HaveTime);
   p.Choice("--coloring", { "solid", "nodes", "steps" }, &o.Coloring,
     "surface colours, per-node colours or a heat map of the tracing steps");
+  p.Numbers("--color-range", "MIN MAX", 2, o.ColorRange,
+     "the steps mapped to the ends of the colour map (default: the scene's scalarRange when "
+     "the scene colours by steps itself, else 0 to the step cap)")
+    .Seen(&o.HaveColorRange);
   p.Choice("--shadows", { "off", "on", "soft", "map", "both" }, &o.Shadows,
     "soft shadows traced through the SDF (on = soft), VTK shadow maps across the SDF and "
     "the props (map), or both");
@@ -120,6 +126,11 @@ bool ParseRenderOptions(int argc, char** argv, RenderOptions& o, int& status)
     .NonEmpty();
   if (!p.Parse(argc, argv, status) || (o.HaveBounds && !p.CheckBox("--bounds", o.Bounds, status)))
   {
+    return false;
+  }
+  if (o.HaveColorRange && !(o.ColorRange[0] < o.ColorRange[1]))
+  {
+    status = p.Fail("--color-range: MIN must be below MAX");
     return false;
   }
   std::string ext = std::filesystem::path(o.Depth).extension().string();
@@ -140,7 +151,16 @@ void ApplyRenderOptions(vtkSDFSceneImporter* importer, vtkRenderer* ren, const R
   vtkSDFMapper* mapper = importer->GetSDFMapper();
   if (o.Coloring >= 0)
   {
+    if (o.Coloring != mapper->GetColoringMode())
+    {
+      // The scene's range is meant for its own mode: the new mode takes the mapper's default.
+      mapper->SetColorRange(0.0, 0.0);
+    }
     mapper->SetColoringMode(o.Coloring);
+  }
+  if (o.HaveColorRange)
+  {
+    mapper->SetColorRange(o.ColorRange);
   }
   if (o.HaveBounds)
   {

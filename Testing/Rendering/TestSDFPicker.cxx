@@ -42,6 +42,14 @@ struct Scene : ViewScene
   {
   }
   int Pick(double x, double y) { return this->Picker->Pick(x, y, 0.0, this->Renderer); }
+  /** An SDF actor of sdf added to the renderer, rendered once. */
+  vtkSmartPointer<vtkActor> Show(vtkSDFNode* sdf, vtkSDFMapper** mapper = nullptr)
+  {
+    auto actor = SDFActor(sdf, mapper);
+    this->Renderer->AddActor(actor);
+    this->Render();
+    return actor;
+  }
   int PickAt(double x, double y, double z)
   {
     double d[2];
@@ -219,9 +227,7 @@ TEST_F(SDFPicker, SphereGridPerspective)
   auto sphere = vtkSmartPointer<vtkSDFSphere>::New();
   sphere->SetCenter(0.2, -0.1, 0.3);
   sphere->SetRadius(1.0);
-  auto actor = SDFActor(sphere);
-  scene.Renderer->AddActor(actor);
-  scene.Render();
+  auto actor = scene.Show(sphere);
   const double c[3] = { 0.2, -0.1, 0.3 };
   ExpectSphereGrid(PickSphereGrid(scene, actor, sphere, c, 1.0));
   // A coarse trace tolerance (the GPU's order) leaves the accuracy to the refinement.
@@ -244,9 +250,7 @@ TEST_F(SDFPicker, SphereGridParallel)
   auto sphere = vtkSmartPointer<vtkSDFSphere>::New();
   sphere->SetCenter(-0.1, 0.2, 0.0);
   sphere->SetRadius(1.1);
-  auto actor = SDFActor(sphere);
-  scene.Renderer->AddActor(actor);
-  scene.Render();
+  auto actor = scene.Show(sphere);
   const double c[3] = { -0.1, 0.2, 0.0 };
   ExpectSphereGrid(PickSphereGrid(scene, actor, sphere, c, 1.1));
   // Parallel rays: the hit lies straight below the display point's world x, y.
@@ -512,9 +516,7 @@ TEST_F(SDFPicker, Misses)
 {
   Scene scene;
   auto sphere = SphereScene(1.0);
-  auto actor = SDFActor(sphere);
-  scene.Renderer->AddActor(actor);
-  scene.Render();
+  auto actor = scene.Show(sphere);
 
   int starts = 0, picks = 0, ends = 0;
   vtkNew<vtkCallbackCommand> counter;
@@ -580,9 +582,7 @@ TEST_F(SDFPicker, UnboundedPlane)
       both->AddChild(SphereScene(0.5));
       sdf = both;
     }
-    auto actor = SDFActor(sdf);
-    scene.Renderer->AddActor(actor);
-    scene.Render();
+    auto actor = scene.Show(sdf);
     int hits = 0, wrong = 0;
     double positionError = 0.0, normalError = 0.0;
     for (double x : { 10.0, 60.0, 140.0, 190.0 })
@@ -646,9 +646,7 @@ TEST_F(SDFPicker, MapperTime)
   sphere->SetCenter(0.0, 0.0, 0.0);
   ASSERT_TRUE(sphere->SetParameterExpression("radius", 0, "0.5 + 0.25 * t"));
   vtkSDFMapper* mapper = nullptr;
-  auto actor = SDFActor(sphere, &mapper);
-  scene.Renderer->AddActor(actor);
-  scene.Render();
+  auto actor = scene.Show(sphere, &mapper);
   ASSERT_EQ(scene.Pick(100.0, 100.0), 1);
   EXPECT_NEAR(scene.Picker->GetPickPosition()[2], 0.5, 1e-4);
   mapper->SetTime(2.0);
@@ -677,9 +675,7 @@ TEST_F(SDFPicker, LeafOfUnionAndDifference)
     both->SetOperationToUnion();
     both->AddChild(box);
     both->AddChild(moved);
-    auto actor = SDFActor(both);
-    scene.Renderer->AddActor(actor);
-    scene.Render();
+    auto actor = scene.Show(both);
     const vtkMTimeType before = both->GetMTime();
 
     ASSERT_EQ(scene.PickAt(-0.7, 0.1, 0.35), 1);
@@ -712,9 +708,7 @@ TEST_F(SDFPicker, LeafOfUnionAndDifference)
     cut->SetOperationToDifference();
     cut->AddChild(box);
     cut->AddChild(ball);
-    auto actor = SDFActor(cut);
-    scene.Renderer->AddActor(actor);
-    scene.Render();
+    auto actor = scene.Show(cut);
 
     ASSERT_EQ(scene.PickAt(0.0, 0.0, 0.3), 1);
     EXPECT_EQ(scene.Picker->GetLeafNode(), ball.Get());
@@ -731,9 +725,7 @@ TEST_F(SDFPicker, LeafOfUnionAndDifference)
     Scene scene;
     auto twist = TwistScene();
     vtkSDFNode* rounded = twist->GetChild(0);
-    auto actor = SDFActor(twist);
-    scene.Renderer->AddActor(actor);
-    scene.Render();
+    auto actor = scene.Show(twist);
     int hits = 0;
     for (double x : { 85.0, 100.0, 112.0 })
     {
@@ -763,9 +755,7 @@ TEST_F(SDFPicker, Pick3DRay)
 {
   Scene scene;
   auto sphere = SphereScene(1.0);
-  auto actor = SDFActor(sphere);
-  scene.Renderer->AddActor(actor);
-  scene.Render();
+  auto actor = scene.Show(sphere);
   double origin[3] = { 0.3, 0.2, 4.0 };
   double orientation[4] = { 0.0, 0.0, 0.0, 1.0 }; // no rotation: along -z
   ASSERT_EQ(scene.Picker->Pick3DRay(origin, orientation, scene.Renderer), 1);

@@ -236,6 +236,42 @@ class RenderTest(unittest.TestCase):
         derived = np.linalg.norm(CAMERA["position"]) * math.tan(math.radians(15.0))
         self.check_depth_image(vti, CAMERA, (61, 61), parallel_scale=derived)
 
+    def test_coloring_steps_takes_its_own_range(self):
+        # A scene coloured "solid" with scalarRange [0, 1]: --coloring steps must not map
+        # every pixel (all take at least one step) to the top of the colour map.
+        scene = write_scene(os.path.join(OUT, "solid.json"), {
+            "sdf": {"type": "sphere", "radius": 1},
+            "coloring": {"mode": "solid", "scalarRange": [0, 1]},
+            "camera": {"position": [0, 0, 5], "focalPoint": [0, 0, 0]}})
+
+        def interior_colours(*extra):
+            png = os.path.join(OUT, "steps.png")
+            vti = os.path.join(OUT, "steps.vti")
+            res = run("render", scene, "--size", "80", "80", "--coloring", "steps", "--out", png,
+                      "--depth", vti, *extra)
+            self.assertEqual(res.returncode, 0, res.stderr)
+            covered = read_depth(vti) < 1.0
+            inner = covered[1:-1, 1:-1].copy()
+            for dj in range(3):
+                for di in range(3):
+                    inner &= covered[dj:dj + 78, di:di + 78]
+            self.assertGreater(inner.sum(), 500)
+            return read_png(png)[1:-1, 1:-1, :3][inner].astype(int)
+
+        # The top of VTK's default colour map is pure blue (shaded by the light).
+        def top_share(colours):
+            return ((colours[:, 0] < 10) & (colours[:, 1] < 10) & (colours[:, 2] > 60)).mean()
+
+        own = interior_colours()
+        self.assertLess(top_share(own), 0.5)
+        self.assertGreater(top_share(interior_colours("--color-range", "0", "1")), 0.9)
+        # --color-range maps the same steps differently.
+        narrow = interior_colours("--color-range", "0", "8")
+        self.assertGreater(abs(narrow - own).max(axis=1).mean(), 8.0)
+        res = run("render", scene, "--color-range", "5", "1", "--out", os.path.join(OUT, "x.png"))
+        self.assertNotEqual(res.returncode, 0)
+        self.assertIn("--color-range", res.stderr)
+
     def test_bad_inputs(self):
         bad = os.path.join(OUT, "bad.json")
         with open(bad, "w") as f:
