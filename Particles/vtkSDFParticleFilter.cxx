@@ -71,7 +71,7 @@ struct RestoreTime
 };
 
 // One point and one vertex per ball, with "Velocity", "Radius" (the active scalars) and "Id".
-void FillOutput(const State& state, vtkPolyData* output)
+void FillOutput(const State& state, vtkIdType firstId, vtkPolyData* output)
 {
   const vtkIdType n = state.GetNumberOfBalls();
   vtkNew<vtkPoints> points;
@@ -110,7 +110,7 @@ void FillOutput(const State& state, vtkPolyData* output)
           uvw[3 * i + c] = vs[4 * i + c];
         }
         rad[i] = pr[4 * i + 3];
-        id[i] = i;
+        id[i] = firstId + i;
         off[i] = i;
         conn[i] = i;
       }
@@ -142,10 +142,13 @@ struct vtkSDFParticleFilter::Internals
   int LastRequestedStep = 0;
   std::vector<float> LastPackedValues; // the SDF of the last step computed
   vtkSDFNode* LastSDF = nullptr;       // (compared, never dereferenced)
-  bool ReportedEmptyPiece = false;     // the log line of pieces > 0 is written once
+  vtkIdType FirstBall = 0;             // the global index of this piece's first ball
 
-  /** Pieces > 0 are empty: true (output emptied) when outInfo asks for one. */
-  bool EmptyPiece(vtkInformation* outInfo, vtkPolyData* output);
+  /** The piece outInfo asks for (piece, pieces); 0 of 1 without a request. */
+  static void RequestedPiece(vtkInformation* outInfo, int& piece, int& pieces);
+
+  /** Keeps this piece's share of the balls of state: a contiguous run of about n / pieces. */
+  void KeepShare(State& state, int piece, int pieces);
 
   /** The SDF port 0 carries (nullptr when none); false with an error when it is invalid. */
   bool ReadInputSDF(vtkSDFParticleFilter* self, vtkInformationVector* port, vtkSDFNode*& sdf);
@@ -326,8 +329,8 @@ int vtkSDFParticleFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // The seeds and the SDF source give the initial state only: ask them for their first
-  // time, not for the simulation's, and for all of their data: piece 0 runs the whole
-  // simulation (see RequestData).
+  // time, not for the simulation's, and for all of their data: every piece builds the
+  // whole initial state and simulates its share of it (see KeepShare).
   for (int port = 0; port < 2; ++port)
   {
     for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
@@ -351,25 +354,40 @@ int vtkSDFParticleFilter::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
-bool vtkSDFParticleFilter::Internals::EmptyPiece(vtkInformation* outInfo, vtkPolyData* output)
+void vtkSDFParticleFilter::Internals::RequestedPiece(
+  vtkInformation* outInfo, int& piece, int& pieces)
 {
-  // Balls are not split across pieces (MPI ranks): piece 0 simulates all of them and
-  // the other pieces are empty, so the gathered output is the one-piece output.
-  if (!outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) ||
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) <= 0)
+  piece = 0;
+  pieces = 1;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
   {
-    return false;
+    pieces = std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
+    piece =
+      std::min(std::max(0, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())),
+        pieces - 1);
   }
-  output->Initialize();
-  if (!this->ReportedEmptyPiece)
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFParticleFilter::Internals::KeepShare(State& state, int piece, int pieces)
+{
+  // Balls do not interact, so a piece simulates its run of the initial order (the
+  // emitter's Z curve: neighbours in space) and gives the same balls, bit for bit, as
+  // the whole simulation does.
+  const vtkIdType n = state.GetNumberOfBalls();
+  const vtkIdType first = n * piece / pieces;
+  const vtkIdType last = n * (piece + 1) / pieces;
+  this->FirstBall = first;
+  if (pieces == 1)
   {
-    vtkLog(INFO,
-      "vtkSDFParticleFilter: piece "
-        << outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-        << " is empty; all balls are simulated on piece 0 (rank 0)");
-    this->ReportedEmptyPiece = true;
+    return;
   }
-  return true;
+  for (std::vector<float>* v : { &state.PositionRadius, &state.VelocitySpare })
+  {
+    v->erase(v->begin() + 4 * last, v->end());
+    v->erase(v->begin(), v->begin() + 4 * first);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -635,10 +653,9 @@ int vtkSDFParticleFilter::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
   vtkPointSet* seeds = vtkPointSet::GetData(inputVector[1], 0);
-  if (in.EmptyPiece(outInfo, output))
-  {
-    return 1;
-  }
+  int piece = 0;
+  int pieces = 1;
+  Internals::RequestedPiece(outInfo, piece, pieces);
 
   // The SDF: SetSDF, else the one port 0 carries.
   vtkSDFNode* sdf = this->SDF;
@@ -666,7 +683,8 @@ int vtkSDFParticleFilter::RequestData(
   }
 
   // Restart when anything the simulation depends on changed.
-  const std::string signature = Internals::MakeSignature(this, seeds, sdf);
+  const std::string signature = Internals::MakeSignature(this, seeds, sdf) + " piece " +
+    std::to_string(piece) + "/" + std::to_string(pieces);
   if (signature != in.Signature)
   {
     in.Checkpoints.clear();
@@ -686,18 +704,25 @@ int vtkSDFParticleFilter::RequestData(
     {
       return 0;
     }
+    in.KeepShare(initial, piece, pieces);
     in.Checkpoints[0] = std::move(initial);
     in.Signature = signature;
     this->CurrentStep = 0;
     in.Loaded = nullptr;
   }
 
+  if (pieces > 1 && in.Checkpoints[0].GetNumberOfBalls() == 0)
+  {
+    output->Initialize(); // more pieces than balls
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), 0.0);
+    return 1;
+  }
   vtkSDFParticleSimulator* sim = in.ChooseSimulator(this, in.Checkpoints[0].GetNumberOfBalls());
   if (!sim || !in.Advance(this, sim, sdf, in.RequestedStep(this, outInfo), animate))
   {
     return 0;
   }
-  FillOutput(in.Current, output);
+  FillOutput(in.Current, in.FirstBall, output);
   output->GetInformation()->Set(
     vtkDataObject::DATA_TIME_STEP(), static_cast<double>(this->CurrentStep) * this->TimeStep);
   return 1;

@@ -40,10 +40,13 @@
  * itself. At most GL_MAX_TEXTURE_SIZE^2 balls (MaximumTextureSize lowers the limit).
  * UseGPU off: the CPU reference, multithreaded with vtkSMPTools.
  *
- * Pieces (MPI ranks under pvbatch or pvserver): the balls are not split. Piece 0
- * simulates all of them from the whole seeds and SDF; every other piece outputs an
- * empty vtkPolyData (and says so once in the log), so the gathered output of N ranks
- * is the one-rank output (Testing/ParaView/test_particles.py under mpiexec).
+ * Pieces (MPI ranks under pvbatch or pvserver): balls do not interact, so each of N
+ * pieces builds the whole initial state from the seeds or the emitter and simulates its
+ * own contiguous run of about 1/N of the balls (in the emitter's order, which follows a
+ * Z curve through space); its "Id"s are the balls' global indices. The union of the
+ * pieces is the one-piece output, on the CPU path bit for bit
+ * (TestSDFParticleFilter.PiecesTogetherAreTheWholeRun, Testing/ParaView/test_particles.py
+ * under mpiexec -np 2 and 4). A piece beyond the number of balls is empty.
  *
  * Bad input (no balls, non-finite positions or velocities, non-positive radii, time step
  * or sub-steps, too many balls) makes RequestData fail with an error naming it.

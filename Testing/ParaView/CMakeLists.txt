@@ -88,7 +88,7 @@ endif ()
 # Distributed sampling, meshing and OpenVDB export: a one-rank run checks and saves its
 # results (fixtures), the 2- and 4-rank runs check that each rank computed a piece and
 # that the gathered results equal the saved ones exactly. The particle filter the same
-# way (rank 0 simulates every ball).
+# way (each rank simulates its share of the balls).
 set(_pv_ref "${_pv_dir}/mpi-reference")
 find_program(SDFTRACE_VDB_PRINT vdb_print)
 set(_vdb_print_arg)
@@ -135,13 +135,15 @@ if (SDFTRACE_MPIEXEC)
   set_tests_properties(sdftrace.paraview.mpi.job PROPERTIES
     LABELS "paraview;mpi" TIMEOUT 300 PROCESSORS 2 PASS_REGULAR_EXPRESSION "checked: 2 ranks")
   if (SDFTRACE_ENABLE_PARTICLES)
-    add_test(NAME sdftrace.paraview.particles.np2
-      COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-        "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
-        "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
-        --reference-dir "${_pv_ref}" --ranks 2)
-    set_tests_properties(sdftrace.paraview.particles.np2 PROPERTIES
-      LABELS "paraview;mpi" TIMEOUT 600 PROCESSORS 2
-      FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
+    foreach (_np IN ITEMS 2 4)
+      add_test(NAME sdftrace.paraview.particles.np${_np}
+        COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${_np}
+          "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_particles.py" ${_pv_args}
+          --reference-dir "${_pv_ref}" --ranks ${_np})
+      set_tests_properties(sdftrace.paraview.particles.np${_np} PROPERTIES
+        LABELS "paraview;mpi" TIMEOUT 600 PROCESSORS 2
+        FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
+    endforeach ()
   endif ()
 endif ()

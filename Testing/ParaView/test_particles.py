@@ -2,8 +2,9 @@
 animation; after a few steps the balls carry Velocity, Radius and Id, have fallen, and
 none has sunk into the SDF (the distance at each centre, probed from an SDF Sample of the
 scene, stays positive). The CPU path's state after the steps is saved as a fixture
-(--write-reference) or, under mpiexec -np N, compared with it: rank 0 simulates every
-ball, the other ranks output nothing, and the gathered balls equal the one-rank balls.
+(--write-reference) or, under mpiexec -np N, compared with it: each rank simulates its
+share of the balls (about 1/N) and the balls of all ranks together equal the one-rank
+balls, bit for bit.
 """
 import argparse
 import os
@@ -54,6 +55,18 @@ def arrays(polydata):
     return out
 
 
+def merged(parts):
+    """The ranks' pieces as one polydata."""
+    if len(parts) == 1:
+        return parts[0]
+    from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+    append = vtkAppendPolyData()
+    for q in parts:
+        append.AddInputData(q)
+    append.Update()
+    return append.GetOutput()
+
+
 def run(proxy):
     """The balls at step 0 and at step STEPS (all ranks' pieces checked)."""
     times = list(proxy.TimestepValues)
@@ -67,9 +80,9 @@ def run(proxy):
         parts = M.pieces(proxy, ranks)
         counts = [q.GetNumberOfPoints() for q in parts]
         print("t = %g: balls per rank %s" % (t, counts))
-        T.check(counts[0] == BALLS, "rank 0 has %d balls, expected %d" % (counts[0], BALLS))
-        T.check(all(n == 0 for n in counts[1:]), "ranks above 0 are not empty: %s" % counts)
-        states.append(parts[0])
+        T.check(sum(counts) == BALLS, "%d balls on the ranks, expected %d" % (sum(counts), BALLS))
+        T.check(all(abs(n - BALLS / ranks) <= 1 for n in counts), "uneven shares: %s" % counts)
+        states.append(merged(parts))
     return states
 
 

@@ -12,6 +12,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -85,6 +86,52 @@ TEST_P(BothPaths, OutputHasPointsVerticesAndArrays)
     EXPECT_FLOAT_EQ(b.P[i], static_cast<float>(s.P[i]));
     EXPECT_FLOAT_EQ(b.V[i], static_cast<float>(s.V[i]));
   }
+}
+
+//------------------------------------------------------------------------------
+// Pieces (MPI ranks): each simulates its own run of the balls; together they are the
+// whole run, every ball once, with its global Id, on the CPU path bit for bit.
+TEST_P(BothPaths, PiecesTogetherAreTheWholeRun)
+{
+  const int steps = 12;
+  auto whole = MakeFilter(SphereOnFloorScene(), this->GPU());
+  whole->SetSeedsData(DropSeeds(101, 0.03).ToPolyData());
+  Balls all = StepTo(whole, steps);
+  ASSERT_EQ(all.Size(), 101u);
+  const float tolerance = this->GPU() ? 1e-6f : 0.0f;
+  for (int pieces : { 2, 3, 4 })
+  {
+    std::vector<int> seen(all.Size(), 0);
+    for (int piece = 0; piece < pieces; ++piece)
+    {
+      auto f = MakeFilter(SphereOnFloorScene(), this->GPU());
+      f->SetSeedsData(DropSeeds(101, 0.03).ToPolyData());
+      ASSERT_TRUE(f->UpdateTimeStep(steps * f->GetTimeStep(), piece, pieces));
+      Balls b = Read(f);
+      EXPECT_NEAR(static_cast<double>(b.Size()), 101.0 / pieces, 1.0) << piece << "/" << pieces;
+      EXPECT_EQ(b.Time, all.Time);
+      for (size_t i = 0; i < b.Size(); ++i)
+      {
+        const auto id = static_cast<size_t>(b.Id[i]);
+        ASSERT_LT(id, all.Size());
+        ++seen[id];
+        for (int c = 0; c < 3; ++c)
+        {
+          ASSERT_NEAR(b.P[3 * i + c], all.P[3 * id + c], tolerance) << "ball " << id;
+          ASSERT_NEAR(b.V[3 * i + c], all.V[3 * id + c], tolerance) << "ball " << id;
+        }
+        ASSERT_EQ(b.R[i], all.R[id]);
+      }
+    }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(all.Size())) << pieces;
+  }
+  // More pieces than balls: the pieces past the balls are empty, not errors.
+  auto few = MakeFilter(SphereOnFloorScene(), this->GPU());
+  few->SetSeedsData(DropSeeds(2, 0.03).ToPolyData());
+  ASSERT_TRUE(few->UpdateTimeStep(0.0, 0, 4));
+  EXPECT_EQ(few->GetOutput()->GetNumberOfPoints(), 0);
+  ASSERT_TRUE(few->UpdateTimeStep(0.0, 3, 4));
+  EXPECT_EQ(few->GetOutput()->GetNumberOfPoints(), 1);
 }
 
 //------------------------------------------------------------------------------

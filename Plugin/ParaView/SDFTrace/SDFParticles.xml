@@ -1,7 +1,7 @@
 <!-- Balls simulated against an SDF (SDFTrace::Particles' vtkSDFParticleFilter: the SDF on
      port 0, the optional seeds on port 1). The output advertises its time steps,
-     so ParaView's animation steps the simulation. Under MPI rank 0 simulates every ball
-     and the other ranks output nothing. -->
+     so ParaView's animation steps the simulation. Under MPI each rank simulates its share
+     of the balls. -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="SDFParticles" class="vtkSDFParticleFilter" label="SDF Particles">
@@ -11,8 +11,8 @@
         Radius and Id. Without seed points the emitter places Number Of Particles balls
         in the emitter box (or ball). Time steps 0, Time Step, 2 Time Step, ... are
         advertised to the animation; going back in time restarts from a checkpoint.
-        Under MPI (pvbatch, pvserver) rank 0 simulates all balls; the other ranks'
-        outputs are empty.
+        Under MPI (pvbatch, pvserver) each rank simulates its share of the balls
+        (about 1/N of them); together they are the one-rank balls.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
