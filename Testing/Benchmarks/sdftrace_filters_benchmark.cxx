@@ -5,32 +5,40 @@
 //
 // On the embedded default scene's SDF at time T (default 0), over its padded bounds:
 // - sampling N^3 points: vtkSampleFunction (float output, normals off: the VTK way,
-//   one virtual EvaluateFunction(double*) per point, single-threaded) against
-//   vtkSDFSampler (vtkSMPTools, float Evaluate), dense and narrow band (3 voxels);
+//   one virtual EvaluateFunction(double*) per point) on the global vtkSMPTools backend
+//   (Debian's default: Sequential) and on the threads the SDFTrace filters use, against
+//   vtkSDFSampler (vtkSMPTools, float Evaluate), dense and narrow band (3 voxels); and
+//   VTK's own functions (vtkSphere, vtkImplicitBoolean of 8 vtkSpheres) through
+//   vtkSampleFunction against the same SDFs as nodes through vtkSDFSampler;
 // - meshing at each size: dense (vtkSDFSampler + vtkFlyingEdges3D) against the sparse
-//   vtkSDFMesher (narrow-band blocks only), and at the sampling size also
+//   vtkSDFMesher (narrow-band blocks only; with normals and point merging off as flying
+//   edges, and with the class defaults), and at the sampling size also
 //   vtkSampleFunction + vtkFlyingEdges3D.
 // Every measurement runs in a child process of its own (fork), so its peak memory is its
 // own: "peak MiB" is the growth of the resident set, getrusage's ru_maxrss at the end less
 // the resident size at the start of the child. "buffer MiB" is the largest grid buffer the
 // method holds (the sampled image; for the sparse mesher, its runs' images). Times are
-// wall-clock, the best of --repeat runs. Prints a Markdown table.
+// wall-clock and CPU (user + system, all threads), the best of --repeat runs. Prints a
+// Markdown table.
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
+#include "vtkImplicitBoolean.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFDefaultScene.h"
 #include "vtkSDFMesher.h"
 #include "vtkSDFNode.h"
 #include "vtkSDFSampler.h"
 #include "vtkSDFScene.h"
+#include "vtkSDFSphere.h"
 #include "vtkSMPTools.h"
 #include "vtkSampleFunction.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphere.h"
 
 #ifdef SDFTRACE_HAVE_OPENVDB
 #include "vtkSDFOpenVDBWriter.h"
-#include "vtkSDFSphere.h"
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #endif
@@ -47,6 +55,7 @@
 
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 namespace
@@ -78,6 +87,15 @@ vtkSmartPointer<Filter> OnGrid(vtkSDFNode* sdf, const double b[6], int n)
   filter->SetModelBounds(b);
   filter->SetSampleDimensions(n, n, n);
   return filter;
+}
+
+// CPU time of the calling thread in ms: per-point costs that a shared machine's load
+// does not inflate.
+double ThreadCpuMs()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 double ResidentMiB()
@@ -167,6 +185,43 @@ std::vector<int> ParseList(const char* s)
 }
 
 const double MiB = 1024.0 * 1024.0;
+// VTK's own implicit functions against the same SDFs as nodes, sampled on the same
+// grid with the same threads: a sphere (vtkSphere / vtkSDFSphere) and a union of eight
+// spheres (vtkImplicitBoolean / vtkSDFBoolean).
+template <class VTKJob, class OurJob, class Row>
+void VTKOwnFunctionRows(int repeat, int n, VTKJob vtkSampleOf, OurJob ourSampleOf, Row row)
+{
+  vtkNew<vtkSphere> sphere;
+  sphere->SetRadius(3.0);
+  vtkNew<vtkSDFSphere> sdfSphere;
+  sdfSphere->SetRadius(3.0);
+  vtkNew<vtkImplicitBoolean> vtkUnion;
+  vtkUnion->SetOperationTypeToUnion();
+  vtkNew<vtkSDFBoolean> sdfUnion;
+  sdfUnion->SetOperationToUnion();
+  for (int k = 0; k < 8; ++k)
+  {
+    const double c[3] = { 4.0 * (k & 1) - 2.0, 8.0 * ((k >> 1) & 1) - 4.0, 4.0 * (k >> 2) - 2.0 };
+    vtkNew<vtkSphere> s;
+    s->SetCenter(c[0], c[1], c[2]);
+    s->SetRadius(1.5);
+    vtkUnion->AddFunction(s);
+    vtkNew<vtkSDFSphere> t;
+    t->SetCenter(c[0], c[1], c[2]);
+    t->SetRadius(1.5);
+    sdfUnion->AddChild(t);
+  }
+  const Result vtkOne = Best(repeat, vtkSampleOf(sphere, n, false, true));
+  row("sampling", n, "vtkSampleFunction of vtkSphere, the filters' threads", vtkOne, Result());
+  row("sampling", n, "vtkSDFSampler of vtkSDFSphere",
+    Best(repeat, ourSampleOf(sdfSphere, n, false)), vtkOne);
+  const Result vtkEight = Best(repeat, vtkSampleOf(vtkUnion, n, false, true));
+  row("sampling", n, "vtkSampleFunction of vtkImplicitBoolean (8 vtkSpheres), the filters' threads",
+    vtkEight, Result());
+  row("sampling", n, "vtkSDFSampler of vtkSDFBoolean (8 vtkSDFSpheres)",
+    Best(repeat, ourSampleOf(sdfUnion, n, false)), vtkEight);
+}
+
 }
 
 int main(int argc, char** argv)
@@ -247,33 +302,37 @@ int main(int argc, char** argv)
     }
   };
 
-  auto vtkSample = [&](int n, bool contour)
+  // vtkSampleFunction (+ vtkFlyingEdges3D) of f; with sameThreads on the threads the
+  // SDFTrace filters use (both are vtkSMPTools algorithms), else on the global backend.
+  auto vtkSampleOf = [&](vtkImplicitFunction* f, int n, bool contour, bool sameThreads)
   {
-    return [&, n, contour]()
+    return [&, f, n, contour, sameThreads]()
     {
       Result r;
       double b[6];
       bounds(n, b);
       const double t0 = Now();
       vtkNew<vtkSampleFunction> sample;
-      sample->SetImplicitFunction(sdf);
+      sample->SetImplicitFunction(f);
       sample->SetModelBounds(b);
       sample->SetSampleDimensions(n, n, n);
       sample->SetOutputScalarTypeToFloat();
       sample->ComputeNormalsOff();
       vtkNew<vtkFlyingEdges3D> fe;
-      if (contour)
+      fe->SetInputConnection(sample->GetOutputPort());
+      fe->SetValue(0, 0.0);
+      fe->ComputeNormalsOff();
+      vtkAlgorithm* last = contour ? static_cast<vtkAlgorithm*>(fe) : sample;
+      if (sameThreads)
       {
-        fe->SetInputConnection(sample->GetOutputPort());
-        fe->SetValue(0, 0.0);
-        fe->ComputeNormalsOff();
-        fe->Update();
-        r.Triangles = fe->GetOutput()->GetNumberOfPolys();
+        vtkSMPTools::LocalScope(vtkSMPTools::Config{ 0, vtkSDFSampler::GetSMPBackend(), false },
+          [&]() { last->Update(); });
       }
       else
       {
-        sample->Update();
+        last->Update();
       }
+      r.Triangles = contour ? fe->GetOutput()->GetNumberOfPolys() : -1;
       r.Ms = Now() - t0;
       r.BufferMiB = sample->GetOutput()->GetNumberOfPoints() * 4.0 / MiB;
       r.Evaluations = sample->GetOutput()->GetNumberOfPoints();
@@ -281,16 +340,17 @@ int main(int argc, char** argv)
       return r;
     };
   };
+  auto vtkSample = [&](int n, bool contour) { return vtkSampleOf(sdf, n, contour, false); };
 
-  auto ourSample = [&](int n, bool band)
+  auto ourSampleOf = [&](vtkSDFNode* node, int n, bool band)
   {
-    return [&, n, band]()
+    return [&, node, n, band]()
     {
       Result r;
       double b[6];
       bounds(n, b);
       const double t0 = Now();
-      vtkSmartPointer<vtkSDFSampler> sampler = OnGrid<vtkSDFSampler>(sdf, b, n);
+      vtkSmartPointer<vtkSDFSampler> sampler = OnGrid<vtkSDFSampler>(node, b, n);
       sampler->SetNarrowBand(band);
       sampler->Update();
       r.Ms = Now() - t0;
@@ -303,10 +363,14 @@ int main(int argc, char** argv)
       return r;
     };
   };
+  auto ourSample = [&](int n, bool band) { return ourSampleOf(sdf, n, band); };
 
-  auto ourMesh = [&](int n, bool sparse)
+  // With asFlyingEdges, normals and point merging off, as vtkFlyingEdges3D above (which
+  // computes no normals and whose points are unique by construction); else the class
+  // defaults (normals on, the sparse seams' duplicate points merged).
+  auto ourMesh = [&](int n, bool sparse, bool asFlyingEdges = true)
   {
-    return [&, n, sparse]()
+    return [&, n, sparse, asFlyingEdges]()
     {
       Result r;
       double b[6];
@@ -314,8 +378,11 @@ int main(int argc, char** argv)
       const double t0 = Now();
       vtkSmartPointer<vtkSDFMesher> mesher = OnGrid<vtkSDFMesher>(sdf, b, n);
       mesher->SetSparse(sparse);
-      mesher->ComputeNormalsOff(); // flying edges computes none either
-      mesher->MergePointsOff();    // nor merges; the sparse seams' duplicates stay
+      if (asFlyingEdges)
+      {
+        mesher->ComputeNormalsOff();
+        mesher->MergePointsOff();
+      }
       mesher->Update();
       r.Ms = Now() - t0;
       r.Triangles = mesher->GetOutput()->GetNumberOfPolys();
@@ -358,25 +425,28 @@ int main(int argc, char** argv)
     vtkSMPTools::GetBackend(), env ? env : "(unset)", vtkSDFSampler::GetSMPBackend(),
     vtkSDFSampler::GetSMPNumberOfThreads());
   std::printf("SDF: the default scene at t = %g (Lipschitz %.3f)\n\n", time, sdf->GetLipschitz());
-  auto row = [](const char* task, int n, const char* method, const Result& r, double baseMs)
+  // A row; base is the row this one is compared with (none: it is a base row itself).
+  auto row = [](const char* task, int n, const char* method, const Result& r, const Result& base)
   {
     if (!r.Ok)
     {
-      std::printf("| %s | %d^3 | %s | failed | | | | | | |\n", task, n, method);
+      std::printf("| %s | %d^3 | %s | failed | | | | | | | |\n", task, n, method);
       return;
     }
     char speed[32] = "1.0x (base)";
-    if (baseMs > 0.0)
+    char cpuSpeed[32] = "1.0x (base)";
+    if (base.Ok)
     {
-      std::snprintf(speed, sizeof(speed), "%.1fx", baseMs / r.Ms);
+      std::snprintf(speed, sizeof(speed), "%.1fx", base.Ms / r.Ms);
+      std::snprintf(cpuSpeed, sizeof(cpuSpeed), "%.1fx", base.CpuMs / r.CpuMs);
     }
     char tris[32] = "-";
     if (r.Triangles >= 0)
     {
       std::snprintf(tris, sizeof(tris), "%lld", r.Triangles);
     }
-    std::printf("| %s | %d^3 | %s | %.0f | %s | %.0f | %.0f | %.1f | %lld | %s |\n", task, n,
-      method, r.Ms, speed, r.CpuMs, r.PeakMiB, r.BufferMiB, r.Evaluations, tris);
+    std::printf("| %s | %d^3 | %s | %.0f | %s | %.0f | %s | %.0f | %.1f | %lld | %s |\n", task, n,
+      method, r.Ms, speed, r.CpuMs, cpuSpeed, r.PeakMiB, r.BufferMiB, r.Evaluations, tris);
     std::fflush(stdout);
   };
 
@@ -401,10 +471,10 @@ int main(int argc, char** argv)
     double sum = 0.0;
     auto perPoint = [&](auto&& evaluate)
     {
-      const double t0 = Now();
+      const double t0 = ThreadCpuMs();
       evaluate();
       sum += values[points.size() / 2];
-      return 1e6 * (Now() - t0) / static_cast<double>(points.size());
+      return 1e6 * (ThreadCpuMs() - t0) / static_cast<double>(points.size());
     };
     const double virtualNs = perPoint(
       [&]()
@@ -426,31 +496,42 @@ int main(int argc, char** argv)
     const double batchNs =
       perPoint([&]() { sdf->EvaluateMany(points.data(), values.data(), points.size()); });
     evaluateNs = scalarNs;
-    std::printf("Evaluation of the SDF, one thread, ns per point: vtkImplicitFunction::"
+    std::printf("Evaluation of the SDF, one thread, ns of CPU per point: vtkImplicitFunction::"
                 "FunctionValue %.1f, Evaluate %.1f, EvaluateMany (batches of %d) %.1f "
                 "(checksum %g)\n\n",
       virtualNs, scalarNs, batchNs, vtkSDFNode::MaximumBatchSize, sum);
   }
 
-  std::printf("| task | grid | method | wall ms | speed-up | CPU ms | peak MiB | buffer MiB | "
-              "evaluations | triangles |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| task | grid | method | wall ms | speed-up | CPU ms | CPU speed-up | peak MiB | "
+              "buffer MiB | evaluations | triangles |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
 
   // Sampling.
   Result base;
   if (withVTK)
   {
     base = Best(repeat, vtkSample(sampleSize, false));
-    row("sampling", sampleSize, "vtkSampleFunction (float, no normals)", base, 0.0);
+    row("sampling", sampleSize, "vtkSampleFunction (float, no normals)", base, Result());
   }
   // What a VTK user pays per point handing the tree to vtkSampleFunction, by CPU time (its
   // threads included), against one thread's Evaluate on random points above.
   const auto vtkPerPoint = [&](const Result& r)
   { return r.Ok && r.Evaluations > 0 ? 1e6 * r.CpuMs / static_cast<double>(r.Evaluations) : 0.0; };
+  Result sameThreads;
+  if (withVTK)
+  {
+    sameThreads = Best(repeat, vtkSampleOf(sdf, sampleSize, false, true));
+    row("sampling", sampleSize, "vtkSampleFunction, the filters' threads", sameThreads, base);
+  }
   const Result dense = Best(repeat, ourSample(sampleSize, false));
-  row("sampling", sampleSize, "vtkSDFSampler", dense, base.Ok ? base.Ms : 0.0);
+  row("sampling", sampleSize, "vtkSDFSampler", dense, sameThreads.Ok ? sameThreads : base);
   const Result band = Best(repeat, ourSample(sampleSize, true));
-  row("sampling", sampleSize, "vtkSDFSampler, narrow band 3 voxels", band, base.Ok ? base.Ms : 0.0);
+  row("sampling", sampleSize, "vtkSDFSampler, narrow band 3 voxels", band,
+    sameThreads.Ok ? sameThreads : base);
+  if (withVTK)
+  {
+    VTKOwnFunctionRows(repeat, sampleSize, vtkSampleOf, ourSampleOf, row);
+  }
 
   // Meshing.
   for (int n : meshSizes)
@@ -459,16 +540,18 @@ int main(int argc, char** argv)
     if (withVTK && n == sampleSize)
     {
       vtkMesh = Best(repeat, vtkSample(n, true));
-      row("meshing", n, "vtkSampleFunction + vtkFlyingEdges3D", vtkMesh, 0.0);
+      row("meshing", n, "vtkSampleFunction + vtkFlyingEdges3D", vtkMesh, Result());
     }
     const Result denseMesh = Best(repeat, ourDenseFE(n));
-    row("meshing", n, "vtkSDFSampler + vtkFlyingEdges3D (dense)", denseMesh, 0.0);
+    row("meshing", n, "vtkSDFSampler + vtkFlyingEdges3D (dense)", denseMesh, Result());
     const Result sparseMesh = Best(repeat, ourMesh(n, true));
-    row("meshing", n, "vtkSDFMesher sparse", sparseMesh, denseMesh.Ok ? denseMesh.Ms : 0.0);
+    row("meshing", n, "vtkSDFMesher sparse, normals and merging off", sparseMesh, denseMesh);
+    const Result defaultMesh = Best(repeat, ourMesh(n, true, false));
+    row("meshing", n, "vtkSDFMesher sparse, class defaults", defaultMesh, denseMesh);
     if (vtkMesh.Ok && sparseMesh.Ok)
     {
       std::printf(
-        "|  |  | (sparse vs vtkSampleFunction + vtkFlyingEdges3D: %.1fx) | | | | | | | |\n",
+        "|  |  | (sparse vs vtkSampleFunction + vtkFlyingEdges3D: %.1fx) | | | | | | | | |\n",
         vtkMesh.Ms / sparseMesh.Ms);
     }
   }
@@ -513,20 +596,21 @@ int main(int argc, char** argv)
       return r;
     };
     const Result ref = Best(repeat, reference);
-    row("level set", 256, "openvdb::tools::createLevelSetSphere", ref, 0.0);
+    row("level set", 256, "openvdb::tools::createLevelSetSphere", ref, Result());
     const Result built = Best(repeat, ours);
     if (built.Ok && ref.Ok)
     {
       std::printf(
         "| level set | 256^3 | vtkSDFOpenVDBWriter (build) | %.0f | %.2fx the time | %.0f "
-        "| %.0f | | %lld | |\n",
-        built.Ms, built.Ms / ref.Ms, built.CpuMs, built.PeakMiB, built.Evaluations);
-      std::printf("|  |  | (active voxels: %s) | | | | | | | |\n",
+        "| %.2fx the time | %.0f | | %lld | |\n",
+        built.Ms, built.Ms / ref.Ms, built.CpuMs, built.CpuMs / ref.CpuMs, built.PeakMiB,
+        built.Evaluations);
+      std::printf("|  |  | (active voxels: %s) | | | | | | | | |\n",
         built.Evaluations == ref.Evaluations ? "identical counts" : "COUNTS DIFFER");
     }
     else
     {
-      row("level set", 256, "vtkSDFOpenVDBWriter (build)", built, ref.Ok ? ref.Ms : 0.0);
+      row("level set", 256, "vtkSDFOpenVDBWriter (build)", built, ref);
     }
   }
 #endif
@@ -537,7 +621,8 @@ int main(int argc, char** argv)
       vtkPerPoint(base), vtkPerPoint(base) / evaluateNs, evaluateNs);
   }
   std::printf(
-    "\nspeed-up: wall-clock ratio to the row marked base. CPU ms: user + system time "
+    "\nspeed-up: wall-clock ratio to the row marked base (for vtkSDFSampler: vtkSampleFunction "
+    "on the filters' threads); CPU speed-up: the same by CPU time. CPU ms: user + system time "
     "of all threads. peak MiB: growth of the resident set of the process that ran the "
     "row (ru_maxrss); buffer MiB: largest grid buffer held. Level-set rows: evaluations = "
     "active voxels.\n");
