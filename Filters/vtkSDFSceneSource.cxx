@@ -14,6 +14,7 @@
 #include "vtkSDFPipelineInput.h"
 #include "vtkSDFScene.h"
 #include "vtkSDFSceneIO.h"
+#include "vtkSDFText.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -58,9 +59,9 @@ void vtkSDFSceneSource::SetSDF(vtkSDFNode* node)
 bool vtkSDFSceneSource::LoadScene()
 {
   std::string text;
-  // Errors of a file's scene name the file.
+  // Errors of a file's scene name the file, in valid UTF-8 (Python gets a str).
   const std::string where = this->SceneText.empty() && this->FileName && *this->FileName
-    ? this->FileName + std::string(": ")
+    ? sdftrace::ValidUTF8(this->FileName) + ": "
     : "";
   if (!this->SceneText.empty())
   {
@@ -134,6 +135,21 @@ bool vtkSDFSceneSource::IsTimeDependent()
 }
 
 //------------------------------------------------------------------------------
+bool vtkSDFSceneSource::GetAdvertisedTimeRange(double range[2])
+{
+  if (!(this->TimeRange[0] <= this->TimeRange[1]))
+  {
+    return false;
+  }
+  // The scene's time is the animation's first frame: the range keeps its length and
+  // starts there, so ParaView opens the scene at the time the command line renders.
+  const double start = this->UseSceneTime ? this->SceneTime : this->TimeRange[0];
+  range[0] = start;
+  range[1] = start + (this->TimeRange[1] - this->TimeRange[0]);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkSDFSceneSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -142,16 +158,16 @@ int vtkSDFSceneSource::RequestInformation(
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   // A failure is reported once, by RequestData.
-  if (this->LoadScene() && this->SDF->IsTimeDependent() && this->TimeRange[0] <= this->TimeRange[1])
+  double range[2];
+  if (this->LoadScene() && this->SDF->IsTimeDependent() && this->GetAdvertisedTimeRange(range))
   {
-    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), this->TimeRange, 2);
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
     if (this->NumberOfTimeSteps > 1)
     {
       std::vector<double> steps(static_cast<size_t>(this->NumberOfTimeSteps));
       for (int i = 0; i < this->NumberOfTimeSteps; ++i)
       {
-        steps[i] = this->TimeRange[0] +
-          (this->TimeRange[1] - this->TimeRange[0]) * i / (this->NumberOfTimeSteps - 1);
+        steps[i] = range[0] + (range[1] - range[0]) * i / (this->NumberOfTimeSteps - 1);
       }
       outInfo->Set(
         vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), this->NumberOfTimeSteps);

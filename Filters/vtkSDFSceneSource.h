@@ -13,11 +13,14 @@
  * vtkSDFFieldData); vtkSDFMapper, ParaView's "SDF Surface" representation and the
  * filters of this module read it. Pieces (UPDATE_PIECE_NUMBER) are slabs of the box.
  *
- * Time: when the SDF depends on time, RequestInformation advertises TIME_RANGE =
- * TimeRange (default [0, 2 pi]) and, with NumberOfTimeSteps > 1, that many evenly
- * spaced TIME_STEPS, so ParaView's animation drives the time. RequestData evaluates
- * the expressions at UPDATE_TIME_STEP when the request has one, else at Time, or at the
- * scene file's "time" when UseSceneTime is on (the default).
+ * Time: when the SDF depends on time, RequestInformation advertises a TIME_RANGE as
+ * long as TimeRange (default [0, 2 pi]) and, with NumberOfTimeSteps > 1, that many
+ * evenly spaced TIME_STEPS, so ParaView's animation drives the time. With UseSceneTime
+ * on (the default) the range starts at the scene file's "time" (0 for a single node):
+ * the animation's first frame is the scene as `sdftrace render` draws it. With it off
+ * the range is TimeRange itself. RequestData evaluates the expressions at
+ * UPDATE_TIME_STEP when the request has one, else at the scene's "time" (UseSceneTime
+ * on) or at Time.
  *
  * An unbounded SDF (e.g. a plane) needs ProxyBounds, the box to output; for a bounded
  * one ProxyBounds, when set, limits the box. Unreadable files and bad JSON are errors
@@ -72,7 +75,10 @@ public:
   ///@}
 
   ///@{
-  /** Time range advertised for a time-dependent SDF (default [0, 2 pi]). */
+  /**
+   * Time range of a time-dependent SDF (default [0, 2 pi]); with UseSceneTime on the
+   * advertised range has its length and starts at the scene's "time".
+   */
   vtkSetVector2Macro(TimeRange, double);
   vtkGetVector2Macro(TimeRange, double);
   /** Time steps advertised across TimeRange; 0 or 1 (the default 0): the range only. */
@@ -97,6 +103,13 @@ public:
 
   /** Whether the current scene depends on time (reads it; false on errors). */
   bool IsTimeDependent();
+
+  /**
+   * The time range RequestInformation advertises for a time-dependent SDF (after the
+   * scene is read): TimeRange, moved to start at the scene's "time" with UseSceneTime
+   * on. False when TimeRange is empty (its end before its start).
+   */
+  bool GetAdvertisedTimeRange(double range[2]);
 
 protected:
   vtkSDFSceneSource();

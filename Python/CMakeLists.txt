@@ -7,3 +7,7 @@ endforeach ()
 configure_file(__init__.py.in "${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}/sdftrace/__init__.py" @ONLY)
 install(FILES "${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}/sdftrace/__init__.py"
   DESTINATION "${SDFTRACE_PYTHON_DESTINATION}/sdftrace")
+# The ParaView helpers (sdftrace.apply_scene_view, sdftrace.show_scene): plain Python,
+# imported from paraview.simple only when called.
+configure_file(paraview_scene.py "${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}/sdftrace/paraview_scene.py" COPYONLY)
+install(FILES paraview_scene.py DESTINATION "${SDFTRACE_PYTHON_DESTINATION}/sdftrace")

@@ -6,7 +6,8 @@ set(classes
   vtkSDFRenderPasses
   vtkSDFSceneShader
   vtkSDFSceneExporter
-  vtkSDFSceneImporter)
+  vtkSDFSceneImporter
+  vtkSDFScenePropsSource)
 
 # The field tables of the scene's world sections, shared by the importer and the exporter.
 set(private_sources

@@ -29,6 +29,7 @@
 #include "vtkSDFNode.h"
 #include "vtkSDFScene.h"
 #include "vtkSDFSceneSections.h"
+#include "vtkSDFText.h"
 #include "vtkSTLReader.h"
 #include "vtkSequencePass.h"
 #include "vtkShadowMapBakerPass.h"
@@ -232,8 +233,9 @@ const char* vtkSDFSceneImporter::GetLastError()
 
 bool vtkSDFSceneImporter::Fail(const std::string& message)
 {
-  this->Internal->LastError = message;
-  vtkErrorMacro(<< message);
+  // File names may hold bytes that are not UTF-8; Python would then get bytes, not a str.
+  this->Internal->LastError = sdftrace::ValidUTF8(message);
+  vtkErrorMacro(<< this->Internal->LastError);
   return false;
 }
 

@@ -84,7 +84,14 @@ public:
    */
   bool ReadScene();
 
-  /** The last error (empty after a success). */
+  /**
+   * Reads the file props' meshes and updates every prop's source, giving each prop actor
+   * its mapper; after ReadScene(). False on a missing file or an unknown mesh format,
+   * with GetLastError(). Read() calls it after ReadScene().
+   */
+  bool LoadPropFiles();
+
+  /** The last error (empty after a success), valid UTF-8. */
   const char* GetLastError();
 
   ///@{
@@ -166,7 +173,6 @@ protected:
   bool ReadSections();
   bool ReadLights(const std::string& text);
   bool ReadProps(const std::string& text);
-  bool LoadPropFiles();
   bool HasTranslucentActor();
 
   std::string FileName;

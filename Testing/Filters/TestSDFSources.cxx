@@ -175,7 +175,9 @@ TEST(SDFSceneSource, FileAndTime)
     EXPECT_NEAR(Eval(node, x, 0.2, -0.1), Eval(scene->GetSDF(), x, 0.2, -0.1), 1e-6);
   }
 
-  // A custom range; a scene without time has no range at all.
+  // A custom range (as given with UseSceneTime off; SceneTimeStartsTheRange covers the
+  // range moved to the scene's time); a scene without time has no range at all.
+  source->UseSceneTimeOff();
   source->SetTimeRange(1, 3);
   source->SetNumberOfTimeSteps(0);
   source->UpdateInformation();
@@ -187,6 +189,30 @@ TEST(SDFSceneSource, FileAndTime)
   source->UpdateInformation();
   EXPECT_FALSE(
     source->GetOutputInformation(0)->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()));
+}
+
+// The scene's "time" starts the advertised range (its length kept) and the time steps;
+// with UseSceneTime off the range is TimeRange itself.
+TEST(SDFSceneSource, SceneTimeStartsTheRange)
+{
+  vtkNew<vtkSDFSceneSource> source;
+  source->SetSceneText(R"J({"sdf": {"type": "sphere", "radius": "1+0.5*sin(t)"}, "time": 1.5})J");
+  source->SetTimeRange(0, 4);
+  source->SetNumberOfTimeSteps(3);
+  source->UpdateInformation();
+  vtkInformation* info = source->GetOutputInformation(0);
+  ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()));
+  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  EXPECT_DOUBLE_EQ(range[0], 1.5);
+  EXPECT_DOUBLE_EQ(range[1], 5.5);
+  ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 3);
+  EXPECT_DOUBLE_EQ(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[0], 1.5);
+  EXPECT_DOUBLE_EQ(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[1], 3.5);
+  source->UseSceneTimeOff();
+  source->UpdateInformation();
+  range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  EXPECT_DOUBLE_EQ(range[0], 0.0);
+  EXPECT_DOUBLE_EQ(range[1], 4.0);
 }
 
 // Without pipeline time: the scene's "time" or, with UseSceneTime off, Time.

@@ -48,6 +48,20 @@ add_test(NAME sdftrace.paraview.render
 set_tests_properties(sdftrace.paraview.render PROPERTIES
   FIXTURES_REQUIRED sdftrace_paraview_reference)
 
+# "SDF Scene" reads a scene as the command line does: the default scene's time starts the
+# animation, and with sdftrace.show_scene (the sdftrace package: PYTHONPATH, so with
+# SDFTRACE_ENABLE_PYTHON) its props, camera, lights and material give the frame of
+# `sdftrace render`.
+if (SDFTRACE_ENABLE_PYTHON)
+  add_test(NAME sdftrace.paraview.scene
+    COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_scene.py" ${_pv_args}
+      --reference "default=${_pv_dir}/reference-default.png")
+  set_tests_properties(sdftrace.paraview.scene PROPERTIES
+    LABELS "paraview" TIMEOUT 300 FIXTURES_REQUIRED sdftrace_paraview_reference
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}")
+endif ()
+
 # One pvbatch script each, sdftrace.paraview.<name> runs test_<name>.py:
 # - state: a saved state with SDF proxies reloads and renders the same frame;
 # - pipeline: sampling, meshing, mesh accuracy and OpenVDB proxies after the SDF Scene
@@ -68,6 +82,24 @@ add_test(NAME sdftrace.paraview.example
   COMMAND "${SDFTRACE_PVPYTHON}" --force-offscreen-rendering
     "${CMAKE_CURRENT_SOURCE_DIR}/test_example.py" --pvbatch "${SDFTRACE_PVBATCH}"
     --plugin "$<TARGET_FILE:SDFTrace>" --out "${_pv_dir}")
+
+# The ParaView GUI itself (`paraview --script=gui_scene.py --exit`): its screenshot of an
+# SDF beside a mesh equals the pvbatch frame of the same script, and the state it saves
+# reloads in pvbatch to that frame (RunParaViewGUI.cmake, test_gui.py).
+find_program(SDFTRACE_PARAVIEW_GUI paraview)
+find_program(SDFTRACE_XVFB_RUN xvfb-run)
+if (SDFTRACE_PARAVIEW_GUI)
+  add_test(NAME sdftrace.paraview.gui
+    COMMAND "${CMAKE_COMMAND}"
+      "-DPARAVIEW=${SDFTRACE_PARAVIEW_GUI}" "-DPVBATCH=${SDFTRACE_PVBATCH}"
+      "-DPLUGIN=$<TARGET_FILE:SDFTrace>" "-DSCENE=${_pv_scene}"
+      "-DTESTS=${CMAKE_CURRENT_SOURCE_DIR}" "-DOUT=${_pv_dir}/gui"
+      "-DXVFB_RUN=${SDFTRACE_XVFB_RUN}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunParaViewGUI.cmake")
+  set_tests_properties(sdftrace.paraview.gui PROPERTIES LABELS "paraview" TIMEOUT 900)
+else ()
+  message(STATUS "SDFTrace: no paraview executable, no GUI test")
+endif ()
 
 set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
   sdftrace.paraview.state sdftrace.paraview.pipeline sdftrace.paraview.level_set

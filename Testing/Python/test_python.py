@@ -133,6 +133,27 @@ class PythonTest(unittest.TestCase):
         self.assertIn(path + ": invalid JSON at byte 23", error)
         self.assertIn("last read: '\"sph\\xE9r'", error)
 
+    def test_importer_error_is_str(self):
+        """A scene file whose name is not UTF-8 gives importer and source errors as str,
+        the name's bytes as \\xNN."""
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(os.fsencode(tmp), b"sc\xe8ne.json")
+            with open(path, "wb") as f:
+                f.write(b'{"sdf": {"type": "sphere"}, "camera": {"viewAngle": 200}}')
+            importer = sdftrace.vtkSDFSceneImporter()
+            importer.SetFileName(path)
+            self.assertFalse(importer.ReadScene())
+            error = importer.GetLastError()
+            source = sdftrace.vtkSDFSceneSource()
+            source.SetFileName(os.path.join(os.fsencode(tmp), b"missing\xe8.json"))
+            source.Update()
+            source_error = source.GetLastError()
+        self.assertIsInstance(error, str)
+        self.assertIn("sc\\xE8ne.json: /camera/viewAngle", error)
+        self.assertIsInstance(source_error, str)
+        self.assertIn("missing\\xE8.json: ", source_error)
+
     def test_import_export(self):
         """A scene file into a render window (vtkImporter) and back (vtkExporter)."""
         import json

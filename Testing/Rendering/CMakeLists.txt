@@ -39,6 +39,7 @@ foreach (_test
     TestSDFMapperShading   # soft shadows and ambient occlusion: none on convex objects
     TestSDFMapperColoring  # distance colouring, time, the scene through the input
     TestSDFSceneImporter   # scene files into a render window and back (importer, exporter)
+    TestSDFScenePropsSource # a scene's props as a multiblock of meshes
     TestSDFPicker          # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
     TestSDFSceneShader)    # vtkSDFSceneShader: what the GPU samples, what is uploaded when
   sdftrace_add_gtest(${_test} SOURCES ${_test}.cxx
@@ -47,3 +48,5 @@ foreach (_test
 endforeach ()
 # The helper's probe draws and reads back with OpenGL itself.
 target_link_libraries(TestSDFSceneShader PRIVATE VTK::glew VTK::opengl)
+# The file-prop case writes its mesh with VTK's XML writer.
+target_link_libraries(TestSDFScenePropsSource PRIVATE VTK::IOXML)

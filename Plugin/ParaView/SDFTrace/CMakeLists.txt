@@ -1,5 +1,6 @@
 # The plugin proper: client-server wrapping of SDFTrace::ParaView (the representation),
-# SDFTrace::Filters (sources, filters, the OpenVDB reader and writer) and
+# SDFTrace::Filters (sources, filters, the OpenVDB reader and writer),
+# SDFTrace::Rendering (SDF Scene Props, the importer's props as data) and
 # SDFTrace::Particles (SDF Particles), and the
 # server-manager XML that makes them proxies. XML documentation is off: it needs Qt's
 # help tools. The OpenVDB proxies are in their own file (SDFOpenVDB.xml, with
@@ -18,7 +19,7 @@ add_custom_command(
 add_custom_target(sdftrace_primitive_proxies_xml DEPENDS "${_sdftrace_primitives_xml}")
 set(_sdftrace_xml SDFSources.xml "${_sdftrace_primitives_xml}" SDFFilters.xml SDFParticles.xml
   SDFRepresentation.xml)
-set(_sdftrace_plugin_modules SDFTrace::ParaView SDFTrace::Filters)
+set(_sdftrace_plugin_modules SDFTrace::ParaView SDFTrace::Filters SDFTrace::Rendering)
 if (SDFTRACE_ENABLE_OPENVDB)
   list(APPEND _sdftrace_xml SDFOpenVDB.xml)
 endif ()

@@ -74,6 +74,8 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="vdb" file_description="OpenVDB level set (SDFTrace)"/>
+        <!-- the image carries its SDF (a grid node): show the traced surface -->
+        <RepresentationType view="RenderView" type="SDF Surface"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -141,7 +141,7 @@
         <TimeStepsInformationHelper/>
         <Documentation>The advertised time steps.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TimeRange" information_only="1">
+      <DoubleVectorProperty name="TimeRange" information_only="1" panel_visibility="default">
         <TimeRangeInformationHelper/>
         <Documentation>The advertised time range.</Documentation>
       </DoubleVectorProperty>

@@ -11,8 +11,8 @@
         (docs/scene-format.md) or a single node. The output is the SDF's box carrying its
         node tree as field data ("SDF", "SDFTime"); show it with the "SDF Surface"
         representation. When the SDF depends on time the source advertises a time range
-        (and, with Number Of Time Steps above 1, time steps), so ParaView's animation
-        drives its expressions.
+        starting at the scene's "time" (and, with Number Of Time Steps above 1, time
+        steps), so ParaView's animation starts there and drives its expressions.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
         animateable="0">
@@ -27,7 +27,10 @@
       </StringVectorProperty>
       <DoubleVectorProperty name="AnimationTimeRange" label="Animation Time Range"
         command="SetTimeRange" number_of_elements="2" default_values="0 6.283185307179586">
-        <Documentation>Time range advertised to the animation for a time-dependent SDF.</Documentation>
+        <Documentation>Time range of a time-dependent SDF. With Use Scene Time on (the
+        default) the range advertised to the animation has this length and starts at the
+        scene file's "time", so the animation opens on the scene as `sdftrace render`
+        draws it; with it off, this range itself.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
         number_of_elements="1" default_values="0">
@@ -37,7 +40,8 @@
       <IntVectorProperty name="UseSceneTime" command="SetUseSceneTime" number_of_elements="1"
         default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Without an animation time, use the scene file's "time".</Documentation>
+        <Documentation>Start the animation's time range at the scene file's "time", and
+        use that time without an animation time.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Time" command="SetTime" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
@@ -48,11 +52,13 @@
         <Documentation>Box output for an unbounded SDF (e.g. a plane), and a limit of a
         bounded one; empty by default.</Documentation>
       </DoubleVectorProperty>
+      <!-- panel_visibility: paraview.simple makes no Python attribute of an
+           information-only property hidden from the panel (except TimestepValues) -->
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper/>
         <Documentation>The advertised time steps.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TimeRange" information_only="1">
+      <DoubleVectorProperty name="TimeRange" information_only="1" panel_visibility="default">
         <TimeRangeInformationHelper/>
         <Documentation>The advertised time range.</Documentation>
       </DoubleVectorProperty>
@@ -60,6 +66,31 @@
         <ShowInMenu category="SDF"/>
         <!-- the output is the SDF's box: show the traced surface, not the box -->
         <RepresentationType view="RenderView" type="SDF Surface"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SDFSceneProps" class="vtkSDFScenePropsSource" label="SDF Scene Props">
+      <Documentation short_help="The props (meshes) of an SDF scene file.">
+        The props of a scene, read as `sdftrace render` reads them (vtkSDFScenePropsSource):
+        a multiblock with one polydata per prop ("plane 0", "sphere 1", ...), each with
+        field data PropColor, PropOpacity and PropType and the point scalars PropRGBA
+        (colour and opacity; shown as they are with Map Scalars off). Scene Text, else
+        File Name, else the embedded default scene, as for SDF Scene. sdftrace.show_scene
+        shows them with their colours beside the SDF.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0">
+        <FileListDomain name="files"/>
+        <Hints><FileChooser extensions="json" file_description="SDFTrace scene files"/></Hints>
+        <Documentation>The scene file (JSON), used when Scene Text is empty.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="SceneText" command="SetSceneText" number_of_elements="1"
+        default_values="">
+        <Hints><Widget type="multi_line"/></Hints>
+        <Documentation>Inline scene JSON; takes precedence over the file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="SDF"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
