@@ -1,5 +1,5 @@
-# pvbatch and pvpython tests of the ParaView plugin (label paraview; the MPI one also
-# mpi). They need an X server for ParaView's (X-only) render windows:
+# pvbatch, pvpython and GUI (`paraview`) tests of the ParaView plugin (label paraview; the
+# MPI ones also mpi). They need an X server for ParaView's (X-only) render windows:
 #   xvfb-run -a -s "-screen 0 1024x768x24" ctest -L paraview --output-on-failure
 # Baselines: Testing/Baselines/ParaView*.png; SDFTRACE_UPDATE_BASELINES=1 rewrites them,
 # a missing one fails.

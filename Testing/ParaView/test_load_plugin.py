@@ -15,7 +15,7 @@ T.load_plugin(args.plugin)
 
 for name in ("SDFScene", "SDFSphere", "SDFBox", "SDFRoundedBox", "SDFTorus", "SDFCapsule",
              "SDFCappedCylinder", "SDFCylinder", "SDFHexPrism", "SDFCone", "SDFEllipsoid", "SDFPlane",
-             "SDFCombine", "SDFTransform"):
+             "SDFCombine", "SDFTransform", "SDFSceneProps"):
     T.check(hasattr(simple, name), "paraview.simple has no %s after LoadPlugin" % name)
 
 # The primitives' sources are generated from their declarations: a primitive's
