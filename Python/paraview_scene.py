@@ -126,10 +126,10 @@ def apply_scene_view(view, source, display=None):
     Renders the view once first: paraview.simple resets the camera on the first render
     of a session, which would undo the scene's camera.
 
-    Returns {"size": [w, h], "time": t, "skipped": [...]}: the scene's render size (set
-    the view's ViewSize or the screenshot's ImageResolution to it for the command line's
-    framing), its time, and what the view cannot take. Raises RuntimeError for a scene
-    the importer refuses."""
+    Returns {"size": [w, h], "time": t, "props": n, "skipped": [...]}: the scene's render
+    size (set the view's ViewSize or the screenshot's ImageResolution to it for the
+    command line's framing), its time, its number of props, and what the view cannot
+    take. Raises RuntimeError for a scene the importer refuses."""
     from paraview import simple
     from . import vtkSDFSceneImporter
     importer = import_scene(source)
@@ -145,24 +145,26 @@ def apply_scene_view(view, source, display=None):
     if display is not None:
         _apply_display(display, importer, skipped)
     return {"size": list(importer.GetRenderWindow().GetSize()),
-            "time": importer.GetScene().GetTime(), "skipped": skipped}
+            "time": importer.GetScene().GetTime(),
+            "props": importer.GetNumberOfPropActors(), "skipped": skipped}
 
 
 def show_scene(source, view=None, props=True):
     """Shows an SDF Scene as `sdftrace render` draws it: the source as SDF Surface with
-    the scene's material, a companion SDF Scene Props source (same file or text) shown
-    with the props' own colours (PropRGBA, unmapped), and apply_scene_view.
+    the scene's world (apply_scene_view) and, when the scene has props and `props` is
+    true, a companion SDF Scene Props source (same file or text) shown with the props'
+    own colours (PropRGBA, unmapped).
     Returns (SDF display, props source or None, props display or None)."""
     from paraview import simple
     view = view or simple.GetActiveViewOrCreate("RenderView")
     display = simple.Show(source, view)
     display.SetRepresentationType("SDF Surface")
+    info = apply_scene_view(view, source, display)
     props_source = props_display = None
-    if props:
+    if props and info["props"] > 0:
         props_source = simple.SDFSceneProps(FileName=source.FileName,
                                             SceneText=source.SceneText)
         props_display = simple.Show(props_source, view)
         simple.ColorBy(props_display, ("POINTS", "PropRGBA"))
         props_display.MapScalars = 0
-    apply_scene_view(view, source, display)
     return display, props_source, props_display

@@ -44,10 +44,9 @@ std::string PropType(vtkActor* actor)
     : "prop";
 }
 
-template <class Array>
 void AddFieldArray(vtkPolyData* mesh, const char* name, const double* values, int count)
 {
-  vtkNew<Array> array;
+  vtkNew<vtkDoubleArray> array;
   array->SetName(name);
   array->SetNumberOfComponents(count);
   array->InsertNextTuple(values);
@@ -63,8 +62,8 @@ vtkSmartPointer<vtkPolyData> PropBlock(
   double color[3];
   actor->GetProperty()->GetColor(color);
   const double opacity = actor->GetProperty()->GetOpacity();
-  AddFieldArray<vtkDoubleArray>(mesh, "PropColor", color, 3);
-  AddFieldArray<vtkDoubleArray>(mesh, "PropOpacity", &opacity, 1);
+  AddFieldArray(mesh, "PropColor", color, 3);
+  AddFieldArray(mesh, "PropOpacity", &opacity, 1);
   vtkNew<vtkStringArray> type;
   type->SetName("PropType");
   type->InsertNextValue(kind);
@@ -93,6 +92,8 @@ vtkSmartPointer<vtkPolyData> PropBlock(
 //------------------------------------------------------------------------------
 vtkSDFScenePropsSource::vtkSDFScenePropsSource()
 {
+  // No CAN_HANDLE_PIECE_REQUEST: the pipeline executes a source without it for piece 0
+  // only, so the props are not repeated on every rank.
   this->SetNumberOfInputPorts(0);
 }
 

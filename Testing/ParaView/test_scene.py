@@ -86,7 +86,8 @@ def render(path):
 
 
 info = sdftrace.apply_scene_view(view, scene, sdf_display)
-T.check(info["size"] == [800, 600] and abs(info["time"] - 0.5) < 1e-12, "scene info %s" % info)
+T.check(info["size"] == [800, 600] and abs(info["time"] - 0.5) < 1e-12 and info["props"] == 2,
+        "scene info %s" % info)
 T.check(info["skipped"] == ["shadow maps"], "skipped: %s" % info["skipped"])
 render(frame)
 T.compare("SDF Scene with its world vs sdftrace render", frame, reference, MEAN, FRACTION)
@@ -111,6 +112,11 @@ view.UseLight = 1
 for light in list(view.AdditionalLights):
     simple.RemoveLight(light)
 must_differ("with ParaView's camera and lights", os.path.join(args.out, "scene-pv-view.png"))
+
+# A scene without props gets no props source.
+plain = simple.SDFScene(SceneText='{"sdf": {"type": "sphere"}}')
+T.check(sdftrace.show_scene(plain, view)[1] is None, "show_scene made props for a scene without")
+simple.Hide(plain, view)
 
 # A scene the importer refuses raises its error.
 bad = simple.SDFScene(SceneText='{"sdf": {"type": "sphere"}, "camera": {"viewAngle": 200}}')
