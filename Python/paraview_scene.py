@@ -123,8 +123,11 @@ def apply_scene_view(view, source, display=None):
     with `display` (the SDF Surface display of the source) also its material, colouring,
     soft shadows, ambient occlusion and step cap.
 
-    Renders the view once first: paraview.simple resets the camera on the first render
-    of a session, which would undo the scene's camera.
+    Updates the animation from the data's time steps (ParaView's
+    UpdateAnimationUsingDataTimeSteps), which moves an animation time outside the
+    sources' range to its start: for a fresh session, the scene's time. Renders the view
+    once first: paraview.simple resets the camera on the first render of a session,
+    which would undo the scene's camera.
 
     Returns {"size": [w, h], "time": t, "props": n, "skipped": [...]}: the scene's render
     size (set the view's ViewSize or the screenshot's ImageResolution to it for the
@@ -135,6 +138,7 @@ def apply_scene_view(view, source, display=None):
     importer = import_scene(source)
     renderer = importer.GetRenderer()
     skipped = []
+    simple.GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
     simple.Render(view)
     _apply_camera(view, renderer.GetActiveCamera())
     _apply_lights(view, renderer)

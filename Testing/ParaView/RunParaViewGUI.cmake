@@ -6,7 +6,7 @@
 # xvfb-run -a (a free display number). --dr: no user settings, so a developer's ParaView
 # settings cannot change the frame.
 file(MAKE_DIRECTORY "${OUT}")
-foreach (_f gui.png gui.pvsm gui-done.txt)
+foreach (_f gui.png gui.pvsm gui-time.txt gui-done.txt)
   file(REMOVE "${OUT}/${_f}")
 endforeach ()
 set(_gui "${PARAVIEW}" --dr "--script=${TESTS}/gui_scene.py" --exit)

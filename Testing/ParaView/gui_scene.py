@@ -5,7 +5,8 @@ cuts into it, with the reference camera and headlight of sdf_pv_test.
 Run as `paraview --script=gui_scene.py --exit` with SDFTRACE_GUI_RUN=1 and
 SDFTRACE_GUI_PLUGIN, SDFTRACE_GUI_SCENE, SDFTRACE_GUI_TESTS (this folder) and
 SDFTRACE_GUI_OUT set (RunParaViewGUI.cmake does): the GUI
-saves gui.png and gui.pvsm into SDFTRACE_GUI_OUT, then writes gui-done.txt. test_gui.py
+saves gui.png and gui.pvsm into SDFTRACE_GUI_OUT, then the animation and view times
+with the default scene added (gui-time.txt), then writes gui-done.txt. test_gui.py
 imports build() to make the same scene under pvbatch.
 """
 import os
@@ -38,6 +39,16 @@ def run_in_gui():
     view = build(os.environ["SDFTRACE_GUI_PLUGIN"], os.environ["SDFTRACE_GUI_SCENE"])
     T.render_to(view, os.path.join(out, "gui.png"))
     simple.SaveState(os.path.join(out, "gui.pvsm"))
+    # The default scene (time 0.5) alone in the GUI: the animation updated from the data
+    # starts at the scene's time. (The test scene's range starts at 0: it goes first.)
+    for source in list(simple.GetSources().values()):
+        simple.Delete(source)
+    default = simple.SDFScene()
+    simple.Show(default, view)
+    simple.GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+    simple.Render(view)
+    with open(os.path.join(out, "gui-time.txt"), "w") as f:
+        f.write("%r %r\n" % (simple.GetAnimationScene().AnimationTime, view.ViewTime))
     with open(os.path.join(out, "gui-done.txt"), "w") as f:
         f.write("plugin %s\n" % os.environ["SDFTRACE_GUI_PLUGIN"])
 

@@ -1,6 +1,7 @@
 """pvbatch half of sdftrace.paraview.gui: the frame the ParaView GUI saved (gui.png, by
 gui_scene.py under `paraview --script=... --exit`) equals the pvbatch frame of the same
-script, and the state the GUI saved (gui.pvsm) reloads in pvbatch to the same frame.
+script, the state the GUI saved (gui.pvsm) reloads in pvbatch to the same frame, and the
+GUI's animation started at the default scene's time (gui-time.txt).
 
 Both sides render the same pipeline with the same camera and size through the same
 mapper; only rasterisation may differ (an edge pixel here and there), hence the
@@ -25,6 +26,13 @@ gui_state = os.path.join(args.out, "gui.pvsm")
 T.check(os.path.exists(gui_png), "the GUI saved no screenshot " + gui_png)
 T.check(os.path.exists(gui_state), "the GUI saved no state " + gui_state)
 MEAN, FRACTION = 0.5, 0.005
+
+# The GUI's animation, updated from the data after the default scene (time 0.5) was
+# added, starts there and the view shows that time.
+with open(os.path.join(args.out, "gui-time.txt")) as f:
+    times = [float(v) for v in f.read().split()]
+print("GUI animation time %s, view time %s" % tuple(times))
+T.check(all(abs(t - 0.5) < 1e-12 for t in times), "the GUI shows the default scene at %s" % times)
 
 # 1. The script's pipeline under pvbatch.
 view = gui_scene.build(args.plugin, args.scene)
