@@ -6,7 +6,8 @@
  * FileName, else the embedded default scene (vtkSDFDefaultScene). The text may be a
  * whole scene file (docs/scene-format.md, with an "sdf" key) or a single node
  * (`{"type": "sphere", "radius": 1}`). Only the SDF of a scene is used: camera, lights
- * and props belong to the application rendering it.
+ * and props belong to the application rendering it (in ParaView, vtkSDFScenePropsSource
+ * gives the props and the Python package's sdftrace.apply_scene_view the rest).
  *
  * Output: a vtkPolyData, the SDF's bounding box at the requested time (8 points, 12
  * triangles), whose field data holds "SDF", "SDFTime" and "SDFBounds" (see
@@ -81,7 +82,7 @@ public:
    */
   vtkSetVector2Macro(TimeRange, double);
   vtkGetVector2Macro(TimeRange, double);
-  /** Time steps advertised across TimeRange; 0 or 1 (the default 0): the range only. */
+  /** Time steps advertised across the advertised range; 0 or 1 (the default 0): none. */
   vtkSetClampMacro(NumberOfTimeSteps, int, 0, 100000);
   vtkGetMacro(NumberOfTimeSteps, int);
   ///@}
