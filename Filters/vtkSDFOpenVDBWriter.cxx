@@ -345,8 +345,8 @@ int vtkSDFOpenVDBWriter::RequestData(
       vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, this->WriteNodeTime, error));
     if (!this->WriteNode)
     {
+      // WriteData() still runs: with several processes it tells the others.
       vtkErrorMacro(<< "No SDF to write: " << error);
-      return 1;
     }
   }
   this->InvokeEvent(vtkCommand::StartEvent, nullptr);
@@ -363,10 +363,19 @@ void vtkSDFOpenVDBWriter::WriteData()
   band.SDF = this->WriteNode;
   band.Time = this->WriteNodeTime;
   double b[6];
-  // The phases; with several processes those after PlaceBand are collective.
-  this->Written = this->CheckSettings() && this->ComputeRegion(band, b) &&
-      this->PlaceBand(b, band) && this->BuildLeaves(band) && this->GatherLeaves(band) &&
-      this->FinishGrid(band) && this->WriteGrid(band)
+  // The phases; with several processes those after PlaceBand are collective, and the
+  // processes first agree that each of them got that far.
+  const bool ready =
+    band.SDF && this->CheckSettings() && this->ComputeRegion(band, b) && this->PlaceBand(b, band);
+  if (!this->AllProcessesReady(ready))
+  {
+    this->Written = 0;
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  band.Result = std::make_unique<sdftrace_vdb_pieces::Outcome>(band.Controller);
+  this->Written = this->BuildLeaves(band) && this->GatherLeaves(band) && this->FinishGrid(band) &&
+      this->WriteGrid(band)
     ? 1
     : 0;
   if (band.Controller && band.Rank > 0)
@@ -529,8 +538,28 @@ bool vtkSDFOpenVDBWriter::PlaceBand(const double b[6], Band& band)
     sdftrace_vdb_pieces::Share(
       band.Count, band.Rank, band.Controller->GetNumberOfProcesses(), band.First, band.Last);
   }
-  band.Result = std::make_unique<sdftrace_vdb_pieces::Outcome>(band.Controller);
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::AllProcessesReady(bool ready)
+{
+  vtkMultiProcessController* c = this->Controller;
+  if (!c || c->GetNumberOfProcesses() < 2)
+  {
+    return ready;
+  }
+  // The lowest process that failed (VTK_INT_MAX: none). Each process has reported its
+  // own error; the others say which process stopped the write.
+  const int mine = ready ? VTK_INT_MAX : c->GetLocalProcessId();
+  int failed = VTK_INT_MAX;
+  c->AllReduce(&mine, &failed, 1, vtkCommunicator::MIN_OP);
+  if (failed != VTK_INT_MAX && ready)
+  {
+    vtkErrorMacro(<< "Nothing written: process " << failed << " of " << c->GetNumberOfProcesses()
+                  << " could not start the write (see its error)");
+  }
+  return failed == VTK_INT_MAX;
 }
 
 //------------------------------------------------------------------------------

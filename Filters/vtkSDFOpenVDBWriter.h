@@ -34,9 +34,12 @@
  * gathers them, flood-fills, prunes and writes FileName; every process returns process
  * 0's status and statistics. A leaf depends only on its origin and the SDF, so the file
  * equals a one-process file exactly. All processes must call Write() with the same
- * settings. The default Controller is vtkMultiProcessController::GetGlobalController(),
- * as for VTK's parallel XML writers (null, this process alone, in a program that runs no
- * controller); SetController(nullptr) writes from this process alone.
+ * settings. Before the first collective step the processes agree that each of them has
+ * its SDF and a valid band: where one has not (say its input failed to read the scene),
+ * every process returns 0 with an error naming that process, and none waits for it. The default
+ * Controller is vtkMultiProcessController::GetGlobalController(), as for VTK's parallel XML writers
+ * (null, this process alone, in a program that runs no controller); SetController(nullptr) writes
+ * from this process alone.
  *
  * Example:
  * @code
@@ -224,6 +227,8 @@ private:
   bool CheckSettings();
   bool ComputeRegion(Band& band, double bounds[6]);
   bool PlaceBand(const double bounds[6], Band& band);
+  // Collective with several processes: true when ready is true on every process.
+  bool AllProcessesReady(bool ready);
   bool BuildLeaves(Band& band);
   bool GatherLeaves(Band& band);
   bool FinishGrid(Band& band);

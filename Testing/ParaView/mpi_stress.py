@@ -3,7 +3,8 @@ timeout, and keeps every run's log.
 
     python3 mpi_stress.py --mpiexec MPIEXEC --pvbatch PVBATCH --plugin SDFTrace.so \\
         --scene paraview_scene.json --baselines Testing/Baselines --out DIR \\
-        [--np 2,3,4] [--runs 100] [--cases split,render,mpi] [--timeout 180] [--hog N]
+        [--np 2,3,4] [--runs 100] [--cases split,render,mpi,example] [--timeout 180]
+        [--hog N]
 
 Run it under an X server (xvfb-run), as CTest does (labels mpi-stress and, for the short
 form, mpi; Testing/ParaView/CMakeLists.txt). A run is one `mpiexec -np N pvbatch` of one
@@ -12,7 +13,10 @@ case; the cases take turns:
           to a one-rank run's fixtures, which the stress writes first into DIR);
 - render: mpi_render.py (an SDF Surface beside a mesh, composited by IceT, equal to the
           one-rank baseline);
-- mpi:    test_render.py --mpi (the SDF Scene's frames at two times, inline constants).
+- mpi:    test_render.py --mpi (the SDF Scene's frames at two times, inline constants);
+- example: Examples/ParaView/render_scene.py as a user runs it, under an X server of its
+          own that xvfb-run starts without -noreset (`xvfb-run -a mpiexec ...`); the
+          script holds no X connection itself. Passes when it exits 0 with its frame.
 On 1 rank pvbatch runs without mpiexec (the mpi case needs 2 ranks and is skipped there).
 
 Each run's log, DIR/runs/<np>-<case>-<n>.log, holds the command, the ranks' output
@@ -34,7 +38,9 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPTS = {"split": "test_mpi_split.py", "render": "mpi_render.py", "mpi": "test_render.py"}
+ROOT = os.path.dirname(os.path.dirname(HERE))
+SCRIPTS = {"split": "test_mpi_split.py", "render": "mpi_render.py", "mpi": "test_render.py",
+           "example": os.path.join(ROOT, "Examples", "ParaView", "render_scene.py")}
 
 
 def parse_args():
@@ -48,12 +54,13 @@ def parse_args():
     p.add_argument("--vdb-print", help="vdb_print, for the split case's OpenVDB tree")
     p.add_argument("--np", default="2,3,4", help="numbers of ranks, comma separated")
     p.add_argument("--runs", type=int, default=100, help="runs per number of ranks")
-    p.add_argument("--cases", default="split,render,mpi", help="cases, comma separated")
+    p.add_argument("--cases", default="split,render,mpi,example", help="cases, comma separated")
     p.add_argument("--timeout", type=float, default=180.0, help="seconds per run")
     p.add_argument("--budget", type=float, default=0.0,
                    help="stop starting runs after this many seconds (0: no limit); runs not "
                         "started are reported, and fail the stress")
     p.add_argument("--hog", type=int, default=0, help="busy-looping processes started as load")
+    p.add_argument("--xvfb-run", default="xvfb-run", help="xvfb-run, for the example case")
     p.add_argument("--keep-logs", action="store_true", help="keep the logs of passing runs")
     args = p.parse_args()
     # Each rank runs in a folder of its own: paths must not depend on the working folder.
@@ -129,8 +136,12 @@ class Stress:
     def script_args(self, case, ranks, reference=False):
         a = self.args
         cmd = [a.pvbatch, "--force-offscreen-rendering", "--enable-bt",
-               os.path.join(HERE, SCRIPTS[case]), "--plugin", a.plugin, "--scene", a.scene,
-               "--baselines", a.baselines, "--out", self.frames]
+               os.path.join(HERE, SCRIPTS[case])]
+        if case == "example":
+            # The README's script as a user runs it: no display held, no checks of its own.
+            return cmd + [a.plugin, self.example_frame(ranks), a.scene]
+        cmd += ["--plugin", a.plugin, "--scene", a.scene, "--baselines", a.baselines,
+                "--out", self.frames]
         if case == "split":
             cmd += ["--reference-dir", self.ref_dir, "--ranks", str(ranks)]
             cmd += ["--write-reference"] if reference else []
@@ -141,15 +152,21 @@ class Stress:
             cmd += ["--mpi"]
         return cmd
 
-    def launch_command(self, ranks, cmd, workdir):
+    def example_frame(self, ranks):
+        return os.path.join(self.frames, "example-np%d.png" % ranks)
+
+    def launch_command(self, ranks, case, cmd, workdir):
         """The command line of one run: each rank in its own folder (its core file, if
         it dumps one, lands there), core dumps allowed."""
         wrapper = ('d="%s/rank${OMPI_COMM_WORLD_RANK:-0}"; mkdir -p "$d" && cd "$d" && '
                    'ulimit -c unlimited 2>/dev/null; exec "$@"' % workdir)
         inner = ["/bin/sh", "-c", wrapper, "rank"] + cmd
+        xvfb = []
+        if case == "example":
+            xvfb = [self.args.xvfb_run, "-a", "-s", "-screen 0 1280x1024x24"]
         if ranks == 1:
-            return inner
-        return [self.args.mpiexec, "--allow-run-as-root", "--oversubscribe", "--tag-output",
+            return xvfb + inner
+        return xvfb + [self.args.mpiexec, "--allow-run-as-root", "--oversubscribe", "--tag-output",
                 "-np", str(ranks)] + inner
 
     def run_once(self, ranks, case, n, reference=False):
@@ -160,7 +177,10 @@ class Stress:
         workdir = os.path.join(self.runs_dir, name + ".d")
         shutil.rmtree(workdir, ignore_errors=True)
         os.makedirs(workdir)
-        cmd = self.launch_command(ranks, self.script_args(case, ranks, reference), workdir)
+        cmd = self.launch_command(ranks, case, self.script_args(case, ranks, reference),
+                                  workdir)
+        if case == "example" and os.path.exists(self.example_frame(ranks)):
+            os.remove(self.example_frame(ranks))
         start = time.monotonic()
         with open(log_path, "w") as log:
             log.write("run: %s, %d rank(s), case %s\ncommand: %s\n\n"
@@ -177,7 +197,7 @@ class Stress:
             seconds = time.monotonic() - start
         with open(log_path, errors="replace") as f:
             text = f.read()
-        passed, why = self.judge(proc.returncode, timed_out, text, ranks)
+        passed, why = self.judge(proc.returncode, timed_out, text, ranks, case)
         with open(log_path, "a") as log:
             log.write("\n--- exit status %s after %.1f s%s\n"
                       % (proc.returncode, seconds, " (timeout)" if timed_out else ""))
@@ -229,10 +249,9 @@ class Stress:
                 if f == "core" or f.startswith("core."):
                     path = os.path.join(root, f)
                     log.write("\n--- core file %s\n" % path)
-                    log.write(gdb_stacks(self.args.pvbatch_binary, path))
+                    log.write(gdb_stacks(self.args.pvbatch_binary, path, timeout=300))
 
-    @staticmethod
-    def judge(code, timed_out, text, ranks):
+    def judge(self, code, timed_out, text, ranks, case):
         if timed_out:
             return False, "timeout (hang)"
         m = re.search(r"exited on signal (\d+)", text)
@@ -243,6 +262,11 @@ class Stress:
         if code != 0:
             fail = re.search(r"FAIL: (.*)", text)
             return False, "exit status %d%s" % (code, ": " + fail.group(1)[:200] if fail else "")
+        if case == "example":
+            frame = self.example_frame(ranks)
+            if not (os.path.exists(frame) and os.path.getsize(frame) > 0):
+                return False, "exit status 0 without the frame %s" % frame
+            return True, "OK"
         # Rank 0 prints OK last; under --tag-output its newline may come as a line of its
         # own tag: "[1,0]<stdout>:OK[1,0]<stdout>:".
         ok = r"^\[\d+,0\]<stdout>:OK(?:\[\d+,0\]<stdout>:)?$" if ranks > 1 else r"^OK$"
