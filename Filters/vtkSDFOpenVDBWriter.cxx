@@ -320,7 +320,15 @@ int vtkSDFOpenVDBWriter::Write()
   }
   // Always write, even when nothing changed since the last call.
   this->Modified();
+  this->DataRequested = false;
   this->UpdateWholeExtent();
+  if (!this->DataRequested)
+  {
+    // The input failed here, so RequestData() never ran: the other processes still wait
+    // to hear whether this one is ready.
+    vtkErrorMacro(<< "Nothing written: the input failed to update");
+    this->AllProcessesReady(false);
+  }
   return this->Written;
 }
 
@@ -330,6 +338,7 @@ int vtkSDFOpenVDBWriter::RequestData(
 {
   this->SetErrorCode(vtkErrorCode::NoError);
   this->Written = 0;
+  this->DataRequested = true;
   // SetSDF()'s tree at Time, else the one the input carries at its own time (the time
   // the pipeline asked the input for, e.g. ParaView's animation time).
   this->WriteNode = this->SDF;

@@ -35,8 +35,10 @@
  * 0's status and statistics. A leaf depends only on its origin and the SDF, so the file
  * equals a one-process file exactly. All processes must call Write() with the same
  * settings. Before the first collective step the processes agree that each of them has
- * its SDF and a valid band: where one has not (say its input failed to read the scene),
- * every process returns 0 with an error naming that process, and none waits for it. The default
+ * its SDF and a valid band: where one has not (say its input failed to read the scene,
+ * so that the pipeline never asked this writer for data there), every process returns 0
+ * with an error naming that process, and none waits for it. Call Write() on every
+ * process: Update() alone cannot take part for a process whose input failed. The default
  * Controller is vtkMultiProcessController::GetGlobalController(), as for VTK's parallel XML writers
  * (null, this process alone, in a program that runs no controller); SetController(nullptr) writes
  * from this process alone.
@@ -237,6 +239,7 @@ private:
   vtkSmartPointer<vtkSDFNode> WriteNode; // the SDF of the write in progress
   double WriteNodeTime = 0.0;
   int Written = 0;
+  bool DataRequested = false; // RequestData() ran in this Write()
 };
 
 #endif

@@ -145,3 +145,75 @@ if (SDFTRACE_MPIEXEC)
       FIXTURES_REQUIRED sdftrace_paraview_particles_reference)
   endif ()
 endif ()
+
+# MPI runs that cannot hang (label mpi):
+# - mpi.xreset: under an X server of its own that resets when its last client leaves
+#   (xvfb-run without -noreset), pvbatch opens and closes 40 render windows after loading
+#   the plugin on 2 ranks; the plugin's held X connection keeps the server from resetting,
+#   without which VTK aborts ("bad X server connection");
+# - mpi.writer_error: rank 1 of 2 cannot read the scene; the SDF OpenVDB writer ends on
+#   both ranks with an error naming rank 1 instead of rank 0 waiting for it;
+# - mpi.stress.short: the stress (mpi_stress.py) in short: 2 runs each at 2 and 3 ranks,
+#   of mpi_render.py (an SDF Surface beside a mesh, composited by IceT) and of the README's
+#   example under an X server without -noreset, each run with a 150 s timeout, after which
+#   its log gets every rank's stacks (gdb) and the run fails.
+# The whole stress, 100 runs per number of ranks (2, 3, 4) of the split, render, mpi and
+# example cases, is the target sdftrace_mpi_stress (`cmake --build build --target
+# sdftrace_mpi_stress`, under its own xvfb-run, about 2 hours on the 2-core VM) and, with
+# -DSDFTRACE_MPI_STRESS=ON, the test sdftrace.paraview.mpi.stress (label mpi-stress only:
+# `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest -L mpi-stress`). Logs of failed
+# runs: ${_pv_dir}/mpi-stress*/runs/, a summary in summary.txt there.
+find_program(SDFTRACE_XVFB_RUN xvfb-run)
+if (SDFTRACE_MPIEXEC AND SDFTRACE_XVFB_RUN)
+  set(_pv_mpirun "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe)
+  add_test(NAME sdftrace.paraview.mpi.xreset
+    COMMAND "${SDFTRACE_XVFB_RUN}" -a -s "-screen 0 640x480x24" ${_pv_mpirun} -np 2
+      "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/mpi_xreset.py" --plugin "$<TARGET_FILE:SDFTrace>")
+  set_tests_properties(sdftrace.paraview.mpi.xreset PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 300 PROCESSORS 2)
+
+  if (SDFTRACE_ENABLE_OPENVDB)
+    # MPMD: rank 0 in a folder with scene.json, rank 1 in one without.
+    set(_pv_err "${_pv_dir}/mpi-writer-error")
+    file(MAKE_DIRECTORY "${_pv_err}/with-scene" "${_pv_err}/without-scene")
+    configure_file("${_pv_scene}" "${_pv_err}/with-scene/scene.json" COPYONLY)
+    set(_pv_err_cmd "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/mpi_writer_error.py" --plugin "$<TARGET_FILE:SDFTrace>"
+      --vdb "${_pv_err}/never.vdb")
+    add_test(NAME sdftrace.paraview.mpi.writer_error
+      COMMAND ${_pv_mpirun} -np 1 -wdir "${_pv_err}/with-scene" ${_pv_err_cmd}
+        : -np 1 -wdir "${_pv_err}/without-scene" ${_pv_err_cmd})
+    set_tests_properties(sdftrace.paraview.mpi.writer_error PROPERTIES
+      LABELS "paraview;mpi" TIMEOUT 180 PROCESSORS 2)
+  endif ()
+
+  set(_pv_stress_args "${CMAKE_CURRENT_SOURCE_DIR}/mpi_stress.py"
+    --mpiexec "${SDFTRACE_MPIEXEC}" --pvbatch "${SDFTRACE_PVBATCH}"
+    --xvfb-run "${SDFTRACE_XVFB_RUN}" ${_vdb_print_arg}
+    --plugin "$<TARGET_FILE:SDFTrace>" --scene "${_pv_scene}"
+    --baselines "${SDFTRACE_TEST_DATA_DIR}")
+  add_test(NAME sdftrace.paraview.mpi.stress.short
+    COMMAND "${Python3_EXECUTABLE}" ${_pv_stress_args} --out "${_pv_dir}/mpi-stress-short"
+      --np 2,3 --runs 2 --cases render,example --timeout 150)
+  set_tests_properties(sdftrace.paraview.mpi.stress.short PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 900 PROCESSORS 2)
+
+  set(SDFTRACE_MPI_STRESS_RUNS 100 CACHE STRING "Runs per number of ranks of the MPI stress")
+  set(SDFTRACE_MPI_STRESS_NP "2,3,4" CACHE STRING "Numbers of ranks of the MPI stress")
+  set(_pv_stress_full ${_pv_stress_args} --out "${_pv_dir}/mpi-stress"
+    --np "${SDFTRACE_MPI_STRESS_NP}" --runs "${SDFTRACE_MPI_STRESS_RUNS}" --timeout 300)
+  add_custom_target(sdftrace_mpi_stress
+    COMMAND "${SDFTRACE_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset"
+      "${Python3_EXECUTABLE}" ${_pv_stress_full}
+    DEPENDS SDFTrace
+    USES_TERMINAL
+    COMMENT "MPI stress: ${SDFTRACE_MPI_STRESS_RUNS} pvbatch runs at ${SDFTRACE_MPI_STRESS_NP} ranks")
+  option(SDFTRACE_MPI_STRESS "Add the whole MPI stress as the test sdftrace.paraview.mpi.stress (label mpi-stress)" OFF)
+  if (SDFTRACE_MPI_STRESS)
+    add_test(NAME sdftrace.paraview.mpi.stress
+      COMMAND "${Python3_EXECUTABLE}" ${_pv_stress_full})
+    set_tests_properties(sdftrace.paraview.mpi.stress PROPERTIES
+      LABELS "mpi-stress" TIMEOUT 36000 PROCESSORS 2)
+  endif ()
+endif ()
