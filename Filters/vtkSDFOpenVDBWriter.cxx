@@ -284,7 +284,15 @@ int vtkSDFOpenVDBWriter::Write()
   }
   // Always write, even when nothing changed since the last call.
   this->Modified();
+  this->DataRequested = false;
   this->UpdateWholeExtent();
+  if (!this->DataRequested)
+  {
+    // The input failed here, so RequestData() never ran: the other processes still wait
+    // to hear whether this one is ready.
+    vtkErrorMacro(<< "Nothing written: the input failed to update");
+    this->AllProcessesReady(false);
+  }
   return this->Written;
 }
 
@@ -294,6 +302,7 @@ int vtkSDFOpenVDBWriter::RequestData(
 {
   this->SetErrorCode(vtkErrorCode::NoError);
   this->Written = 0;
+  this->DataRequested = true;
   // SetSDF()'s tree at Time, else the one the input carries at its own time (the time
   // the pipeline asked the input for, e.g. ParaView's animation time).
   this->WriteNode = this->SDF;
@@ -309,8 +318,8 @@ int vtkSDFOpenVDBWriter::RequestData(
       vtk::TakeSmartPointer(vtkSDFFieldData::ReadNode(input, this->WriteNodeTime, error));
     if (!this->WriteNode)
     {
+      // WriteData() still runs: with several processes it tells the others.
       vtkErrorMacro(<< "No SDF to write: " << error);
-      return 1;
     }
   }
   this->InvokeEvent(vtkCommand::StartEvent, nullptr);
@@ -327,10 +336,19 @@ void vtkSDFOpenVDBWriter::WriteData()
   band.SDF = this->WriteNode;
   band.Time = this->WriteNodeTime;
   double b[6];
-  // The phases; with several processes those after PlaceBand are collective.
-  this->Written = this->CheckSettings() && this->ComputeRegion(band, b) &&
-      this->PlaceBand(b, band) && this->BuildLeaves(band) && this->GatherLeaves(band) &&
-      this->FinishGrid(band) && this->WriteGrid(band)
+  // The phases; with several processes those after PlaceBand are collective, and the
+  // processes first agree that each of them got that far.
+  const bool ready =
+    band.SDF && this->CheckSettings() && this->ComputeRegion(band, b) && this->PlaceBand(b, band);
+  if (!this->AllProcessesReady(ready))
+  {
+    this->Written = 0;
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  band.Result = std::make_unique<sdftrace_vdb_pieces::Outcome>(band.Controller);
+  this->Written = this->BuildLeaves(band) && this->GatherLeaves(band) && this->FinishGrid(band) &&
+      this->WriteGrid(band)
     ? 1
     : 0;
   if (band.Controller && band.Rank > 0)
@@ -493,8 +511,28 @@ bool vtkSDFOpenVDBWriter::PlaceBand(const double b[6], Band& band)
     sdftrace_vdb_pieces::Share(
       band.Count, band.Rank, band.Controller->GetNumberOfProcesses(), band.First, band.Last);
   }
-  band.Result = std::make_unique<sdftrace_vdb_pieces::Outcome>(band.Controller);
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFOpenVDBWriter::AllProcessesReady(bool ready)
+{
+  vtkMultiProcessController* c = this->Controller;
+  if (!c || c->GetNumberOfProcesses() < 2)
+  {
+    return ready;
+  }
+  // The lowest process that failed (VTK_INT_MAX: none). Each process has reported its
+  // own error; the others say which process stopped the write.
+  const int mine = ready ? VTK_INT_MAX : c->GetLocalProcessId();
+  int failed = VTK_INT_MAX;
+  c->AllReduce(&mine, &failed, 1, vtkCommunicator::MIN_OP);
+  if (failed != VTK_INT_MAX && ready)
+  {
+    vtkErrorMacro(<< "Nothing written: process " << failed << " of " << c->GetNumberOfProcesses()
+                  << " could not start the write (see its error)");
+  }
+  return failed == VTK_INT_MAX;
 }
 
 //------------------------------------------------------------------------------
