@@ -53,6 +53,7 @@ configure_file(vtkSDFPrimitiveTable.h.in
   "${CMAKE_CURRENT_BINARY_DIR}/vtkSDFPrimitiveTable.h" @ONLY)
 
 set(private_headers
+  vtkSDFChildBVH.h
   vtkSDFErrorCatcher.h
   vtkSDFFoldDefinition.h
   vtkSDFJSON.h
@@ -69,7 +70,8 @@ set(private_headers
 sdftrace_embed_shaders(shader FILES
   "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfPrimitives.glsl"
   "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfOperators.glsl"
-  "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfDeform.glsl")
+  "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfDeform.glsl"
+  "${PROJECT_SOURCE_DIR}/Shaders/sdf/sdfChildBVH.glsl")
 
 # The default scene (vtkSDFDefaultScene) is embedded like the shaders; the copy gives
 # the generated string a name that is a valid identifier ("default" is a keyword).
@@ -80,6 +82,7 @@ sdftrace_embed_shaders(scene FILES "${CMAKE_CURRENT_BINARY_DIR}/sdftraceDefaultS
 # vtkSDFNode's evaluation, bounds and Lipschitz constant live in a .cxx of their own; the
 # JSON of node trees is read and written by the helpers behind vtkSDFSceneIO.
 set(private_sources
+  vtkSDFChildBVH.cxx
   vtkSDFErrorCatcher.cxx
   vtkSDFJSON.cxx
   vtkSDFNodeEvaluation.cxx

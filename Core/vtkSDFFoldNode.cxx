@@ -1,10 +1,14 @@
 #include "vtkSDFFoldNode.h"
 
+#include "vtkSDFChildBVH.h"
 #include "vtkSDFGLSLWriter.h"
 #include "vtkSDFNodeUtilities.h"
+#include "vtkSDFPrimitive.h"
 #include "vtkSDFShared.h"
 
 #include <algorithm>
+#include <limits>
+#include <map>
 #include <numeric>
 
 vtkSDFFoldNode::vtkSDFFoldNode() = default;
@@ -84,6 +88,14 @@ bool vtkSDFFoldNode::MayChange(const glm::vec3& p, int box, float d) const
 //------------------------------------------------------------------------------
 void vtkSDFFoldNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
 {
+  if (this->Run)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      d[i] = this->EvaluateWithRun(p[i]);
+    }
+    return;
+  }
   // The points whose value a culled child may change are gathered, evaluated as one
   // smaller batch and combined back: the same decisions, so the same bits, as Evaluate().
   this->Children[static_cast<size_t>(this->Order[0])]->EvaluateBatch(p, d, n);
@@ -135,6 +147,10 @@ void vtkSDFFoldNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restr
 //------------------------------------------------------------------------------
 glm::vec4 vtkSDFFoldNode::EvaluateChildrenColor(const glm::vec3& p) const
 {
+  if (this->Run)
+  {
+    return this->EvaluateRunColor(p);
+  }
   glm::vec4 d = this->Children[0]->EvaluateColor(p);
   for (size_t i = 1; i < this->Children.size(); ++i)
   {
@@ -152,6 +168,11 @@ glm::vec4 vtkSDFFoldNode::EvaluateChildrenColor(const glm::vec3& p) const
 void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
   std::string& floatBody, std::string& colorBody)
 {
+  if (this->Run)
+  {
+    this->WriteRunGLSL(w, o, children, floatBody, colorBody);
+    return;
+  }
   const std::string op = this->GetOperator().Function;
   const std::string extra = this->HasOperatorParameter() ? ", " + w->Uniform(o) : "";
   floatBody = "  float d = " + children[static_cast<size_t>(this->Order[0])] + "(p);\n";
@@ -159,17 +180,7 @@ void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std
   for (size_t j = 1; j < children.size(); ++j)
   {
     const size_t i = static_cast<size_t>(this->Order[j]);
-    const std::string call = "d = " + op + "(d, " + children[i] + "(p)" + extra + ");\n";
-    if (w->GetCullChildren() && this->BoxAt[i] >= 0)
-    {
-      const int box = o + this->BoxAt[i];
-      floatBody += "  if (sdfBoxNearer(p, " + w->UniformVec3(box) + ", " + w->UniformVec3(box + 3) +
-        ", " + this->CullingReach(w, o) + "))\n  {\n    " + call + "  }\n";
-    }
-    else
-    {
-      floatBody += "  " + call;
-    }
+    floatBody += this->WriteFoldStep(w, o, i, children[i] + "(p)" + extra);
     colorBody += "  d = " + op + "C(d, " + children[j] + "c(p)" + extra + ");\n";
   }
   if (this->RegionAt >= 0)
@@ -184,6 +195,21 @@ void vtkSDFFoldNode::WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std
 }
 
 //------------------------------------------------------------------------------
+std::string vtkSDFFoldNode::WriteFoldStep(
+  vtkSDFGLSLWriter* w, int o, size_t i, const std::string& arguments)
+{
+  const std::string call =
+    "d = " + std::string(this->GetOperator().Function) + "(d, " + arguments + ");\n";
+  if (w->GetCullChildren() && this->BoxAt[i] >= 0)
+  {
+    const int box = o + this->BoxAt[i];
+    return "  if (sdfBoxNearer(p, " + w->UniformVec3(box) + ", " + w->UniformVec3(box + 3) + ", " +
+      this->CullingReach(w, o) + "))\n  {\n    " + call + "  }\n";
+  }
+  return "  " + call;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkSDFFoldNode::CullingReach(vtkSDFGLSLWriter* w, int o)
 {
   // The same arithmetic as MayChange().
@@ -195,9 +221,17 @@ std::string vtkSDFFoldNode::CullingReach(vtkSDFGLSLWriter* w, int o)
 void vtkSDFFoldNode::ComputeCulling(std::vector<float>& packed)
 {
   const size_t n = this->Children.size();
-  this->Order.resize(n);
-  std::iota(this->Order.begin(), this->Order.end(), 0);
+  this->FindRun();
+  this->Order.clear();
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (!this->InRun[i])
+    {
+      this->Order.push_back(static_cast<int>(i));
+    }
+  }
   this->BoxAt.assign(n, -1);
+  this->RunAt = 0;
   const int rule = this->GetOperator().CullingRule;
   this->CullingSign = rule == SUBTRAHEND_CULLING ? -1.0f : 1.0f;
   this->CullingSlack = this->HasOperatorParameter();
@@ -208,16 +242,22 @@ void vtkSDFFoldNode::ComputeCulling(std::vector<float>& packed)
   std::vector<bool> tested(n, false);
   for (size_t i = 1; i < n; ++i)
   {
-    tested[i] = (rule != SUBTRAHEND_CULLING || i == 1) &&
+    tested[i] = (rule != SUBTRAHEND_CULLING || i == 1) && !this->InRun[i] &&
       this->Children[i]->GetEvaluationCost() >= vtkSDFNode::GetCullingCost();
   }
   if (rule == UNORDERED_CULLING)
   {
-    tested[0] = this->Children[0]->GetEvaluationCost() >= vtkSDFNode::GetCullingCost();
+    tested[0] =
+      !this->InRun[0] && this->Children[0]->GetEvaluationCost() >= vtkSDFNode::GetCullingCost();
     std::stable_partition(this->Order.begin(), this->Order.end(),
       [&](int i) { return !tested[static_cast<size_t>(i)]; });
-    // The first child evaluated sets the value that the others are tested against.
-    tested[static_cast<size_t>(this->Order[0])] = false;
+    // The first child evaluated (or the run) sets the value the others are tested against.
+    if (!this->Run)
+    {
+      tested[static_cast<size_t>(this->Order[0])] = false;
+    }
+    this->RunAt = static_cast<size_t>(std::count_if(this->Order.begin(), this->Order.end(),
+      [&](int i) { return !tested[static_cast<size_t>(i)]; }));
   }
   for (size_t i = 0; i < n; ++i)
   {
@@ -306,8 +346,176 @@ bool vtkSDFFoldNode::ComputeBounds(double b[6])
 }
 
 //------------------------------------------------------------------------------
+void vtkSDFFoldNode::FindRun()
+{
+  const size_t n = this->Children.size();
+  this->Run.reset();
+  this->RunChildren.clear();
+  this->InRun.assign(n, 0);
+  if (this->GetOperator().CullingRule != UNORDERED_CULLING || this->DataDrivenThreshold == 0 ||
+    n < static_cast<size_t>(this->DataDrivenThreshold))
+  {
+    return;
+  }
+  // Centred, bounded primitives grouped by kind (and packed size, the texels' layout).
+  std::map<std::string, std::vector<int>> groups;
+  for (size_t i = 0; i < n; ++i)
+  {
+    auto* primitive = vtkSDFPrimitive::SafeDownCast(this->Children[i]);
+    double b[6];
+    if (primitive && primitive->IsCentered() && primitive->ComputeBounds(b))
+    {
+      const std::string kind = std::string(primitive->GetNodeType()) + "/" +
+        std::to_string(primitive->GetPackedValues().size());
+      groups[kind].push_back(static_cast<int>(i));
+    }
+  }
+  const std::vector<int>* largest = nullptr;
+  for (const auto& group : groups)
+  {
+    if (!largest || group.second.size() > largest->size())
+    {
+      largest = &group.second;
+    }
+  }
+  if (!largest || largest->size() < static_cast<size_t>(this->DataDrivenThreshold))
+  {
+    return;
+  }
+  this->RunChildren = *largest;
+  std::vector<double> boxes(6 * this->RunChildren.size());
+  for (size_t e = 0; e < this->RunChildren.size(); ++e)
+  {
+    this->InRun[static_cast<size_t>(this->RunChildren[e])] = 1;
+    this->RunChild(static_cast<int>(e))->ComputeBounds(boxes.data() + 6 * e);
+  }
+  this->Run.reset(new sdftrace::ChildBVH);
+  this->Run->Build(boxes);
+}
+
+//------------------------------------------------------------------------------
+vtkSDFNode* vtkSDFFoldNode::RunChild(int e) const
+{
+  return this->Children[static_cast<size_t>(this->RunChildren[static_cast<size_t>(e)])];
+}
+
+int vtkSDFFoldNode::GetRunStride() const
+{
+  return static_cast<int>((this->RunChild(0)->GetPackedValues().size() + 3) / 4);
+}
+
+int vtkSDFFoldNode::GetNumberOfDataDrivenChildren()
+{
+  this->Update();
+  return static_cast<int>(this->RunChildren.size());
+}
+
+bool vtkSDFFoldNode::IsChildEmitted(size_t i) const
+{
+  return i >= this->InRun.size() || !this->InRun[i];
+}
+
+//------------------------------------------------------------------------------
+float vtkSDFFoldNode::EvaluateWithRun(const glm::vec3& p) const
+{
+  // The children evaluated outright, the run, then the children behind a box test.
+  float d = std::numeric_limits<float>::infinity();
+  size_t j = 0;
+  for (; j < this->RunAt; ++j)
+  {
+    d =
+      sdftrace::glsl::sdfUnion(d, this->Children[static_cast<size_t>(this->Order[j])]->Evaluate(p));
+  }
+  d = this->Run->Min(p, d, [&](int e) { return this->RunChild(e)->Evaluate(p); });
+  for (; j < this->Order.size(); ++j)
+  {
+    const size_t i = static_cast<size_t>(this->Order[j]);
+    if (this->BoxAt[i] < 0 || this->MayChange(p, this->BoxAt[i], d))
+    {
+      d = sdftrace::glsl::sdfUnion(d, this->Children[i]->Evaluate(p));
+    }
+  }
+  return d;
+}
+
+glm::vec4 vtkSDFFoldNode::EvaluateRunColor(const glm::vec3& p) const
+{
+  // The other children's colours fold as without a run; the run gives its nearest's.
+  glm::vec4 d(std::numeric_limits<float>::infinity(), 0.0f, 0.0f, 0.0f);
+  for (size_t i = 0; i < this->Children.size(); ++i)
+  {
+    if (!this->InRun[i])
+    {
+      d = this->CombineColor(d, this->Children[i]->EvaluateColor(p));
+    }
+  }
+  float best = d.x;
+  const int e = this->Run->Nearest(p, best, [&](int k) { return this->RunChild(k)->Evaluate(p); });
+  return e < 0 ? d : glm::vec4(best, this->RunChild(e)->GetColorVector());
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFoldNode::AppendGLSLData(std::vector<float>& texels)
+{
+  this->Update();
+  if (this->Run)
+  {
+    this->Run->Pack(texels, this->GetRunStride(),
+      [&](int e) -> const std::vector<float>& { return this->RunChild(e)->GetPackedValues(); });
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFFoldNode::WriteRunGLSL(vtkSDFGLSLWriter* w, int o,
+  const std::vector<std::string>& children, std::string& floatBody, std::string& colorBody)
+{
+  const int k = w->AddData(this);
+  const std::string run = "sdfRun" + std::to_string(k);
+  w->AddFunction(this->Run->WriteGLSL(
+    run, vtkSDFGLSLWriter::GetDataName(k), this->GetRunStride(), this->WriteRunElement()));
+  // 3e38 stands for the C++ side's infinity: the min with any child's value is that value.
+  floatBody = "  float d = 3.0e38f;\n";
+  for (size_t j = 0; j <= this->Order.size(); ++j)
+  {
+    if (j == this->RunAt)
+    {
+      floatBody += "  d = " + run + "(p, d);\n";
+    }
+    if (j < this->Order.size())
+    {
+      const size_t i = static_cast<size_t>(this->Order[j]);
+      floatBody += this->WriteFoldStep(w, o, i, children[i] + "(p)");
+    }
+  }
+  colorBody = "  vec4 d = vec4(3.0e38f, 0.0f, 0.0f, 0.0f);\n";
+  const std::string op = this->GetOperator().Function;
+  for (size_t i = 0; i < children.size(); ++i)
+  {
+    if (!this->InRun[i])
+    {
+      colorBody += "  d = " + op + "C(d, " + children[i] + "c(p));\n";
+    }
+  }
+  colorBody += "  d = " + run + "c(p, d);\n  return d;\n";
+  floatBody += "  return d;\n";
+}
+
+std::string vtkSDFFoldNode::WriteRunElement()
+{
+  // Packed value j of the element is component j % 4 of its texel t<j / 4>; the colour
+  // is packed last.
+  auto value = [](int j) { return "t" + std::to_string(j / 4) + "." + "xyzw"[j % 4]; };
+  const int size = static_cast<int>(this->RunChild(0)->GetPackedValues().size());
+  auto* primitive = vtkSDFPrimitive::SafeDownCast(this->RunChild(0));
+  return "  color = vec3(" + value(size - 3) + ", " + value(size - 2) + ", " + value(size - 1) +
+    ");\n  return " + primitive->WriteCall(value) + ";\n";
+}
+
+//------------------------------------------------------------------------------
 void vtkSDFFoldNode::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Operator: " << this->GetOperatorName() << "\n";
+  os << indent << "DataDrivenThreshold: " << this->DataDrivenThreshold << "\n";
+  os << indent << "DataDrivenChildren: " << this->RunChildren.size() << "\n";
 }

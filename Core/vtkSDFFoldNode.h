@@ -27,12 +27,32 @@
  * does not depend on the order, evaluates its cheap children first so that their values
  * cull the costly ones. The emitted GLSL culls the same way when the writer's
  * CullChildren is on. The colour functions, evaluated once per hit, do not cull.
+ *
+ * Data-driven runs: in a union (the operator whose culling is UNORDERED_CULLING), when
+ * at least DataDrivenThreshold children (default 16) are primitives of one kind with a
+ * centre and a box (spheres, boxes, tori, ...; not planes), the largest such group is a
+ * run: a bounding volume hierarchy over the run's boxes (sdftrace::ChildBVH) replaces
+ * one call per child, in C++ and in GLSL. The GLSL reads the run's packed values from a
+ * data texture (vtkSDFGLSLWriter::AddData) in a bounded loop instead of calling one
+ * emitted function per child, so the source and the uniform array no longer grow with
+ * the run, and a point visits only the children whose box may hold a value below the
+ * best so far: the value is the plain min bit for bit. Colours too come from the data,
+ * the nearest child's colour. Other children fold as before.
  */
 #ifndef vtkSDFFoldNode_h
 #define vtkSDFFoldNode_h
 
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
+
+#include <memory> // std::unique_ptr
+
+#ifndef __VTK_WRAP__
+namespace sdftrace
+{
+class ChildBVH;
+}
+#endif
 
 /**
  * The skeleton of an operator family class (vtkSDFNodeClassMacro, PrintSelf, Evaluate and
@@ -82,6 +102,20 @@ public:
   /** The shared GLSL function of the operator, e.g. "sdfSmoothUnion". */
   const char* GetOperatorName();
   ///@}
+
+  ///@{
+  /**
+   * The fewest primitives of one kind that a union evaluates and emits as a data-driven
+   * run (see the class comment); 0 turns runs off. Default 16.
+   */
+  vtkSetClampMacro(DataDrivenThreshold, int, 0, VTK_INT_MAX);
+  vtkGetMacro(DataDrivenThreshold, int);
+  ///@}
+
+  /** The number of children in the data-driven run after Update() (0: none). */
+  int GetNumberOfDataDrivenChildren();
+
+  void AppendGLSLData(std::vector<float>& texels) override;
 
 #ifndef __VTK_WRAP__
   void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
@@ -158,6 +192,10 @@ protected:
   template <typename Combiner>
   float FoldEvaluate(const glm::vec3& p, Combiner combine) const
   {
+    if (this->Run)
+    {
+      return this->EvaluateWithRun(p);
+    }
     const int* order = this->Order.data();
     float d = this->Children[static_cast<size_t>(order[0])]->Evaluate(p);
     for (size_t j = 1; j < this->Children.size(); ++j)
@@ -170,6 +208,8 @@ protected:
     }
     return this->RegionAt >= 0 ? this->ClampToRegion(d, p) : d;
   }
+  /** A union's value with its data-driven run (Run is set). */
+  float EvaluateWithRun(const glm::vec3& p) const;
   /** Whether the child whose box is packed at `box` may change the value d so far at p. */
   bool MayChange(const glm::vec3& p, int box, float d) const;
   /** The distance clamped to the node's region (RegionAt >= 0). */
@@ -182,6 +222,7 @@ protected:
 #endif
 
   void ComputeDerivedValues(std::vector<float>& packed) override;
+  bool IsChildEmitted(size_t i) const override;
   void WriteGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
     std::string& floatBody, std::string& colorBody) override;
 
@@ -192,6 +233,16 @@ private:
   bool ComputeChildBounds(double b[6]);
   void ComputeCulling(std::vector<float>& packed);
   std::string CullingReach(vtkSDFGLSLWriter* w, int o);
+  void FindRun();
+  void WriteRunGLSL(vtkSDFGLSLWriter* w, int o, const std::vector<std::string>& children,
+    std::string& floatBody, std::string& colorBody);
+  std::string WriteRunElement();
+  std::string WriteFoldStep(vtkSDFGLSLWriter* w, int o, size_t i, const std::string& arguments);
+#ifndef __VTK_WRAP__
+  vtkSDFNode* RunChild(int e) const;
+  int GetRunStride() const;
+  glm::vec4 EvaluateRunColor(const glm::vec3& p) const;
+#endif
 
   int RegionAt = -1; // packed index of the clamping region, -1 when none
   // Children in evaluation order, and the packed index of each child's culling box
@@ -202,6 +253,16 @@ private:
   // CullingSlack is set.
   float CullingSign = 1.0f;
   bool CullingSlack = false;
+  int DataDrivenThreshold = 16;
+#ifndef __VTK_WRAP__
+  // The data-driven run: its BVH (null when there is none), its children (element i is
+  // child RunChildren[i]), whether each child is in it, and the number of children in
+  // Order folded before it (those evaluated without a box test).
+  std::unique_ptr<sdftrace::ChildBVH> Run;
+  std::vector<int> RunChildren;
+  std::vector<char> InRun;
+  size_t RunAt = 0;
+#endif
 
 protected:
   int Operation = 0;

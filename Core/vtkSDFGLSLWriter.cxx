@@ -2,6 +2,7 @@
 
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
+#include "vtkSDFChildBVH.h"
 #include "vtkSDFNode.h"
 
 #include "sdfDeform.h"
@@ -37,6 +38,11 @@ void vtkSDFGLSLWriter::Reset()
     t->UnRegister(this);
   }
   this->Textures.clear();
+  for (vtkSDFNode* d : this->DataOwners)
+  {
+    d->UnRegister(this);
+  }
+  this->DataOwners.clear();
   this->Functions.clear();
   this->NumberOfValues = 0;
   this->NumberOfFunctions = 0;
@@ -83,6 +89,10 @@ std::string vtkSDFGLSLWriter::GetSource()
   for (size_t i = 0; i < this->Textures.size(); ++i)
   {
     s << "uniform sampler3D " << GetTextureName(static_cast<int>(i)) << ";\n";
+  }
+  for (size_t i = 0; i < this->DataOwners.size(); ++i)
+  {
+    s << "uniform sampler2D " << GetDataName(static_cast<int>(i)) << ";\n";
   }
   s << GetLibrarySource();
   s << this->Functions;
@@ -175,6 +185,44 @@ int vtkSDFGLSLWriter::AddTexture(vtkImageData* image)
   return static_cast<int>(this->Textures.size()) - 1;
 }
 
+int vtkSDFGLSLWriter::AddData(vtkSDFNode* owner)
+{
+  auto it = std::find(this->DataOwners.begin(), this->DataOwners.end(), owner);
+  if (it != this->DataOwners.end())
+  {
+    return static_cast<int>(it - this->DataOwners.begin());
+  }
+  owner->Register(this);
+  this->DataOwners.push_back(owner);
+  return static_cast<int>(this->DataOwners.size()) - 1;
+}
+
+int vtkSDFGLSLWriter::GetNumberOfData()
+{
+  return static_cast<int>(this->DataOwners.size());
+}
+
+std::string vtkSDFGLSLWriter::GetDataName(int k)
+{
+  return "sdfData" + std::to_string(k);
+}
+
+int vtkSDFGLSLWriter::GetDataWidth()
+{
+  return sdftrace::ChildBVH::DataWidth;
+}
+
+void vtkSDFGLSLWriter::CollectData(int k, std::vector<float>& texels)
+{
+  texels.clear();
+  if (k >= 0 && k < this->GetNumberOfData())
+  {
+    vtkSDFNode* owner = this->DataOwners[static_cast<size_t>(k)];
+    owner->Update();
+    owner->AppendGLSLData(texels);
+  }
+}
+
 int vtkSDFGLSLWriter::GetNumberOfTextures()
 {
   return static_cast<int>(this->Textures.size());
@@ -198,6 +246,7 @@ void vtkSDFGLSLWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UniformValues: " << this->NumberOfValues << "\n";
   os << indent << "Functions: " << this->NumberOfFunctions << "\n";
   os << indent << "Textures: " << this->Textures.size() << "\n";
+  os << indent << "Data: " << this->DataOwners.size() << "\n";
   os << indent << "InlineConstants: " << this->InlineConstants << "\n";
   os << indent << "CullChildren: " << this->CullChildren << "\n";
 }

@@ -12,6 +12,11 @@
  * texture k is the uniform `sampler3D sdfTex<k>`, declared by GetSource(); the mapper
  * uploads GetTexture(k)'s single float component of point scalars and binds it.
  *
+ * Nodes whose parameters are too many for uniforms (a union's data-driven run of
+ * primitives, vtkSDFFoldNode) register themselves with AddData(): data k is the uniform
+ * `sampler2D sdfData<k>` of RGBA float texels, DataWidth texels a row, which the mapper
+ * fills from CollectData(k) and reads with texelFetch (no filtering).
+ *
  * Usage: AddScene(root, "sdfMap") for each tree, then GetSource() for the declarations
  * (uniform array, textures, shared library from Shaders/sdf, node functions, entry
  * points) and CollectUniformValues() each frame.
@@ -101,6 +106,23 @@ public:
   int AddTexture(vtkImageData* image);
   ///@}
 
+  /**
+   * Registers a node whose GPU data (vtkSDFNode::AppendGLSLData) its GLSL reads from the
+   * sampler GetDataName(k); returns k. The same node registered twice gets one texture.
+   */
+  int AddData(vtkSDFNode* owner);
+
+  ///@{
+  /**
+   * The data textures registered since the last Reset(): their number, their samplers,
+   * and the current texels of data k (whole rows of DataWidth RGBA texels).
+   */
+  int GetNumberOfData();
+  static std::string GetDataName(int k);
+  void CollectData(int k, std::vector<float>& texels);
+  static int GetDataWidth();
+  ///@}
+
   ///@{
   /** The textures registered since the last Reset(), in index order. */
   int GetNumberOfTextures();
@@ -122,6 +144,7 @@ private:
   std::vector<float> Values;        // the packed values of the trees, when inlining
   std::vector<char> TimeDependence; // AppendPackedTimeDependence() of the trees
   std::vector<vtkImageData*> Textures;
+  std::vector<vtkSDFNode*> DataOwners;
   std::string Functions;
   int NumberOfValues = 0;
   int NumberOfFunctions = 0;

@@ -571,9 +571,9 @@ std::string vtkSDFNode::GetStructureKey()
   {
     key << "c";
   }
-  for (vtkSDFNode* c : this->Children)
+  for (size_t i = 0; i < this->Children.size(); ++i)
   {
-    key << "," << c->GetStructureKey();
+    key << "," << (this->IsChildEmitted(i) ? "" : "@") << this->Children[i]->GetStructureKey();
   }
   key << ")";
   return key.str();
@@ -714,9 +714,10 @@ std::string vtkSDFNode::EmitGLSL(vtkSDFGLSLWriter* writer)
   int offset = writer->Reserve(static_cast<int>(this->Packed.size()));
   std::string name = writer->NewFunctionName();
   std::vector<std::string> childNames;
-  for (vtkSDFNode* c : this->Children)
+  for (size_t i = 0; i < this->Children.size(); ++i)
   {
-    childNames.push_back(c->EmitGLSL(writer));
+    childNames.push_back(
+      this->IsChildEmitted(i) ? this->Children[i]->EmitGLSL(writer) : std::string());
   }
   std::string floatBody;
   std::string colorBody;
@@ -735,10 +736,18 @@ void vtkSDFNode::AppendPackedValues(std::vector<float>& out)
 {
   this->Update();
   out.insert(out.end(), this->Packed.begin(), this->Packed.end());
-  for (vtkSDFNode* c : this->Children)
+  for (size_t i = 0; i < this->Children.size(); ++i)
   {
-    c->AppendPackedValues(out);
+    if (this->IsChildEmitted(i))
+    {
+      this->Children[i]->AppendPackedValues(out);
+    }
   }
+}
+
+void vtkSDFNode::AppendGLSLData(std::vector<float>& texels)
+{
+  (void)texels;
 }
 
 void vtkSDFNode::AppendPackedTimeDependence(std::vector<char>& out)
@@ -758,9 +767,12 @@ void vtkSDFNode::AppendPackedTimeDependence(std::vector<char>& out)
   const char derived = this->IsTimeDependent() ? 1 : 0;
   out.resize(derivedEnd, derived);
   out.resize(start + this->Packed.size(), 0);
-  for (vtkSDFNode* c : this->Children)
+  for (size_t i = 0; i < this->Children.size(); ++i)
   {
-    c->AppendPackedTimeDependence(out);
+    if (this->IsChildEmitted(i))
+    {
+      this->Children[i]->AppendPackedTimeDependence(out);
+    }
   }
 }
 

@@ -279,6 +279,12 @@ public:
    */
   void AppendPackedTimeDependence(std::vector<char>& out);
 
+  /**
+   * Appends the node's GPU data (RGBA float texels, vtkSDFGLSLWriter::AddData): nothing
+   * by default; a union with a data-driven run appends its BVH and primitives.
+   */
+  virtual void AppendGLSLData(std::vector<float>& texels);
+
   /** Packed values of this node (without children). */
   const std::vector<float>& GetPackedValues() const
   {
@@ -312,6 +318,17 @@ protected:
 
   /** True inside ComputeFiniteBounds() (on this thread): unions skip unbounded children. */
   static bool IsComputingFiniteBounds();
+
+  /**
+   * False for a child whose values and GLSL live in this node's GPU data (a union's
+   * data-driven run): EmitGLSL(), AppendPackedValues() and AppendPackedTimeDependence()
+   * then skip its subtree, and GetStructureKey() marks it.
+   */
+  virtual bool IsChildEmitted(size_t i) const
+  {
+    (void)i;
+    return true;
+  }
 
   /**
    * True for nodes whose values follow data outside the tree (an image, a VTK implicit

@@ -75,15 +75,22 @@ bool vtkSDFPrimitive::ComputeBounds(double b[6])
 void vtkSDFPrimitive::WriteGLSL(
   vtkSDFGLSLWriter* w, int o, const std::vector<std::string>&, std::string& floatBody, std::string&)
 {
-  std::string call = this->Function + (this->Centered ? "(p - " + w->UniformVec3(o) : "(p");
-  int at = o + (this->Centered ? 3 : 0);
+  floatBody = "  return " + this->WriteCall([&](int i) { return w->Uniform(o + i); }) + ";\n";
+}
+
+std::string vtkSDFPrimitive::WriteCall(const std::function<std::string(int)>& value)
+{
+  auto vec3 = [&](int i)
+  { return "vec3(" + value(i) + ", " + value(i + 1) + ", " + value(i + 2) + ")"; };
+  std::string call = this->Function + (this->Centered ? "(p - " + vec3(0) : "(p");
+  int at = this->Centered ? 3 : 0;
   for (int i = this->Centered ? 1 : 0; i < this->GetNumberOfParameters(); ++i)
   {
     const int size = this->GetParameterSize(i);
-    call += ", " + (size == 3 ? w->UniformVec3(at) : w->Uniform(at));
+    call += ", " + (size == 3 ? vec3(at) : value(at));
     at += size;
   }
-  floatBody = "  return " + call + ");\n";
+  return call + ")";
 }
 
 //------------------------------------------------------------------------------

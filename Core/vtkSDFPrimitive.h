@@ -20,8 +20,9 @@
 #include "SDFTraceCoreModule.h" // export macro
 #include "vtkSDFNode.h"
 
-#include <string> // std::string
-#include <vector> // std::vector
+#include <functional> // std::function
+#include <string>     // std::string
+#include <vector>     // std::vector
 
 #ifndef __VTK_WRAP__
 /** One parameter of a primitive, in the shared function's call order. */
@@ -84,6 +85,14 @@ public:
   const char* GetDescription();
   /** True when the first parameter is the `center` subtracted from the point. */
   bool IsCentered();
+
+#ifndef __VTK_WRAP__
+  /**
+   * The GLSL call of the shared function at p, packed value i written as value(i): what
+   * WriteGLSL() returns with the uniforms, and a union's data-driven run with its texels.
+   */
+  std::string WriteCall(const std::function<std::string(int)>& value);
+#endif
 
 protected:
 #ifndef __VTK_WRAP__

@@ -41,6 +41,18 @@
  * without multisampling, and dual depth peeling composes only the nearest layer where
  * opaque geometry lies behind every translucent pixel (Plugin/Rendering/README.md).
  *
+ * Wide scenes: a union of at least vtkSDFFoldNode::DataDrivenThreshold (16) primitives
+ * of one kind with a centre and a box (spheres, boxes, tori, ...; not planes, not below
+ * transforms) traces them as data: their packed parameters and a BVH over their boxes
+ * go to one RGBA32F 2D texture (vtkSDFSceneShader), and the emitted GLSL walks the BVH
+ * in a loop bounded by its node count instead of calling one function per child. The
+ * source then does not grow with the children (10,000 spheres compile as fast as 100)
+ * and a ray visits only the children whose box may hold a value below the best so far;
+ * the values, and so the image, are the plain emission's (TestSDFMapperWideScenes,
+ * TestSDFMapperDepth). Other children of the union are emitted as before; only the
+ * largest group of one kind is data-driven. A parameter edit of a child re-uploads the
+ * texture and recompiles nothing.
+ *
  * Picking: the input's geometry is never what is drawn, and the mapper keeps it from the
  * pickers that intersect a mapper's input (vtkSDFFieldDataPass): vtkCellPicker and
  * vtkPointPicker never hit an SDF actor (use vtkSDFPicker for its true surface), while

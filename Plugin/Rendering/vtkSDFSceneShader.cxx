@@ -23,6 +23,7 @@ vtkSDFSceneShader::vtkSDFSceneShader()
 vtkSDFSceneShader::~vtkSDFSceneShader()
 {
   this->FreeTextures(nullptr, 0);
+  this->FreeData(nullptr);
   this->Writer->Delete();
 }
 
@@ -173,7 +174,72 @@ bool vtkSDFSceneShader::Bind(vtkOpenGLRenderWindow* win, vtkShaderProgram* progr
     program->SetUniformi(
       vtkSDFGLSLWriter::GetTextureName(static_cast<int>(i)).c_str(), t.Texture->GetTextureUnit());
   }
+  return this->BindData(win, program) && ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSDFSceneShader::BindData(vtkOpenGLRenderWindow* win, vtkShaderProgram* program)
+{
+  const int n = this->Writer->GetNumberOfData();
+  if (static_cast<int>(this->Data.size()) != n)
+  {
+    this->FreeData(win);
+    this->Data.resize(static_cast<size_t>(n));
+  }
+  const int width = vtkSDFGLSLWriter::GetDataWidth();
+  bool ok = true;
+  for (int k = 0; k < n; ++k)
+  {
+    SceneData& data = this->Data[static_cast<size_t>(k)];
+    this->Writer->CollectData(k, this->DataValues);
+    if (!data.Texture)
+    {
+      data.Texture = vtkTextureObject::New();
+    }
+    data.Texture->SetContext(win);
+    if (data.Uploaded != this->DataValues || !data.Texture->GetHandle())
+    {
+      const int height =
+        static_cast<int>(this->DataValues.size() / (4 * static_cast<size_t>(width)));
+      data.Texture->SetInternalFormat(GL_RGBA32F);
+      data.Texture->SetFormat(GL_RGBA);
+      data.Texture->SetDataType(GL_FLOAT);
+      data.Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      data.Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      if (height < 1 ||
+        !data.Texture->Create2DFromRaw(width, height, 4, VTK_FLOAT, this->DataValues.data()))
+      {
+        std::ostringstream msg;
+        msg << "Could not upload SDF data texture " << k << " (" << width << " x " << height << ")";
+        this->LastError = msg.str();
+        data.Uploaded.clear();
+        ok = false;
+        continue;
+      }
+      data.Uploaded = this->DataValues;
+      ++this->NumberOfUploads;
+    }
+    data.Texture->Activate();
+    program->SetUniformi(vtkSDFGLSLWriter::GetDataName(k).c_str(), data.Texture->GetTextureUnit());
+  }
   return ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFSceneShader::FreeData(vtkWindow* win)
+{
+  for (SceneData& data : this->Data)
+  {
+    if (data.Texture)
+    {
+      if (win)
+      {
+        data.Texture->ReleaseGraphicsResources(win);
+      }
+      data.Texture->Delete();
+    }
+  }
+  this->Data.clear();
 }
 
 //------------------------------------------------------------------------------
@@ -184,6 +250,13 @@ void vtkSDFSceneShader::Deactivate()
     if (t.Texture)
     {
       t.Texture->Deactivate();
+    }
+  }
+  for (SceneData& data : this->Data)
+  {
+    if (data.Texture)
+    {
+      data.Texture->Deactivate();
     }
   }
 }
@@ -212,6 +285,7 @@ void vtkSDFSceneShader::FreeTextures(vtkWindow* win, size_t keep)
 void vtkSDFSceneShader::ReleaseGraphicsResources(vtkWindow* win)
 {
   this->FreeTextures(win, 0);
+  this->FreeData(win);
   this->Writer->Reset();
   this->Trees[0] = this->Trees[1] = nullptr;
   this->Key.clear();

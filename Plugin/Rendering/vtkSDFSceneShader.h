@@ -10,7 +10,10 @@
  * is, when its shader must be rebuilt. Bind() sets sdfP from the trees' current values
  * (so a parameter edit recompiles nothing), uploads the images of vtkSDFGrid nodes (and
  * vtkSDFImplicitFunction's samples) that are new or modified since their last upload, and
- * binds them to the samplers the writer names (vtkSDFGLSLWriter::GetTextureName).
+ * binds them to the samplers the writer names (vtkSDFGLSLWriter::GetTextureName). The
+ * data of data-driven unions (vtkSDFGLSLWriter::AddData: BVH nodes and primitives' packed
+ * values) goes to one GL_RGBA32F 2D texture per node, read unfiltered, uploaded again
+ * only when its texels change.
  *
  * Input: the scene tree (entry `sdfMap`) and optionally a colour tree (entry
  * `sdfColorField`); a current OpenGL context and a program made current by the caller.
@@ -109,6 +112,9 @@ protected:
   /** Uploads one image into a texture; false with LastError. */
   bool Upload(int index, vtkImageData* image, vtkTextureObject* texture);
   void FreeTextures(vtkWindow* win, size_t keep);
+  /** Uploads the data textures that changed and binds them all; false with LastError. */
+  bool BindData(vtkOpenGLRenderWindow* win, vtkShaderProgram* program);
+  void FreeData(vtkWindow* win);
 
   vtkSDFGLSLWriter* Writer = nullptr;
   bool InlineConstants = false;
@@ -128,6 +134,14 @@ protected:
     vtkMTimeType Uploaded = 0;
   };
   std::vector<SceneTexture> Textures;
+
+  struct SceneData
+  {
+    vtkTextureObject* Texture = nullptr;
+    std::vector<float> Uploaded; // the texels of the last upload
+  };
+  std::vector<SceneData> Data;
+  std::vector<float> DataValues;
 
 private:
   vtkSDFSceneShader(const vtkSDFSceneShader&) = delete;

@@ -10,6 +10,7 @@
 #include "vtkSmartPointer.h"
 
 #include "vtkSDFBlobs.h"
+#include "vtkSDFBoolean.h"
 #include "vtkSDFBox.h"
 #include "vtkSDFCappedCylinder.h"
 #include "vtkSDFCapsule.h"
@@ -25,6 +26,7 @@
 #include <glm/vec3.hpp>
 
 #include <initializer_list>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -154,6 +156,26 @@ vtkSmartPointer<T> WithOp(int operation, std::initializer_list<vtkSDFNode*> chil
     n->AddChild(c);
   }
   return n;
+}
+
+/**
+ * A union of n spheres (seeded): centres uniform in [-4, 4]^3 and radii uniform in
+ * [0.05, 0.3], both times `scale`; `threshold` is its DataDrivenThreshold.
+ */
+inline vtkSmartPointer<vtkSDFBoolean> SphereCloud(
+  int n, double scale, int threshold, unsigned seed = 11)
+{
+  auto u = Make<vtkSDFBoolean>();
+  u->SetDataDrivenThreshold(threshold);
+  std::mt19937 engine(seed);
+  std::uniform_real_distribution<double> centre(-4.0 * scale, 4.0 * scale);
+  std::uniform_real_distribution<double> radius(0.05 * scale, 0.3 * scale);
+  for (int i = 0; i < n; ++i)
+  {
+    const dvec3 c(centre(engine), centre(engine), centre(engine));
+    u->AddChild(Sphere(c, radius(engine)));
+  }
+  return u;
 }
 
 template <class T>

@@ -398,6 +398,15 @@ TEST(SDFGLSL, EmittedSourceCompiles)
   EXPECT_EQ(Validate(validator, Emit(every), "every_node_coloured", log), 0) << log;
   // SeedScene() (each validator run costs ~0.2 s: the tree above covers every type).
   EXPECT_EQ(Validate(validator, Emit(SeedScene()), "seed", log), 0) << log;
+  // A union with a data-driven run (spheres) beside other children, coloured.
+  auto run = Make<vtkSDFBoolean>();
+  for (int i = 0; i < 40; ++i)
+  {
+    run->AddChild(Sphere(dvec3(0.1 * i, 0, 0), 0.2));
+  }
+  run->AddChild(every);
+  ASSERT_EQ(run->GetNumberOfDataDrivenChildren(), 40);
+  EXPECT_EQ(Validate(validator, Emit(run), "data_driven_union", log), 0) << log;
   // Negative control: a type error in otherwise valid source.
   const std::string broken = Emit(Sphere(dvec3(0.0), 1)) + "float broken(vec3 p) { return p; }\n";
   EXPECT_NE(Validate(validator, broken, "broken", log), 0);

@@ -38,6 +38,7 @@ foreach (_test
     TestSDFMapperCellPicker # vtkCellPicker and vtkPointPicker never see the proxy box
     TestSDFMapperShading   # soft shadows and ambient occlusion: none on convex objects
     TestSDFMapperColoring  # distance colouring, time, the scene through the input
+    TestSDFMapperWideScenes # data-driven unions of thousands of spheres
     TestSDFSceneImporter   # scene files into a render window and back (importer, exporter)
     TestSDFPicker          # vtkSDFPicker: picks on the true surface, nearest of SDFs and meshes
     TestSDFSceneShader)    # vtkSDFSceneShader: what the GPU samples, what is uploaded when

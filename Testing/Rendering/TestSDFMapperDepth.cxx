@@ -324,6 +324,14 @@ TEST_F(SDFMapperDepth, BlendParallel)
   CheckScene(BlendScene(), true, "BlendParallel");
 }
 
+// 200 spheres as a data-driven run (a BVH over a data texture, vtkSDFFoldNode).
+TEST_F(SDFMapperDepth, WideSpheresPerspective)
+{
+  auto cloud = SphereCloud(200, 0.25, 16);
+  ASSERT_EQ(cloud->GetNumberOfDataDrivenChildren(), 200);
+  CheckScene(cloud, false, "WideSpheresPerspective");
+}
+
 TEST_F(SDFMapperDepth, BlobsPerspective)
 {
   CheckScene(BlobsScene(), false, "BlobsPerspective");
