@@ -7,14 +7,15 @@
 // 0.25 (100 / N)^(1/3), so that the spheres fill about the same volume at every N. The
 // union uses its defaults (DataDrivenThreshold 16: from 16 spheres on they are a
 // data-driven run, a BVH over a data texture; 10 spheres are emitted one call each).
-// Rows marked "plain" set the threshold to 0 (one function and uniforms per sphere) for
-// every N up to --plain (default 100; the plain emission of 1,000 spheres takes tens of
-// seconds to compile, 10,000 does not compile in minutes). Columns: the first frame (GLSL
-// emission, compile and link, data upload and one frame) less one steady frame, wall and
-// CPU; the steady frame at S x S (default 512), wall and CPU, mean of F frames (default
-// 5) after the first; Evaluate() ns per point on the CPU (one thread, random points in
-// the box). Then the ratios of the 10,000-sphere row to the 100-sphere row. Not a test:
-// numbers depend on the machine; quote them with the machine named.
+// Rows marked "plain" set the threshold to 0 (one function and uniforms per sphere), for
+// N from 16 up to --plain (default 100; the plain emission of 1,000 spheres takes minutes
+// to compile here). Columns: the shader build, the first frame (GLSL emission, compile and
+// link, data upload) less the second, both at 16 x 16, wall and CPU, with Mesa's shader
+// cache off (MESA_SHADER_CACHE_DISABLE, unless the environment sets it); the frame at
+// S x S (default 512, no multisampling), wall and CPU, mean of F frames (default 5) after
+// one more; Evaluate() ns per point on the CPU (one thread, random points in the box).
+// Then the ratios of the 10,000-sphere row to the 100-sphere row. Not a test: numbers
+// depend on the machine; quote them with the machine named.
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -112,7 +113,6 @@ Row Measure(vtkSDFBoolean* sdf, int size, int frames)
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
   win->SetMultiSamples(0);
-  win->SetSize(size, size);
   vtkNew<vtkRenderer> ren;
   win->AddRenderer(ren);
   vtkNew<vtkSDFMapper> mapper;
@@ -124,11 +124,21 @@ Row Measure(vtkSDFBoolean* sdf, int size, int frames)
   ren->GetActiveCamera()->Azimuth(30.0);
   ren->GetActiveCamera()->Elevation(20.0);
   ren->ResetCameraClippingRange();
+  // The build at 16 x 16, where a frame costs next to nothing: the first frame less the
+  // second; then the same window (the same shader) at size x size.
+  win->SetSize(16, 16);
   const double w0 = Now();
   const double c0 = CpuNow();
   win->Render();
   const double firstWall = Now() - w0;
   const double firstCpu = CpuNow() - c0;
+  const double w2 = Now();
+  const double c2 = CpuNow();
+  win->Render();
+  r.BuildWall = firstWall - (Now() - w2);
+  r.BuildCpu = firstCpu - (CpuNow() - c2);
+  win->SetSize(size, size);
+  win->Render();
   const double w1 = Now();
   const double c1 = CpuNow();
   for (int i = 0; i < frames; ++i)
@@ -137,14 +147,14 @@ Row Measure(vtkSDFBoolean* sdf, int size, int frames)
   }
   r.FrameWall = (Now() - w1) / frames;
   r.FrameCpu = (CpuNow() - c1) / frames;
-  r.BuildWall = firstWall - r.FrameWall;
-  r.BuildCpu = firstCpu - r.FrameCpu;
   return r;
 }
 }
 
 int main(int argc, char** argv)
 {
+  // Mesa's on-disk shader cache would make every build after the first a cache hit.
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
   int size = 512;
   int frames = 5;
   int plainUpTo = 100;
@@ -167,7 +177,7 @@ int main(int argc, char** argv)
   {
     for (bool plain : { false, true })
     {
-      if (plain && n > plainUpTo)
+      if (plain && (n > plainUpTo || n < 16))
       {
         continue;
       }

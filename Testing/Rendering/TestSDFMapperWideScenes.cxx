@@ -15,12 +15,20 @@ using namespace sdftest;
 
 using SDFMapperWideScenes = RenderTest;
 
-/** 200 per-node coloured spheres about the unit cube; threshold 0 is the plain emission. */
+// Spheres in the comparisons with the plain emission, whose compile time grows faster
+// than the number of children (llvmpipe here: about 19 s of CPU for 100 spheres,
+// minutes for 200), while the run's does not grow; 48 spheres make a BVH four levels deep.
+constexpr int PlainSpheres = 48;
+
+/** n per-node coloured spheres in [-1, 1]^3; threshold 0 is the plain emission. */
 vtkSmartPointer<vtkSDFBoolean> Cloud(int n, int threshold)
 {
   auto u = SphereCloud(n, 0.25, threshold);
+  // Radii grown so that the spheres overlap and fill a good part of the view.
+  const double grow = 2.0 * std::cbrt(200.0 / n);
   for (int i = 0; i < u->GetNumberOfChildren(); ++i)
   {
+    u->GetChild(i)->SetParameter("radius", grow * u->GetChild(i)->GetParameter("radius"));
     u->GetChild(i)->SetColor(0.3 + 0.1 * (i % 7), 0.3 + 0.1 * (i % 5), 0.3 + 0.2 * (i % 3));
   }
   return u;
@@ -52,9 +60,9 @@ Shot Render(vtkSDFNode* sdf, int coloring, bool shading, int size = 200)
 
 void ExpectSameImage(int coloring, bool shading, const std::string& name)
 {
-  auto run = Cloud(200, 16);
-  auto plain = Cloud(200, 0);
-  ASSERT_EQ(run->GetNumberOfDataDrivenChildren(), 200);
+  auto run = Cloud(PlainSpheres, 16);
+  auto plain = Cloud(PlainSpheres, 0);
+  ASSERT_EQ(run->GetNumberOfDataDrivenChildren(), PlainSpheres);
   ASSERT_EQ(plain->GetNumberOfDataDrivenChildren(), 0);
   const Shot a = Render(run, coloring, shading);
   const Shot b = Render(plain, coloring, shading);
@@ -65,7 +73,7 @@ void ExpectSameImage(int coloring, bool shading, const std::string& name)
   {
     hits += d < 1.0f ? 1 : 0;
   }
-  EXPECT_GT(hits, b.Depth.size() / 20) << "the spheres fill a good part of the view";
+  EXPECT_GT(hits, b.Depth.size() / 10) << "the spheres fill a good part of the view";
   const ImageDiff d = Compare(a.Image, b.Image, 2);
   EXPECT_LE(d.FractionAbove(), 1e-3) << d;
   EXPECT_LE(d.InteriorMax, 2) << d;
@@ -91,8 +99,8 @@ TEST_F(SDFMapperWideScenes, RunShadowsAndOccludesAsThePlainEmission)
 //------------------------------------------------------------------------------
 TEST_F(SDFMapperWideScenes, PickerHitsTheSameSphere)
 {
-  auto run = Cloud(200, 16);
-  auto plain = Cloud(200, 0);
+  auto run = Cloud(PlainSpheres, 16);
+  auto plain = Cloud(PlainSpheres, 0);
   double picked[2][3];
   vtkSDFNode* leaves[2];
   int index = 0;
