@@ -474,4 +474,33 @@ TEST_F(GPUOnly, GridScenesCollideAsOnTheCPU)
   EXPECT_GT(MinimumClearance(out[1], grid), -0.05);
 }
 
+//------------------------------------------------------------------------------
+// A union of the floor and 49 bumps (a data-driven run of spheres: on the GPU a BVH in a
+// data texture): the GPU balls collide with the bumps as the CPU reference does.
+TEST_F(GPUOnly, DataDrivenUnionsCollideAsOnTheCPU)
+{
+  auto bumps = With<vtkSDFBoolean>({ FloorScene() });
+  for (int i = 0; i < 49; ++i)
+  {
+    bumps->AddChild(Sphere(dvec3(-0.9 + 0.3 * (i % 7), 0.0, -0.9 + 0.3 * (i / 7)), 0.12));
+  }
+  ASSERT_EQ(bumps->GetNumberOfDataDrivenChildren(), 49);
+  const double r = 0.03;
+  Seeds s = DropSeeds(256, r, 5u);
+  s.RemoveOverlaps(bumps);
+  Balls out[2];
+  for (int gpu = 0; gpu < 2; ++gpu)
+  {
+    auto f = MakeFilter(bumps, gpu == 1);
+    f->SetSeedsData(s.ToPolyData());
+    out[gpu] = StepTo(f, 40);
+    ASSERT_EQ(out[gpu].Size(), s.Size());
+  }
+  const double worst = LargestDistance(out[0], out[1]);
+  std::cout << "largest GPU/CPU difference after 40 steps on the bumps: " << worst / r
+            << " radii\n";
+  EXPECT_LE(worst, 0.25 * r);
+  EXPECT_GT(MinimumClearance(out[1], bumps), -0.05);
+}
+
 INSTANTIATE_TEST_SUITE_P(Particles, BothPaths, ::testing::Values(false, true), PathName);
