@@ -2,6 +2,7 @@
 // forward and backward, the emitter, the SDF from a data object, GPU against CPU,
 // reproducibility, and clear errors on bad input.
 #include "SDFParticleTestUtilities.h"
+#include "SDFTestNodes.h"
 
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -479,10 +480,11 @@ TEST_F(GPUOnly, GridScenesCollideAsOnTheCPU)
 // data texture): the GPU balls collide with the bumps as the CPU reference does.
 TEST_F(GPUOnly, DataDrivenUnionsCollideAsOnTheCPU)
 {
-  auto bumps = With<vtkSDFBoolean>({ FloorScene() });
+  auto bumps = sdftest::With<vtkSDFBoolean>({ FloorScene() });
   for (int i = 0; i < 49; ++i)
   {
-    bumps->AddChild(Sphere(dvec3(-0.9 + 0.3 * (i % 7), 0.0, -0.9 + 0.3 * (i / 7)), 0.12));
+    bumps->AddChild(
+      sdftest::Sphere(glm::dvec3(-0.9 + 0.3 * (i % 7), 0.0, -0.9 + 0.3 * (i / 7)), 0.12));
   }
   ASSERT_EQ(bumps->GetNumberOfDataDrivenChildren(), 49);
   const double r = 0.03;
