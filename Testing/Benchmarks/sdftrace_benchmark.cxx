@@ -51,6 +51,7 @@
 #include <random>
 
 #include "../Rendering/SDFCPUTracer.h"
+#include "SDFBenchmarkClock.h"
 #include "vtkSDFBoolean.h"
 #include "vtkSDFRoundedBox.h"
 #include "vtkSDFSphere.h"
@@ -60,21 +61,9 @@
 
 namespace
 {
-double Now()
-{
-  return std::chrono::duration<double, std::milli>(
-    std::chrono::steady_clock::now().time_since_epoch())
-    .count();
-}
-
-// CPU time of the process, all threads (llvmpipe's rasterizer threads included), in ms.
-double CpuNow()
-{
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
-  return ms(u.ru_utime) + ms(u.ru_stime);
-}
+using sdfbench::CpuNow;
+using sdfbench::Now;
+using sdfbench::ThreadCpuNow;
 
 // What one row measures: wall and CPU ms per frame.
 struct Timing
@@ -156,14 +145,6 @@ StepCounts ReadSteps(vtkRenderWindow* win, int size, int maxSteps)
 // beside exact objects.
 namespace
 {
-// CPU time of the calling thread, in ms.
-double ThreadCpuNow()
-{
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
-
 // A twisted rounded box beside 20 spheres on a helix around it.
 vtkSmartPointer<vtkSDFNode> TwistBesideSpheres()
 {

@@ -149,8 +149,8 @@ struct ChildResult
 };
 
 // Run() in a forked child with its own default scene and, for the GPU, its own window.
-ChildResult RunIsolated(vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps,
-  bool animate)
+ChildResult RunIsolated(
+  vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps, bool animate)
 {
   ChildResult out;
   int fds[2];
@@ -328,9 +328,8 @@ int main(int argc, char** argv)
   {
     const long long c = counts[i];
     const Result g = runGPU ? gpuRuns[i].Measured : Result();
-    const Result p = runCPU
-      ? RunIsolated(c, false, substeps, seconds, maxSteps, animate).Measured
-      : Result();
+    const Result p =
+      runCPU ? RunIsolated(c, false, substeps, seconds, maxSteps, animate).Measured : Result();
     char ratio[32] = "-";
     if (g.OK && p.OK)
     {

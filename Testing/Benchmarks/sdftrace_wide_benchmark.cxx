@@ -16,6 +16,8 @@
 // one more; Evaluate() ns per point on the CPU (one thread, random points in the box).
 // Then the ratios of the 10,000-sphere row to the 100-sphere row. Not a test: numbers
 // depend on the machine; quote them with the machine named.
+#include "SDFBenchmarkClock.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -27,7 +29,6 @@
 
 #include <glm/vec3.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -35,33 +36,11 @@
 #include <string>
 #include <vector>
 
-#include <sys/resource.h>
-#include <time.h>
-
 namespace
 {
-double Now()
-{
-  return std::chrono::duration<double, std::milli>(
-    std::chrono::steady_clock::now().time_since_epoch())
-    .count();
-}
-
-// CPU time of the process, all threads (llvmpipe's included), in ms.
-double CpuNow()
-{
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
-  return ms(u.ru_utime) + ms(u.ru_stime);
-}
-
-double ThreadCpuNow()
-{
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
+using sdfbench::CpuNow;
+using sdfbench::Now;
+using sdfbench::ThreadCpuNow;
 
 vtkSmartPointer<vtkSDFBoolean> Spheres(int n, int threshold)
 {

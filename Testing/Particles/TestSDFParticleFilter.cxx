@@ -437,6 +437,28 @@ TEST_F(GPUOnly, MoreBallsThanTexturesHoldIsAnError)
 }
 
 //------------------------------------------------------------------------------
+// 256 balls of radius r = 0.03 dropped on `scene` (seeded) agree within r / 4 on the GPU
+// and the CPU after 40 steps, and none ends inside the GPU's surface.
+void ExpectGPUAsCPU(vtkSDFNode* scene, unsigned seed, const char* what)
+{
+  const double r = 0.03;
+  Seeds s = DropSeeds(256, r, seed);
+  s.RemoveOverlaps(scene);
+  Balls out[2];
+  for (int gpu = 0; gpu < 2; ++gpu)
+  {
+    auto f = MakeFilter(scene, gpu == 1);
+    f->SetSeedsData(s.ToPolyData());
+    out[gpu] = StepTo(f, 40);
+    ASSERT_EQ(out[gpu].Size(), s.Size());
+  }
+  const double worst = LargestDistance(out[0], out[1]);
+  std::cout << "largest GPU/CPU difference after 40 steps on " << what << ": " << worst / r
+            << " radii\n";
+  EXPECT_LE(worst, 0.25 * r);
+  EXPECT_GT(MinimumClearance(out[1], scene), -0.05);
+}
+
 // A grid scene (vtkSDFGrid: on the GPU a 3D texture): the sphere on the floor sampled
 // every 0.05. The GPU balls collide with what the texture holds: they agree with the CPU
 // reference, which interpolates the same samples, and none ends inside the grid's surface.
@@ -458,21 +480,7 @@ TEST_F(GPUOnly, GridScenesCollideAsOnTheCPU)
   image->GetPointData()->SetScalars(values);
   auto grid = vtkSmartPointer<vtkSDFGrid>::New();
   grid->SetImage(image);
-  const double r = 0.03;
-  Seeds s = DropSeeds(256, r, 9u);
-  s.RemoveOverlaps(grid);
-  Balls out[2];
-  for (int gpu = 0; gpu < 2; ++gpu)
-  {
-    auto f = MakeFilter(grid, gpu == 1);
-    f->SetSeedsData(s.ToPolyData());
-    out[gpu] = StepTo(f, 40);
-    ASSERT_EQ(out[gpu].Size(), s.Size());
-  }
-  const double worst = LargestDistance(out[0], out[1]);
-  std::cout << "largest GPU/CPU difference after 40 steps on the grid: " << worst / r << " radii\n";
-  EXPECT_LE(worst, 0.25 * r); // measured: 0.07 r (llvmpipe)
-  EXPECT_GT(MinimumClearance(out[1], grid), -0.05);
+  ExpectGPUAsCPU(grid, 9u, "the grid"); // measured: 0.07 r (llvmpipe)
 }
 
 //------------------------------------------------------------------------------
@@ -487,22 +495,7 @@ TEST_F(GPUOnly, DataDrivenUnionsCollideAsOnTheCPU)
       sdftest::Sphere(glm::dvec3(-0.9 + 0.3 * (i % 7), 0.0, -0.9 + 0.3 * (i / 7)), 0.12));
   }
   ASSERT_EQ(bumps->GetNumberOfDataDrivenChildren(), 49);
-  const double r = 0.03;
-  Seeds s = DropSeeds(256, r, 5u);
-  s.RemoveOverlaps(bumps);
-  Balls out[2];
-  for (int gpu = 0; gpu < 2; ++gpu)
-  {
-    auto f = MakeFilter(bumps, gpu == 1);
-    f->SetSeedsData(s.ToPolyData());
-    out[gpu] = StepTo(f, 40);
-    ASSERT_EQ(out[gpu].Size(), s.Size());
-  }
-  const double worst = LargestDistance(out[0], out[1]);
-  std::cout << "largest GPU/CPU difference after 40 steps on the bumps: " << worst / r
-            << " radii\n";
-  EXPECT_LE(worst, 0.25 * r);
-  EXPECT_GT(MinimumClearance(out[1], bumps), -0.05);
+  ExpectGPUAsCPU(bumps, 5u, "the bumps");
 }
 
 INSTANTIATE_TEST_SUITE_P(Particles, BothPaths, ::testing::Values(false, true), PathName);
