@@ -10,3 +10,4 @@ sdftrace_add_gtest(TestSDFSceneLimits SOURCES TestSDFSceneLimits.cxx LIBRARIES S
 sdftrace_add_gtest(TestSDFFromVTK SOURCES TestSDFFromVTK.cxx LIBRARIES SDFTrace::Core VTK::CommonTransforms LABELS core)
 sdftrace_add_gtest(TestSDFAtomicFile SOURCES TestSDFAtomicFile.cxx LIBRARIES SDFTrace::Core LABELS core)
 sdftrace_add_gtest(TestSDFLocalBounds SOURCES TestSDFLocalBounds.cxx LIBRARIES SDFTrace::Core LABELS core)
+sdftrace_add_gtest(TestSDFDataDrivenUnion SOURCES TestSDFDataDrivenUnion.cxx LIBRARIES SDFTrace::Core LABELS core)

@@ -2,6 +2,7 @@
 // forward and backward, the emitter, the SDF from a data object, GPU against CPU,
 // reproducibility, and clear errors on bad input.
 #include "SDFParticleTestUtilities.h"
+#include "SDFTestNodes.h"
 
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -483,6 +484,28 @@ TEST_F(GPUOnly, MoreBallsThanTexturesHoldIsAnError)
 }
 
 //------------------------------------------------------------------------------
+// 256 balls of radius r = 0.03 dropped on `scene` (seeded) agree within r / 4 on the GPU
+// and the CPU after 40 steps, and none ends inside the GPU's surface.
+void ExpectGPUAsCPU(vtkSDFNode* scene, unsigned seed, const char* what)
+{
+  const double r = 0.03;
+  Seeds s = DropSeeds(256, r, seed);
+  s.RemoveOverlaps(scene);
+  Balls out[2];
+  for (int gpu = 0; gpu < 2; ++gpu)
+  {
+    auto f = MakeFilter(scene, gpu == 1);
+    f->SetSeedsData(s.ToPolyData());
+    out[gpu] = StepTo(f, 40);
+    ASSERT_EQ(out[gpu].Size(), s.Size());
+  }
+  const double worst = LargestDistance(out[0], out[1]);
+  std::cout << "largest GPU/CPU difference after 40 steps on " << what << ": " << worst / r
+            << " radii\n";
+  EXPECT_LE(worst, 0.25 * r);
+  EXPECT_GT(MinimumClearance(out[1], scene), -0.05);
+}
+
 // A grid scene (vtkSDFGrid: on the GPU a 3D texture): the sphere on the floor sampled
 // every 0.05. The GPU balls collide with what the texture holds: they agree with the CPU
 // reference, which interpolates the same samples, and none ends inside the grid's surface.
@@ -504,21 +527,22 @@ TEST_F(GPUOnly, GridScenesCollideAsOnTheCPU)
   image->GetPointData()->SetScalars(values);
   auto grid = vtkSmartPointer<vtkSDFGrid>::New();
   grid->SetImage(image);
-  const double r = 0.03;
-  Seeds s = DropSeeds(256, r, 9u);
-  s.RemoveOverlaps(grid);
-  Balls out[2];
-  for (int gpu = 0; gpu < 2; ++gpu)
+  ExpectGPUAsCPU(grid, 9u, "the grid"); // measured: 0.07 r (llvmpipe)
+}
+
+//------------------------------------------------------------------------------
+// A union of the floor and 49 bumps (a data-driven run of spheres: on the GPU a BVH in a
+// data texture): the GPU balls collide with the bumps as the CPU reference does.
+TEST_F(GPUOnly, DataDrivenUnionsCollideAsOnTheCPU)
+{
+  auto bumps = sdftest::With<vtkSDFBoolean>({ FloorScene() });
+  for (int i = 0; i < 49; ++i)
   {
-    auto f = MakeFilter(grid, gpu == 1);
-    f->SetSeedsData(s.ToPolyData());
-    out[gpu] = StepTo(f, 40);
-    ASSERT_EQ(out[gpu].Size(), s.Size());
+    bumps->AddChild(
+      sdftest::Sphere(glm::dvec3(-0.9 + 0.3 * (i % 7), 0.0, -0.9 + 0.3 * (i / 7)), 0.12));
   }
-  const double worst = LargestDistance(out[0], out[1]);
-  std::cout << "largest GPU/CPU difference after 40 steps on the grid: " << worst / r << " radii\n";
-  EXPECT_LE(worst, 0.25 * r); // measured: 0.07 r (llvmpipe)
-  EXPECT_GT(MinimumClearance(out[1], grid), -0.05);
+  ASSERT_EQ(bumps->GetNumberOfDataDrivenChildren(), 49);
+  ExpectGPUAsCPU(bumps, 5u, "the bumps");
 }
 
 INSTANTIATE_TEST_SUITE_P(Particles, BothPaths, ::testing::Values(false, true), PathName);
