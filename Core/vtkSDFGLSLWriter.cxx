@@ -168,6 +168,23 @@ std::string vtkSDFGLSLWriter::UniformMat3(int index)
   return s;
 }
 
+namespace
+{
+// The index of o in list, appended (and registered by owner) when it is not there yet.
+template <class T>
+int FindOrRegister(std::vector<T*>& list, T* o, vtkObjectBase* owner)
+{
+  auto it = std::find(list.begin(), list.end(), o);
+  if (it != list.end())
+  {
+    return static_cast<int>(it - list.begin());
+  }
+  o->Register(owner);
+  list.push_back(o);
+  return static_cast<int>(list.size()) - 1;
+}
+}
+
 int vtkSDFGLSLWriter::AddTexture(vtkImageData* image)
 {
   if (!image)
@@ -175,26 +192,12 @@ int vtkSDFGLSLWriter::AddTexture(vtkImageData* image)
     vtkErrorMacro(<< "AddTexture needs an image");
     return -1;
   }
-  auto it = std::find(this->Textures.begin(), this->Textures.end(), image);
-  if (it != this->Textures.end())
-  {
-    return static_cast<int>(it - this->Textures.begin());
-  }
-  image->Register(this);
-  this->Textures.push_back(image);
-  return static_cast<int>(this->Textures.size()) - 1;
+  return FindOrRegister(this->Textures, image, this);
 }
 
 int vtkSDFGLSLWriter::AddData(vtkSDFNode* owner)
 {
-  auto it = std::find(this->DataOwners.begin(), this->DataOwners.end(), owner);
-  if (it != this->DataOwners.end())
-  {
-    return static_cast<int>(it - this->DataOwners.begin());
-  }
-  owner->Register(this);
-  this->DataOwners.push_back(owner);
-  return static_cast<int>(this->DataOwners.size()) - 1;
+  return FindOrRegister(this->DataOwners, owner, this);
 }
 
 int vtkSDFGLSLWriter::GetNumberOfData()

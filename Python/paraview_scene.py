@@ -59,13 +59,16 @@ def import_scene(source):
     return importer
 
 
+def _copy(target, source, names, prefix=""):
+    """target.<prefix><Name> = source.Get<Name>() for each name (tuples as lists)."""
+    for name in names:
+        value = getattr(source, "Get" + name)()
+        setattr(target, prefix + name, list(value) if isinstance(value, tuple) else value)
+
+
 def _apply_camera(view, camera):
-    view.CameraPosition = list(camera.GetPosition())
-    view.CameraFocalPoint = list(camera.GetFocalPoint())
-    view.CameraViewUp = list(camera.GetViewUp())
-    view.CameraViewAngle = camera.GetViewAngle()
-    view.CameraParallelProjection = camera.GetParallelProjection()
-    view.CameraParallelScale = camera.GetParallelScale()
+    _copy(view, camera, ("Position", "FocalPoint", "ViewUp", "ViewAngle",
+                         "ParallelProjection", "ParallelScale"), prefix="Camera")
 
 
 def _apply_lights(view, renderer):
@@ -85,25 +88,15 @@ def _apply_lights(view, renderer):
         added = AddLight(view=view)
         added.Coords = _LIGHT_COORDS[light.GetLightType()]
         added.Type = "Positional" if light.GetPositional() else "Directional"
-        added.Position = list(light.GetPosition())
-        added.FocalPoint = list(light.GetFocalPoint())
-        added.ConeAngle = light.GetConeAngle()
-        added.DiffuseColor = list(light.GetDiffuseColor())
-        added.Intensity = light.GetIntensity()
+        _copy(added, light, ("Position", "FocalPoint", "ConeAngle", "DiffuseColor", "Intensity"))
     view.UseLight = 1 if kit else 0
 
 
 def _apply_display(display, importer, skipped):
     """The material, colouring and tracing settings on an SDF Surface display."""
     prop = importer.GetSDFActor().GetProperty()
-    display.AmbientColor = list(prop.GetAmbientColor())
-    display.DiffuseColor = list(prop.GetDiffuseColor())
-    display.SpecularColor = list(prop.GetSpecularColor())
-    display.Ambient = prop.GetAmbient()
-    display.Diffuse = prop.GetDiffuse()
-    display.Specular = prop.GetSpecular()
-    display.SpecularPower = prop.GetSpecularPower()
-    display.Opacity = prop.GetOpacity()
+    _copy(display, prop, ("AmbientColor", "DiffuseColor", "SpecularColor", "Ambient", "Diffuse",
+                          "Specular", "SpecularPower", "Opacity"))
     mapper = importer.GetSDFMapper()
     mode = mapper.GetColoringMode()
     if mode in _COLORING:

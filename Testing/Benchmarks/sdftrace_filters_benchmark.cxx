@@ -98,6 +98,23 @@ double ThreadCpuMs()
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
+// One timed run of a grid filter over n^3 points of the region bounds(n, b) gives: made
+// by OnGrid, set up by configure, updated, then finish fills the rest of the result.
+template <class Filter, class Bounds, class Configure, class Finish>
+Result TimedOnGrid(vtkSDFNode* node, int n, Bounds bounds, Configure configure, Finish finish)
+{
+  Result r;
+  double b[6];
+  bounds(n, b);
+  const double t0 = Now();
+  vtkSmartPointer<Filter> filter = OnGrid<Filter>(node, b, n);
+  configure(filter.Get());
+  filter->Update();
+  r.Ms = Now() - t0;
+  finish(filter.Get(), r);
+  return r;
+}
+
 double ResidentMiB()
 {
   long pages = 0, resident = 0;
@@ -346,21 +363,17 @@ int main(int argc, char** argv)
   {
     return [&, node, n, band]()
     {
-      Result r;
-      double b[6];
-      bounds(n, b);
-      const double t0 = Now();
-      vtkSmartPointer<vtkSDFSampler> sampler = OnGrid<vtkSDFSampler>(node, b, n);
-      sampler->SetNarrowBand(band);
-      sampler->Update();
-      r.Ms = Now() - t0;
-      r.BufferMiB = sampler->GetOutput()->GetNumberOfPoints() * 4.0 / MiB;
-      const double perBlock = std::pow(sampler->GetBlockSize(), 3);
-      r.Evaluations = static_cast<long long>(
-        (sampler->GetNumberOfBlocks() - sampler->GetNumberOfSkippedBlocks()) * perBlock +
-        sampler->GetNumberOfSkippedBlocks());
-      r.Ok = sampler->GetOutput()->GetNumberOfPoints() > 0;
-      return r;
+      return TimedOnGrid<vtkSDFSampler>(
+        node, n, bounds, [&](vtkSDFSampler* sampler) { sampler->SetNarrowBand(band); },
+        [](vtkSDFSampler* sampler, Result& r)
+        {
+          r.BufferMiB = sampler->GetOutput()->GetNumberOfPoints() * 4.0 / MiB;
+          const double perBlock = std::pow(sampler->GetBlockSize(), 3);
+          r.Evaluations = static_cast<long long>(
+            (sampler->GetNumberOfBlocks() - sampler->GetNumberOfSkippedBlocks()) * perBlock +
+            sampler->GetNumberOfSkippedBlocks());
+          r.Ok = sampler->GetOutput()->GetNumberOfPoints() > 0;
+        });
     };
   };
   auto ourSample = [&](int n, bool band) { return ourSampleOf(sdf, n, band); };
@@ -372,24 +385,24 @@ int main(int argc, char** argv)
   {
     return [&, n, sparse, asFlyingEdges]()
     {
-      Result r;
-      double b[6];
-      bounds(n, b);
-      const double t0 = Now();
-      vtkSmartPointer<vtkSDFMesher> mesher = OnGrid<vtkSDFMesher>(sdf, b, n);
-      mesher->SetSparse(sparse);
-      if (asFlyingEdges)
-      {
-        mesher->ComputeNormalsOff();
-        mesher->MergePointsOff();
-      }
-      mesher->Update();
-      r.Ms = Now() - t0;
-      r.Triangles = mesher->GetOutput()->GetNumberOfPolys();
-      r.BufferMiB = mesher->GetGridBytes() / MiB;
-      r.Evaluations = mesher->GetNumberOfEvaluations();
-      r.Ok = r.Triangles > 0;
-      return r;
+      return TimedOnGrid<vtkSDFMesher>(
+        sdf, n, bounds,
+        [&](vtkSDFMesher* mesher)
+        {
+          mesher->SetSparse(sparse);
+          if (asFlyingEdges)
+          {
+            mesher->ComputeNormalsOff();
+            mesher->MergePointsOff();
+          }
+        },
+        [](vtkSDFMesher* mesher, Result& r)
+        {
+          r.Triangles = mesher->GetOutput()->GetNumberOfPolys();
+          r.BufferMiB = mesher->GetGridBytes() / MiB;
+          r.Evaluations = mesher->GetNumberOfEvaluations();
+          r.Ok = r.Triangles > 0;
+        });
     };
   };
 

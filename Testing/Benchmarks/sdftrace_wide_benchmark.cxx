@@ -60,12 +60,12 @@ vtkSmartPointer<vtkSDFBoolean> Spheres(int n, int threshold)
   return u;
 }
 
+// Milliseconds of the shader build and of one frame (wall and CPU), and the CPU cost of
+// one Evaluate() in ns.
 struct Row
 {
-  double BuildWall = 0.0;
-  double BuildCpu = 0.0;
-  double FrameWall = 0.0;
-  double FrameCpu = 0.0;
+  double BuildWall = 0.0, BuildCpu = 0.0;
+  double FrameWall = 0.0, FrameCpu = 0.0;
   double EvaluateNs = 0.0;
 };
 

@@ -145,20 +145,42 @@ TEST(SDFSceneSource, DefaultScene)
   EXPECT_TRUE(source->IsTimeDependent());
 }
 
+namespace
+{
+// The source's advertised time steps, after UpdateInformation(); range its time range
+// (false when it advertises none).
+bool Advertised(vtkSDFSceneSource* source, double range[2], std::vector<double>& steps)
+{
+  source->UpdateInformation();
+  vtkInformation* info = source->GetOutputInformation(0);
+  steps.clear();
+  if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+  {
+    const double* t = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    steps.assign(t, t + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  }
+  if (!info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()))
+  {
+    return false;
+  }
+  std::copy_n(info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE()), 2, range);
+  return true;
+}
+}
+
 // A scene file; time from the request, advertised range and steps.
 TEST(SDFSceneSource, FileAndTime)
 {
   vtkNew<vtkSDFSceneSource> source;
   source->SetFileName(Scene("csg.json").c_str());
   source->SetNumberOfTimeSteps(5);
-  source->UpdateInformation();
-  vtkInformation* info = source->GetOutputInformation(0);
-  ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()));
-  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  double range[2];
+  std::vector<double> steps;
+  ASSERT_TRUE(Advertised(source, range, steps));
   EXPECT_DOUBLE_EQ(range[0], 0.0);
   EXPECT_DOUBLE_EQ(range[1], 2 * vtkMath::Pi());
-  ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 5);
-  EXPECT_DOUBLE_EQ(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[4], 2 * vtkMath::Pi());
+  ASSERT_EQ(steps.size(), 5u);
+  EXPECT_DOUBLE_EQ(steps[4], 2 * vtkMath::Pi());
 
   source->UpdateTimeStep(1.25);
   EXPECT_DOUBLE_EQ(OutputTime(source), 1.25);
@@ -180,15 +202,11 @@ TEST(SDFSceneSource, FileAndTime)
   source->UseSceneTimeOff();
   source->SetTimeRange(1, 3);
   source->SetNumberOfTimeSteps(0);
-  source->UpdateInformation();
-  EXPECT_EQ(
-    source->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[1], 3);
-  EXPECT_FALSE(
-    source->GetOutputInformation(0)->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  ASSERT_TRUE(Advertised(source, range, steps));
+  EXPECT_EQ(range[1], 3);
+  EXPECT_TRUE(steps.empty());
   source->SetSceneText(R"J({"type": "sphere", "radius": 2})J");
-  source->UpdateInformation();
-  EXPECT_FALSE(
-    source->GetOutputInformation(0)->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()));
+  EXPECT_FALSE(Advertised(source, range, steps));
 }
 
 // The scene's "time" starts the advertised range (its length kept) and the time steps;
@@ -199,18 +217,16 @@ TEST(SDFSceneSource, SceneTimeStartsTheRange)
   source->SetSceneText(R"J({"sdf": {"type": "sphere", "radius": "1+0.5*sin(t)"}, "time": 1.5})J");
   source->SetTimeRange(0, 4);
   source->SetNumberOfTimeSteps(3);
-  source->UpdateInformation();
-  vtkInformation* info = source->GetOutputInformation(0);
-  ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE()));
-  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  double range[2];
+  std::vector<double> steps;
+  ASSERT_TRUE(Advertised(source, range, steps));
   EXPECT_DOUBLE_EQ(range[0], 1.5);
   EXPECT_DOUBLE_EQ(range[1], 5.5);
-  ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 3);
-  EXPECT_DOUBLE_EQ(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[0], 1.5);
-  EXPECT_DOUBLE_EQ(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[1], 3.5);
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_DOUBLE_EQ(steps[0], 1.5);
+  EXPECT_DOUBLE_EQ(steps[1], 3.5);
   source->UseSceneTimeOff();
-  source->UpdateInformation();
-  range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  ASSERT_TRUE(Advertised(source, range, steps));
   EXPECT_DOUBLE_EQ(range[0], 0.0);
   EXPECT_DOUBLE_EQ(range[1], 4.0);
 }

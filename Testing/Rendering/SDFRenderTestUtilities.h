@@ -294,6 +294,23 @@ inline vtkSmartPointer<vtkActor> SDFActor(vtkSDFNode* sdf, vtkSDFMapper** mapper
   return actor;
 }
 
+/** A size x size window whose one renderer shows an SDF actor of sdf (added). */
+struct SDFView
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkActor> Actor;
+  vtkSDFMapper* Mapper = nullptr;
+
+  SDFView(vtkSDFNode* sdf, int size)
+    : Window(MakeWindow(size, size))
+    , Renderer(AddRenderer(Window))
+    , Actor(SDFActor(sdf, &Mapper))
+  {
+    this->Renderer->AddActor(this->Actor);
+  }
+};
+
 /** A finely tessellated mesh sphere with point normals (the independent reference). */
 inline vtkSmartPointer<vtkActor> MeshSphereActor(
   double cx, double cy, double cz, double r, int resolution = 256)

@@ -40,18 +40,16 @@ struct Shot
 Shot Render(vtkSDFNode* sdf, bool shadows, bool occlusion, const double eye[3],
   const double light[3], bool headlight = false)
 {
-  auto win = MakeWindow(Size, Size);
-  auto ren = AddRenderer(win);
-  vtkSDFMapper* mapper = nullptr;
-  auto actor = SDFActor(sdf, &mapper);
-  mapper->SetShadows(shadows);
-  mapper->SetAmbientOcclusion(occlusion);
-  vtkProperty* p = actor->GetProperty();
+  SDFView view(sdf, Size);
+  vtkRenderWindow* win = view.Window;
+  vtkRenderer* ren = view.Renderer;
+  view.Mapper->SetShadows(shadows);
+  view.Mapper->SetAmbientOcclusion(occlusion);
+  vtkProperty* p = view.Actor->GetProperty();
   p->SetColor(1.0, 1.0, 1.0);
   p->SetAmbient(0.0);
   p->SetDiffuse(1.0);
   p->SetSpecular(0.0);
-  ren->AddActor(actor);
   ren->SetAutomaticLightCreation(false);
   vtkNew<vtkLight> l;
   if (headlight)

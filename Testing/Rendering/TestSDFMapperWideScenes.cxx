@@ -42,14 +42,12 @@ struct Shot
 
 Shot Render(vtkSDFNode* sdf, int coloring, bool shading, int size = 200)
 {
-  auto win = MakeWindow(size, size);
-  auto ren = AddRenderer(win);
-  vtkSDFMapper* mapper = nullptr;
-  auto actor = SDFActor(sdf, &mapper);
-  mapper->SetColoringMode(coloring);
-  mapper->SetShadows(shading);
-  mapper->SetAmbientOcclusion(shading);
-  ren->AddActor(actor);
+  SDFView view(sdf, size);
+  vtkRenderWindow* win = view.Window;
+  vtkRenderer* ren = view.Renderer;
+  view.Mapper->SetColoringMode(coloring);
+  view.Mapper->SetShadows(shading);
+  view.Mapper->SetAmbientOcclusion(shading);
   ren->ResetCamera();
   ren->GetActiveCamera()->Azimuth(25.0);
   ren->GetActiveCamera()->Elevation(15.0);
