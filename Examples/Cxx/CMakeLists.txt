@@ -2,7 +2,7 @@
 #   cmake -S Examples/Cxx -B build-example -DSDFTrace_DIR=<build or prefix>/lib/cmake/SDFTrace
 #   cmake --build build-example && (cd build-example && ctest)
 # One program per component: DefaultScene (Rendering), MeshScene (Filters), DropBalls
-# (Particles). SDFTRACE_EXAMPLE_COMPONENTS picks them (all by default; ',' or ';' between).
+# (Particles); InteractiveBalls (Rendering and Particles) is the interactive one. SDFTRACE_EXAMPLE_COMPONENTS picks them (all by default; ',' or ';' between).
 # VTK comes with SDFTrace: its package finds the VTK it was built with.
 cmake_minimum_required(VERSION 3.16)
 project(SDFTraceExamples C CXX)
@@ -14,7 +14,7 @@ string(REPLACE "," ";" _components "${SDFTRACE_EXAMPLE_COMPONENTS}")
 find_package(SDFTrace REQUIRED COMPONENTS ${_components})
 # Only for what the programs use of VTK themselves.
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel FiltersSources IOImage InteractionStyle RenderingCore
+  CommonCore CommonDataModel FiltersCore FiltersSources IOImage InteractionStyle RenderingCore
   RenderingOpenGL2)
 
 enable_testing()
@@ -44,3 +44,15 @@ function (sdftrace_add_example name component argument expected)
 endfunction ()
 sdftrace_add_example(MeshScene Filters 32 "MeshScene: .* triangles")
 sdftrace_add_example(DropBalls Particles 300 "DropBalls: 300 balls")
+
+# The physics-then-render loop in a window (SDFBallsApp); its test fires 30 timer events.
+if ("Rendering" IN_LIST _components AND "Particles" IN_LIST _components)
+  add_executable(InteractiveBalls InteractiveBalls.cxx SDFBallsApp.cxx)
+  target_link_libraries(InteractiveBalls PRIVATE SDFTrace::Rendering SDFTrace::Particles
+    VTK::FiltersCore VTK::IOImage VTK::InteractionStyle VTK::RenderingOpenGL2)
+  vtk_module_autoinit(TARGETS InteractiveBalls MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  add_test(NAME InteractiveBalls COMMAND InteractiveBalls --offscreen --steps 30 --balls 300
+    --png "${SDFTRACE_EXAMPLE_OUTPUT_DIR}/example-interactive.png")
+  set_tests_properties(InteractiveBalls PROPERTIES
+    PASS_REGULAR_EXPRESSION "InteractiveBalls: 30 steps, 300 balls")
+endif ()

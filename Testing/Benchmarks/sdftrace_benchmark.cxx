@@ -1,11 +1,13 @@
 // sdftrace_benchmark -- frame time of the sphere-traced default scene against a fine
 // marching-cubes mesh of the same scene rendered by VTK, side by side in one run.
 //
-//   sdftrace_benchmark [--size N] [--frames F] [--grid G] [--scenes DIR]
+//   sdftrace_benchmark [--size N] [--width W] [--height H] [--frames F] [--grid G]
+//                      [--scenes DIR]
 //
-// Rows: the scene's defaults (soft shadows, VTK shadow maps, ambient occlusion), the same
-// with the maps re-baked every frame, without maps, maps only, plain, plain with
-// InlineConstants. Prints a Markdown table: ms per frame (mean over F frames after a
+// The frame rows render a W x H window (default N x N), the local-bounds rows N x N. The
+// first line names the OpenGL renderer. Rows: the scene's defaults (soft shadows, VTK shadow maps,
+// ambient occlusion), the same with the maps re-baked every frame, without maps, maps only, plain,
+// plain with InlineConstants. Prints a Markdown table: ms per frame (mean over F frames after a
 // warm-up), mean and
 // 99th-percentile sphere-tracing steps per pixel (read back from a STEPS render through
 // a grey ramp), and for the mesh its triangle count and build time. Not a test: numbers
@@ -21,6 +23,7 @@
 #include "vtkImageData.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -42,6 +45,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -95,7 +99,7 @@ Timing TimeFrames(vtkRenderWindow* win, int frames)
   return { (Now() - t0) / frames, (CpuNow() - c0) / frames };
 }
 
-// Sphere-tracing steps per pixel that a STEPS render of a size x size window shows (red is
+// Sphere-tracing steps per pixel that a STEPS render of a w x h window shows (red is
 // steps / maxSteps; black pixels miss): how many pixels hit, their mean and 99th percentile.
 struct StepCounts
 {
@@ -122,10 +126,10 @@ int ShowSteps(vtkSDFMapper* mapper)
   return maxSteps;
 }
 
-StepCounts ReadSteps(vtkRenderWindow* win, int size, int maxSteps)
+StepCounts ReadSteps(vtkRenderWindow* win, int w, int h, int maxSteps)
 {
   vtkNew<vtkUnsignedCharArray> pixels;
-  win->GetPixelData(0, 0, size - 1, size - 1, 1, pixels);
+  win->GetPixelData(0, 0, w - 1, h - 1, 1, pixels);
   std::vector<double> steps;
   for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
   {
@@ -263,7 +267,7 @@ void StepsRow(const char* name, vtkSDFNode* sdf, double time, int size)
     ren->ResetCamera(b);
   }
   const Timing frame = TimeFrames(win, 5);
-  const StepCounts steps = ReadSteps(win, size, maxSteps);
+  const StepCounts steps = ReadSteps(win, size, size, maxSteps);
   const double mean = steps.Mean;
   const double p99 = steps.P99;
 
@@ -319,9 +323,32 @@ void LocalBoundRows(
 }
 }
 
+// The capability report's "OpenGL renderer string: ..." line (the GPU the rows ran on).
+std::string RendererLine(vtkRenderWindow* win)
+{
+  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(win);
+  if (!ogl)
+  {
+    return "OpenGL renderer string: unknown (not an OpenGL window)";
+  }
+  ogl->Initialize();
+  std::istringstream caps(ogl->ReportCapabilities());
+  std::string line;
+  while (std::getline(caps, line))
+  {
+    if (line.find("OpenGL renderer string:") != std::string::npos)
+    {
+      return line;
+    }
+  }
+  return "OpenGL renderer string: unknown (no capability report)";
+}
+
 int main(int argc, char** argv)
 {
   int size = 512;
+  int width = 0; // 0: size
+  int height = 0;
   int frames = 10;
   int grid = 256;
   // The example scenes, next to this file in the source tree.
@@ -341,9 +368,20 @@ int main(int argc, char** argv)
       std::fprintf(stderr, "sdftrace_benchmark: %s needs a positive integer\n", a.c_str());
       return 2;
     }
-    (a == "--size" ? size : a == "--frames" ? frames : grid) = v;
+    if (a != "--size" && a != "--width" && a != "--height" && a != "--frames" && a != "--grid")
+    {
+      std::fprintf(stderr, "sdftrace_benchmark: unknown option %s\n", a.c_str());
+      return 2;
+    }
+    (a == "--size"        ? size
+        : a == "--width"  ? width
+        : a == "--height" ? height
+        : a == "--frames" ? frames
+                          : grid) = v;
   }
 
+  width = width > 0 ? width : size;
+  height = height > 0 ? height : size;
   vtkSmartPointer<vtkSDFScene> scene;
   scene.TakeReference(vtkSDFDefaultScene::CreateScene());
 
@@ -360,7 +398,8 @@ int main(int argc, char** argv)
   {
     return 1;
   }
-  win->SetSize(size, size);
+  win->SetSize(width, height);
+  std::printf("%s\n", RendererLine(win).c_str());
   vtkCamera* cam = ren->GetActiveCamera();
   // The scene's own settings: soft shadows, VTK's shadow maps, ambient occlusion. Nothing
   // moves between frames, so the maps are baked once (in the warm-up) and then read.
@@ -414,7 +453,7 @@ int main(int argc, char** argv)
   ren->AddActor(importer->GetSDFActor());
   ren->SetBackground(0, 0, 0);
   win->Render();
-  const StepCounts steps = ReadSteps(win, size, maxSteps);
+  const StepCounts steps = ReadSteps(win, width, height, maxSteps);
   const double mean = steps.Mean;
   const double p99 = steps.P99;
 
@@ -450,7 +489,7 @@ int main(int argc, char** argv)
   // soft shadows nor occlusion to compare with).
   ren2->RemoveActor(importer2->GetSDFActor());
   ren2->SetPass(nullptr);
-  win2->SetSize(size, size);
+  win2->SetSize(width, height);
   vtkNew<vtkPolyDataMapper> meshMapper;
   meshMapper->SetInputConnection(contour->GetOutputPort());
   meshMapper->ScalarVisibilityOff();
@@ -462,7 +501,7 @@ int main(int argc, char** argv)
 
   std::printf("| %dx%d frame | wall ms/frame | CPU ms/frame | steps/pixel mean | "
               "steps/pixel p99 | triangles | build ms |\n",
-    size, size);
+    width, height);
   std::printf("|---|---|---|---|---|---|---|\n");
   auto row = [&](const char* name, const Timing& t)
   { std::printf("| %s | %.1f | %.1f | %.1f | %.0f | - | - |\n", name, t.Wall, t.Cpu, mean, p99); };

@@ -20,6 +20,14 @@ foreach (_test
   vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 endforeach ()
 
+# The interactive app of Examples/Cxx (SDFBallsApp), driven by timer and key events.
+sdftrace_add_gtest(TestSDFBallsApp
+  SOURCES TestSDFBallsApp.cxx "${PROJECT_SOURCE_DIR}/Examples/Cxx/SDFBallsApp.cxx"
+    SDFParticleTestUtilities.cxx
+  LIBRARIES ${_sdftrace_particle_libs} VTK::FiltersCore LABELS particles)
+target_include_directories(TestSDFBallsApp PRIVATE "${PROJECT_SOURCE_DIR}/Examples/Cxx")
+vtk_module_autoinit(TARGETS TestSDFBallsApp MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
 # The simulate command, called as a function, from the tool's library of commands.
 get_property(_sdftrace_commands TARGET sdftrace_commands PROPERTY SDFTRACE_COMMANDS)
 if ("simulate" IN_LIST _sdftrace_commands)
