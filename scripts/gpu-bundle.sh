@@ -83,7 +83,7 @@ find "$dest/bin" "$dest/lib" -type f -exec objdump -T {} + 2>/dev/null |
 
 mkdir -p "$(dirname "$archive")"
 echo "gpu-bundle: $(du -sh "$dest" | cut -f1) unpacked, $(ls "$dest/lib" | wc -l) libraries; compressing"
-tar -C "$stage" -cf - sdftrace-gpu | xz -9e -T0 >"$archive.part"
+tar -C "$stage" -cf - sdftrace-gpu | xz -9 -T0 >"$archive.part"
 mv "$archive.part" "$archive"
 bytes=$(stat -c %s "$archive")
 mib=$(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1048576}')

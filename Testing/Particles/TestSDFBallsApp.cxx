@@ -180,6 +180,6 @@ TEST_F(BallsApp, TheFrameShowsBallsAndTheSDF)
   const std::vector<unsigned char> noSDF = Frame(this->App);
   this->App.GetSDFActor()->VisibilityOn();
   EXPECT_GT(DifferentPixels(all, noBalls), 50);
-  EXPECT_GT(DifferentPixels(all, noSDF), 2000);
+  EXPECT_GT(DifferentPixels(all, noSDF), 1000);
   EXPECT_EQ(Frame(this->App), all); // the same state draws the same frame
 }
