@@ -9,6 +9,7 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkSDFParticleFilter.h"
 #include "vtkWindowToImageFilter.h"
@@ -62,7 +63,14 @@ int main(int argc, char* argv[])
       {
         return Usage(arg + " needs a non-negative whole number");
       }
-      (arg == "--steps" ? steps : options.Balls) = value;
+      if (arg == "--steps")
+      {
+        steps = value;
+      }
+      else
+      {
+        options.Balls = value;
+      }
     }
     else if (arg == "--png" && i + 1 < argc)
     {

@@ -138,6 +138,31 @@ vtkActor* SDFBallsApp::GetSDFActor() const
   return this->Importer->GetSDFActor();
 }
 
+vtkSDFParticleFilter* SDFBallsApp::GetFilter() const
+{
+  return this->Filter;
+}
+
+vtkSDFSceneImporter* SDFBallsApp::GetImporter() const
+{
+  return this->Importer;
+}
+
+vtkRenderWindow* SDFBallsApp::GetRenderWindow() const
+{
+  return this->Window;
+}
+
+vtkRenderWindowInteractor* SDFBallsApp::GetInteractor() const
+{
+  return this->Interactor;
+}
+
+vtkActor* SDFBallsApp::GetBallActor() const
+{
+  return this->BallActor;
+}
+
 //------------------------------------------------------------------------------
 void SDFBallsApp::AdvanceFilter()
 {

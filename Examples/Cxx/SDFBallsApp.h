@@ -79,11 +79,11 @@ public:
    */
   void ConfigureFilter(vtkSDFParticleFilter* filter, vtkIdType balls) const;
 
-  vtkSDFParticleFilter* GetFilter() const { return this->Filter; }
-  vtkSDFSceneImporter* GetImporter() const { return this->Importer; }
-  vtkRenderWindow* GetRenderWindow() const { return this->Window; }
-  vtkRenderWindowInteractor* GetInteractor() const { return this->Interactor; }
-  vtkActor* GetBallActor() const { return this->BallActor; }
+  vtkSDFParticleFilter* GetFilter() const;
+  vtkSDFSceneImporter* GetImporter() const;
+  vtkRenderWindow* GetRenderWindow() const;
+  vtkRenderWindowInteractor* GetInteractor() const;
+  vtkActor* GetBallActor() const;
   vtkActor* GetSDFActor() const;
 
   /** Interactive: a 16 ms repeating timer and the interactor's event loop. */
