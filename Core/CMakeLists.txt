@@ -86,6 +86,7 @@ set(private_sources
   vtkSDFErrorCatcher.cxx
   vtkSDFJSON.cxx
   vtkSDFNodeEvaluation.cxx
+  vtkSDFNodeGLSL.cxx
   vtkSDFNodeReader.cxx
   vtkSDFNodeWriter.cxx
   vtkSDFText.cxx)

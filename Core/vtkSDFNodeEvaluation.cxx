@@ -1,5 +1,6 @@
 // vtkSDFNode: evaluation (scalar, gradient, colour, batches), bounds and the Lipschitz
-// constant. The tree's structure, parameters, packing and emission are in vtkSDFNode.cxx.
+// constant. The tree's structure, parameters and packing are in vtkSDFNode.cxx, its GLSL in
+// vtkSDFNodeGLSL.cxx.
 #include "vtkSDFNode.h"
 
 #include <glm/glm.hpp>

@@ -20,8 +20,9 @@
  * - GetMTime(), which includes the SDF's modification time;
  * and leaves the class in its protected section, with the members SDF, ModelBounds,
  * UseSDFBounds, BoundsPadding, SampleDimensions, Spacing and MemoryLimit,
- * PrintGridProperties(), and RequestUpdateExtent(), which asks for the whole input
- * whatever part of the output is requested (the SDF is needed whole).
+ * PrintGridProperties(), RequestUpdateExtent(), which asks for the whole input
+ * whatever part of the output is requested (the SDF is needed whole), and the
+ * declarations of the RequestInformation() and RequestData() each filter defines.
  * vtkSDFGridPropertiesImplementationMacro(thisClass) defines them in the filter's .cxx,
  * which includes vtkSDFPipelineInput.h.
  * The Python and ParaView wrappers see the properties as each filter's own.
@@ -63,6 +64,10 @@ class vtkSDFNode;
 protected:                                                                                       \
   int FillInputPortInformation(int port, vtkInformation* info) override;                         \
   int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,           \
+    vtkInformationVector* outputVector) override;                                                \
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,            \
+    vtkInformationVector* outputVector) override;                                                \
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,                   \
     vtkInformationVector* outputVector) override;                                                \
   void PrintGridProperties(ostream& os, vtkIndent indent);                                       \
   vtkSDFNode* SDF = nullptr;                                                                     \

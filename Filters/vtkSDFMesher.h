@@ -123,15 +123,9 @@ public:
   vtkSDFMesher();
   ~vtkSDFMesher() override;
 
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-
   double IsoValue = 0.0;
   bool Sparse = true;
-  int BlockSize = 4;
-  int BrickSize = 32;
+  int BlockSize = 4, BrickSize = 32; // cells along a block side and along a brick side
   bool ComputeNormals = true;
   bool MergePoints = true;
   vtkIdType NumberOfBlocks = 0;

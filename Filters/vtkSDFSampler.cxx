@@ -349,9 +349,8 @@ void vtkSDFSampler::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   this->PrintGridProperties(os, indent);
   os << indent << "ComputeGradients: " << this->ComputeGradients << "\n";
-  os << indent << "NarrowBand: " << this->NarrowBand << "\n";
-  os << indent << "BandWidth: " << this->BandWidth << "\n";
+  os << indent << "NarrowBand: " << this->NarrowBand << " (BandWidth " << this->BandWidth << ")\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";
-  os << indent << "NumberOfBlocks: " << this->NumberOfBlocks << "\n";
-  os << indent << "NumberOfSkippedBlocks: " << this->NumberOfSkippedBlocks << "\n";
+  os << indent << "NumberOfBlocks: " << this->NumberOfBlocks << " (skipped "
+     << this->NumberOfSkippedBlocks << ")\n";
 }

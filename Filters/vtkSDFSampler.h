@@ -116,17 +116,11 @@ public:
   vtkSDFSampler();
   ~vtkSDFSampler() override;
 
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-
   bool ComputeGradients = false;
   bool NarrowBand = false;
   double BandWidth = 0.0;
   int BlockSize = 8;
-  vtkIdType NumberOfBlocks = 0;
-  vtkIdType NumberOfSkippedBlocks = 0;
+  vtkIdType NumberOfBlocks = 0, NumberOfSkippedBlocks = 0; // of the last update
 
 private:
   vtkSDFSampler(const vtkSDFSampler&) = delete;

@@ -92,13 +92,11 @@ protected:
 
   vtkRenderWindow* RenderWindow = nullptr;
   bool OwnsWindow = false;
-  bool ContextChecked = false;
-  bool ContextOK = false;
+  bool ContextChecked = false, ContextOK = false; // the context's features, once
   int MaximumTextureSize = 0;
   int ContextTextureSize = 0;
-  int Width = 0;
-  int Height = 0;
-  int Current = 0; // the set holding the latest state
+  int Width = 0, Height = 0; // of the state textures
+  int Current = 0;           // the set holding the latest state
   vtkTextureObject* Textures[2][2] = { { nullptr, nullptr }, { nullptr, nullptr } };
   vtkOpenGLFramebufferObject* Framebuffers[2] = { nullptr, nullptr };
   std::unique_ptr<vtkOpenGLQuadHelper> FreeQuad; // the free pass (depth: done or not)

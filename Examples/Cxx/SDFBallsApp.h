@@ -44,10 +44,9 @@ public:
   {
     bool Offscreen = false;
     bool GPU = true;
-    vtkIdType Balls = 2000;
-    vtkIdType DropCount = 500;
-    int Width = 800;
-    int Height = 600;
+    vtkIdType Balls = 2000;    // balls at the start
+    vtkIdType DropCount = 500; // balls each drop adds
+    int Width = 800, Height = 600;
   };
 
   explicit SDFBallsApp(const Options& options);

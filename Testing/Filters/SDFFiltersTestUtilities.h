@@ -60,6 +60,30 @@ inline vtkSmartPointer<vtkPolyData> DefaultSDFProxy(double t)
   return proxy;
 }
 
+/**
+ * A grid filter (vtkSDFSampler, vtkSDFMesher) of the default SDF carried as data at time
+ * 0.4 and updated at time 1.0 (FromInput), and one given the SDF at 1.0 directly (Direct),
+ * both on an nx x ny x nz grid.
+ */
+template <class Filter>
+struct InputAndDirect
+{
+  vtkSmartPointer<vtkPolyData> Proxy = DefaultSDFProxy(0.4);
+  vtkNew<Filter> FromInput;
+  vtkNew<Filter> Direct;
+  bool Updated = false;
+
+  InputAndDirect(int nx, int ny, int nz)
+  {
+    this->FromInput->SetInputData(this->Proxy);
+    this->FromInput->SetSampleDimensions(nx, ny, nz);
+    this->Direct->SetSDF(DefaultSDF(1.0));
+    this->Direct->SetSampleDimensions(nx, ny, nz);
+    this->Direct->Update();
+    this->Updated = vtkSDFFieldData::HasSDF(this->Proxy) && this->FromInput->UpdateTimeStep(1.0);
+  }
+};
+
 inline vtkSmartPointer<vtkSDFNode> Sphere(double x, double y, double z, double r)
 {
   auto s = vtkSmartPointer<vtkSDFSphere>::New();

@@ -441,16 +441,11 @@ TEST(SDFMesher, InputSDFFollowsTheRequestedTimeAndReachesTheAccuracy)
   // The input's SDF (stored at 0.4) is meshed at the requested time 1.0; the mesh carries
   // the SDF on, so vtkSDFMeshAccuracy measures it against its own SDF, against the SDF
   // on port 1, or against SetSDF()'s tree, with the same numbers.
-  vtkSmartPointer<vtkPolyData> proxy = sdftest::DefaultSDFProxy(0.4);
-  ASSERT_TRUE(vtkSDFFieldData::HasSDF(proxy));
-  vtkNew<vtkSDFMesher> fromInput;
-  fromInput->SetInputData(proxy);
-  fromInput->SetSampleDimensions(40, 50, 30);
-  ASSERT_TRUE(fromInput->UpdateTimeStep(1.0));
-  vtkNew<vtkSDFMesher> direct;
-  direct->SetSDF(sdftest::DefaultSDF(1.0));
-  direct->SetSampleDimensions(40, 50, 30);
-  direct->Update();
+  sdftest::InputAndDirect<vtkSDFMesher> both(40, 50, 30);
+  ASSERT_TRUE(both.Updated);
+  vtkPolyData* proxy = both.Proxy;
+  vtkSDFMesher* fromInput = both.FromInput;
+  vtkSDFMesher* direct = both.Direct;
   vtkPolyData* mesh = fromInput->GetOutput();
   ExpectSameSurface(mesh, direct->GetOutput(), 1e-6);
   EXPECT_EQ(vtkSDFFieldData::GetSDFText(mesh), vtkSDFFieldData::GetSDFText(proxy));

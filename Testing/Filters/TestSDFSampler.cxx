@@ -423,16 +423,11 @@ TEST(SDFSampler, InputSDFFollowsTheRequestedTimeAndIsCarriedOn)
 {
   // The input's SDF (stored at time 0.4) is read at the request's UPDATE_TIME_STEP; the
   // image carries the SDF on with that time, and the input is asked for all of its data.
-  vtkSmartPointer<vtkPolyData> proxy = sdftest::DefaultSDFProxy(0.4);
-  ASSERT_TRUE(vtkSDFFieldData::HasSDF(proxy));
-  vtkNew<vtkSDFSampler> fromInput;
-  fromInput->SetInputData(proxy);
-  fromInput->SetSampleDimensions(16, 20, 12);
-  ASSERT_TRUE(fromInput->UpdateTimeStep(1.0));
-  vtkNew<vtkSDFSampler> direct;
-  direct->SetSDF(sdftest::DefaultSDF(1.0));
-  direct->SetSampleDimensions(16, 20, 12);
-  direct->Update();
+  sdftest::InputAndDirect<vtkSDFSampler> both(16, 20, 12);
+  ASSERT_TRUE(both.Updated);
+  vtkPolyData* proxy = both.Proxy;
+  vtkSDFSampler* fromInput = both.FromInput;
+  vtkSDFSampler* direct = both.Direct;
   vtkImageData* a = fromInput->GetOutput();
   vtkImageData* b = direct->GetOutput();
   ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());

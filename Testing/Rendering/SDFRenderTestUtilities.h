@@ -299,8 +299,8 @@ struct SDFView
 {
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSDFMapper* Mapper = nullptr; // set while Actor is made: declared before it
   vtkSmartPointer<vtkActor> Actor;
-  vtkSDFMapper* Mapper = nullptr;
 
   SDFView(vtkSDFNode* sdf, int size)
     : Window(MakeWindow(size, size))
