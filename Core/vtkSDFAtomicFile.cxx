@@ -1,7 +1,5 @@
 #include "vtkSDFAtomicFile.h"
 
-#include "vtkSDFText.h"
-
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -213,12 +211,12 @@ std::string vtkSDFAtomicFile::WhyNotWritable(const std::string& target)
   struct stat st;
   if (stat(dir.c_str(), &st) != 0)
   {
-    return errno == ENOENT ? "the directory '" + sdftrace::Excerpt(dir) + "' does not exist"
-                           : "'" + sdftrace::Excerpt(dir) + "': " + std::strerror(errno);
+    return errno == ENOENT ? "the directory '" + dir + "' does not exist"
+                           : "'" + dir + "': " + std::strerror(errno);
   }
   if (!S_ISDIR(st.st_mode))
   {
-    return "'" + sdftrace::Excerpt(dir) + "' is not a directory";
+    return "'" + dir + "' is not a directory";
   }
   if (stat(target.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
   {
