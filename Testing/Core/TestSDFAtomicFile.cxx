@@ -80,8 +80,11 @@ TEST(SDFAtomicFile, UnwritableTargetsAreRefusedAtOpen)
 {
   const fs::path dir = sdftest::FreshOutputDirectory("atomic-open");
   vtkSDFAtomicFile file;
-  EXPECT_FALSE(file.Open((dir / "missing" / "x.png").string()));
-  EXPECT_TRUE(Contains(file.GetError(), "missing' does not exist")) << file.GetError();
+  // The directory is named whole, however long its path.
+  const std::string longName(100, 'm');
+  EXPECT_FALSE(file.Open((dir / longName / "x.png").string()));
+  EXPECT_TRUE(Contains(file.GetError(), (dir / longName).string() + "' does not exist"))
+    << file.GetError();
   fs::create_directory(dir / "adir");
   EXPECT_FALSE(file.Open((dir / "adir").string()));
   EXPECT_EQ(file.GetError(), "it is a directory");
