@@ -85,9 +85,17 @@ struct ErrorCounter
  * checked to the last byte, flushed and renamed), saying "sdftrace: cannot write
  * 'TARGET': why" when Open() or Commit() fails.
  */
-class AtomicFile : public vtkSDFAtomicFile
+class AtomicFile : private vtkSDFAtomicFile
 {
 public:
+  // Private base: the printing Open()/Commit() cannot be bypassed through a base pointer.
+  using vtkSDFAtomicFile::Abort;
+  using vtkSDFAtomicFile::GetError;
+  using vtkSDFAtomicFile::GetStream;
+  using vtkSDFAtomicFile::GetTarget;
+  using vtkSDFAtomicFile::GetTemporaryName;
+  using vtkSDFAtomicFile::Write;
+
   bool Open(const std::string& target) { return this->Said(vtkSDFAtomicFile::Open(target)); }
   bool Commit(long long expectedSize = -1)
   {

@@ -61,6 +61,50 @@ pack_libraries() {
   done < <(ldd "$1" | grep '=>' | sed 's/^[[:space:]]*//')
 }
 
+# A stand-in library: every symbol `importers` take from the real one, each a function that
+# names itself on stderr and aborts, or (data) an empty object.
+# stub_library SONAME KIND PATTERN IMPORTER...  (KIND: functions or data)
+stub_library() {
+  local soname=$1 kind=$2 pattern=$3 src symbols
+  shift 3
+  [ -e "$dest/lib/$soname" ] || return 0
+  symbols=$(nm -D --undefined-only "$@" 2>/dev/null | awk -v p="$pattern" '$2 ~ p {print $2}' | sort -u)
+  [ -n "$symbols" ] || die "no importer of $soname takes a symbol matching $pattern"
+  src=$stage/stub-${soname%%.so*}.c
+  {
+    echo '#include <stdio.h>'
+    echo '#include <stdlib.h>'
+    echo "static void stub(const char* f) { fprintf(stderr, \"sdftrace-gpu: %s called; the bundle's $soname is a stand-in\\n\", f); abort(); }"
+    for s in $symbols; do
+      if [ "$kind" = data ]; then
+        echo "const char $s[64] __attribute__((aligned(16))) = {0};"
+      else
+        echo "void $s(void) { stub(\"$s\"); }"
+      fi
+    done
+  } >"$src"
+  ${CC:-cc} -shared -fPIC -O1 -Wl,-soname,"$soname" -o "$dest/lib/$soname" "$src" ||
+    die "cannot compile the stand-in for $soname"
+  echo "gpu-bundle: $soname is a stand-in ($(wc -w <<<"$symbols") symbols)"
+}
+
+# llvmpipe's libLLVM links Z3 (the static analyzer's solver) and, through libxml2, ICU with
+# its 31 MB of locale data; Mesa's shader JIT calls neither. Stand-ins for the two keep the
+# archive under the limit; should anything call Z3, the run aborts with the function named,
+# and ICU reads its data only when a converter, locale or collator is opened.
+stub_unused_libraries() {
+  local z3 icudata
+  z3=$(packed libz3)
+  icudata=$(packed libicudata)
+  [ -z "$z3" ] || stub_library "$z3" functions '^Z3_' "$dest/lib/"libLLVM-*.so*
+  [ -z "$icudata" ] || stub_library "$icudata" data '^icudt[0-9]*_dat$' "$dest/lib/"libicuuc.so.*
+}
+
+# The packed library NAME.so.* (its soname), or nothing.
+packed() {
+  ls "$dest/lib/" | grep "^$1\.so\." | head -1 || true
+}
+
 for p in "${programs[@]}" "$xvfb" "$xkbcomp" ${glxinfo:+"$glxinfo"}; do
   cp -L "$p" "$dest/bin/"
   pack_libraries "$p"
@@ -69,6 +113,7 @@ cp -L "$mesa_glx" "$dest/lib/"
 pack_libraries "$mesa_glx"
 cp -L "$swrast" "$dest/lib/dri/"
 pack_libraries "$swrast"
+stub_unused_libraries
 cp -a /usr/share/X11/xkb "$dest/share/X11/"
 cp "$root"/Examples/scenes/*.json "$dest/share/scenes/"
 cp "$root/scripts/gpu-bundle-run.sh" "$dest/run.sh"
