@@ -17,6 +17,7 @@
 #include "vtkProperty.h"
 #include "vtkSDFDefaultScene.h"
 #include "vtkSDFSceneImporter.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -92,8 +93,6 @@ vtkSmartPointer<vtkPolyData> PropBlock(
 //------------------------------------------------------------------------------
 vtkSDFScenePropsSource::vtkSDFScenePropsSource()
 {
-  // No CAN_HANDLE_PIECE_REQUEST: the pipeline executes a source without it for piece 0
-  // only, so the props are not repeated on every rank.
   this->SetNumberOfInputPorts(0);
 }
 
@@ -132,13 +131,26 @@ int vtkSDFScenePropsSource::RequestData(
     vtkErrorMacro(<< this->LastError);
     return 0;
   }
+  // Under MPI every rank reads the scene (so a scene error ends every rank's update), and
+  // piece 0 alone holds the props: the other pieces have the same blocks, empty, so the
+  // props are drawn once and the block structure is the same on every rank.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const bool holder = !outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) ||
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) <= 0;
   const int n = importer->GetNumberOfPropActors();
   output->SetNumberOfBlocks(n);
   for (int i = 0; i < n; ++i)
   {
     vtkActor* actor = importer->GetPropActor(i);
     const std::string kind = PropType(actor);
-    output->SetBlock(i, PropBlock(importer->GetPropSource(i), actor, kind));
+    vtkSmartPointer<vtkPolyData> block = PropBlock(importer->GetPropSource(i), actor, kind);
+    if (!holder)
+    {
+      auto empty = vtkSmartPointer<vtkPolyData>::New();
+      empty->GetFieldData()->ShallowCopy(block->GetFieldData());
+      block = empty;
+    }
+    output->SetBlock(i, block);
     const std::string name = kind + " " + std::to_string(i);
     output->GetMetaData(i)->Set(vtkCompositeDataSet::NAME(), name.c_str());
   }

@@ -52,6 +52,7 @@ set_tests_properties(sdftrace.paraview.render PROPERTIES
 # animation, and with sdftrace.show_scene (the sdftrace package: PYTHONPATH, so with
 # SDFTRACE_ENABLE_PYTHON) its props, camera, lights and material give the frame of
 # `sdftrace render`.
+find_program(SDFTRACE_MPIEXEC NAMES mpiexec mpirun)
 if (SDFTRACE_ENABLE_PYTHON)
   add_test(NAME sdftrace.paraview.scene
     COMMAND "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
@@ -60,6 +61,18 @@ if (SDFTRACE_ENABLE_PYTHON)
   set_tests_properties(sdftrace.paraview.scene PROPERTIES
     LABELS "paraview" TIMEOUT 300 FIXTURES_REQUIRED sdftrace_paraview_reference
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}")
+  # The same on two ranks: the props are rank 0's piece only, the frame composited.
+  if (SDFTRACE_MPIEXEC)
+    add_test(NAME sdftrace.paraview.scene.np2
+      COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+        "${SDFTRACE_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/test_scene.py" ${_pv_args}
+        --reference "default=${_pv_dir}/reference-default.png")
+    set_tests_properties(sdftrace.paraview.scene.np2 PROPERTIES
+      LABELS "paraview;mpi" TIMEOUT 300 PROCESSORS 2
+      FIXTURES_REQUIRED sdftrace_paraview_reference
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SDFTRACE_PYTHON_DESTINATION}")
+  endif ()
 endif ()
 
 # One pvbatch script each, sdftrace.paraview.<name> runs test_<name>.py:
@@ -107,7 +120,6 @@ set_tests_properties(sdftrace.paraview.pvpython sdftrace.paraview.render
   PROPERTIES LABELS "paraview" TIMEOUT 300)
 
 # Two ranks composited by IceT equal the one-rank baseline.
-find_program(SDFTRACE_MPIEXEC NAMES mpiexec mpirun)
 if (SDFTRACE_MPIEXEC)
   add_test(NAME sdftrace.paraview.mpi
     COMMAND "${SDFTRACE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2

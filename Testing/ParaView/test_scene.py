@@ -12,6 +12,9 @@
 - Each part is needed: the frame without the props, at time 0, or with ParaView's own
   camera and lights differs from the reference beyond that tolerance.
 - The OpenVDB reader's output shows as SDF Surface by default.
+- Under MPI (mpiexec -np N pvbatch) the props are rank 0's piece only (the other ranks'
+  pieces hold no points, so nothing is drawn twice) and the composited frame still
+  equals the command line's.
 """
 import math
 import os
@@ -19,6 +22,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sdf_pv_test as T  # noqa: E402
+import sdf_pv_mpi as M  # noqa: E402
 
 from paraview import simple  # noqa: E402
 from paraview.simple import servermanager  # noqa: E402
@@ -67,8 +71,15 @@ T.check(abs(view.ViewTime - 0.5) < 1e-12, "the view shows time %s, not 0.5" % vi
 t = servermanager.Fetch(scene).GetFieldData().GetArray("SDFTime").GetValue(0)
 T.check(abs(t - 0.5) < 1e-12, "SDFTime of the delivered data is %s, not 0.5" % t)
 
-# 2. The props: the ground and the ball of Examples/scenes/default.json.
-blocks = servermanager.Fetch(props)
+# 2. The props: the ground and the ball of Examples/scenes/default.json, on rank 0 only.
+ranks = M.number_of_ranks()
+print("ranks: %d" % ranks)
+blocks = servermanager.Fetch(props) if ranks == 1 else servermanager.Fetch(props, 0)
+for r in range(1, ranks):
+    other = servermanager.Fetch(props, r)
+    T.check(other.GetNumberOfPoints() == 0,
+            "rank %d's props piece has %d points: the props are drawn twice"
+            % (r, other.GetNumberOfPoints()))
 T.check(blocks.GetNumberOfBlocks() == 2, "%d prop blocks" % blocks.GetNumberOfBlocks())
 ball = blocks.GetBlock(1)
 color = [ball.GetFieldData().GetArray("PropColor").GetComponent(0, i) for i in range(3)]
