@@ -2,7 +2,8 @@
 # Packs the render and particle benchmarks for a machine with a GPU but no packages: the two
 # programs, every shared library they need that a plain glibc system lacks, Mesa's GLX and
 # llvmpipe driver (the fallback), glvnd (which loads the machine's NVIDIA driver), Xvfb with
-# xkbcomp and its keyboard data, and run.sh, into one xz archive.
+# xkbcomp and its keyboard data, and run.sh, into one xz archive. Z3 and libxml2, which
+# llvmpipe's LLVM links but never calls, travel as stand-ins (stub_unused_libraries).
 #
 #   scripts/gpu-bundle.sh [BUILD_DIR] [ARCHIVE]
 #     BUILD_DIR  the build with bin/sdftrace_benchmark and bin/sdftrace_particles_benchmark
@@ -61,48 +62,66 @@ pack_libraries() {
   done < <(ldd "$1" | grep '=>' | sed 's/^[[:space:]]*//')
 }
 
-# A stand-in library: every symbol `importers` take from the real one, each a function that
-# names itself on stderr and aborts, or (data) an empty object.
-# stub_library SONAME KIND PATTERN IMPORTER...  (KIND: functions or data)
+# A stand-in for the packed library SONAME: every symbol the importers take from it, with
+# the symbol versions they ask for; a function names itself on stderr and aborts, a data
+# object is zeros of the real one's size.
+# stub_library SONAME IMPORTER...
 stub_library() {
-  local soname=$1 kind=$2 pattern=$3 src symbols
-  shift 3
-  [ -e "$dest/lib/$soname" ] || return 0
-  symbols=$(nm -D --undefined-only "$@" 2>/dev/null | awk -v p="$pattern" '$2 ~ p {print $2}' | sort -u)
-  [ -n "$symbols" ] || die "no importer of $soname takes a symbol matching $pattern"
-  src=$stage/stub-${soname%%.so*}.c
-  {
-    echo '#include <stdio.h>'
-    echo '#include <stdlib.h>'
-    echo "static void stub(const char* f) { fprintf(stderr, \"sdftrace-gpu: %s called; the bundle's $soname is a stand-in\\n\", f); abort(); }"
-    for s in $symbols; do
-      if [ "$kind" = data ]; then
-        echo "const char $s[64] __attribute__((aligned(16))) = {0};"
-      else
-        echo "void $s(void) { stub(\"$s\"); }"
-      fi
-    done
-  } >"$src"
-  ${CC:-cc} -shared -fPIC -O1 -Wl,-soname,"$soname" -o "$dest/lib/$soname" "$src" ||
+  local soname=$1 real=$dest/lib/$1 src=$stage/stub-${1%%.so*}
+  shift
+  [ -e "$real" ] || return 0
+  nm -D --undefined-only "$@" | awk '{print $2}' | sort -u >"$src.wanted"
+  nm -D -S --defined-only "$real" | awk 'NF == 4 {sub(/@.*/, "", $4); print $4, $3, $2}' |
+    sort -u >"$src.defined"
+  # name version kind size, for each wanted symbol the real library defines
+  awk 'NR == FNR {kind[$1] = $2; size[$1] = $3; next}
+       {n = $1; v = "-"; i = index(n, "@"); if (i) {v = substr(n, i + 1); n = substr(n, 1, i - 1)}
+        if (n in kind) print n, v, kind[n], size[n]}' "$src.defined" "$src.wanted" >"$src.list"
+  [ -s "$src.list" ] || die "no packed file takes a symbol from $soname"
+  awk -v lib="$soname" -v q="'" 'BEGIN {
+      print "#include <stdio.h>\n#include <stdlib.h>"
+      print "static void stub(const char* f) { fprintf(stderr, \"sdftrace-gpu: %s called; the bundle" q "s " lib " is a stand-in\\n\", f); abort(); }" }
+    $3 ~ /^[TtWi]$/ {print "void " $1 "(void) { stub(\"" $1 "\"); }"; next}
+    {printf "char %s[0x%s] __attribute__((aligned(16))) = {0};\n", $1, $4}' \
+    "$src.list" >"$src.c"
+  # The versions the importers ask for, each a node of the version script.
+  awk '$2 != "-" {v[$2] = v[$2] " " $1 ";"} END {for (k in v) print k " {" v[k] " };"}' \
+    "$src.list" >"$src.map"
+  local map_option=()
+  [ -s "$src.map" ] && map_option=(-Wl,--version-script,"$src.map")
+  ${CC:-cc} -shared -fPIC -O1 -Wl,-soname,"$soname" "${map_option[@]}" -o "$real" "$src.c" ||
     die "cannot compile the stand-in for $soname"
-  echo "gpu-bundle: $soname is a stand-in ($(wc -w <<<"$symbols") symbols)"
+  echo "gpu-bundle: $soname is a stand-in ($(wc -l <"$src.list") symbols)"
 }
 
-# llvmpipe's libLLVM links Z3 (the static analyzer's solver) and, through libxml2, ICU with
-# its 31 MB of locale data; Mesa's shader JIT calls neither. Stand-ins for the two keep the
-# archive under the limit; should anything call Z3, the run aborts with the function named,
-# and ICU reads its data only when a converter, locale or collator is opened.
+# llvmpipe's libLLVM links Z3 (the static analyzer's solver) and libxml2 (Windows manifest
+# tools), which links ICU with its 31 MB of locale data; Mesa's shader JIT calls none of
+# them. Stand-ins for Z3 and libxml2 (and so no ICU) keep the archive under the limit;
+# should anything call one of them, the run aborts with the function named.
 stub_unused_libraries() {
-  local z3 icudata
-  z3=$(packed libz3)
-  icudata=$(packed libicudata)
-  [ -z "$z3" ] || stub_library "$z3" functions '^Z3_' "$dest/lib/"libLLVM-*.so*
-  [ -z "$icudata" ] || stub_library "$icudata" data '^icudt[0-9]*_dat$' "$dest/lib/"libicuuc.so.*
+  local llvm lib
+  llvm=$(ls "$dest/lib/"libLLVM-*.so* 2>/dev/null | head -1)
+  [ -n "$llvm" ] || return 0
+  for lib in libz3 libxml2; do
+    stub_library "$(packed "$lib")" "$llvm"
+  done
+  for lib in libicuuc libicudata; do
+    lib=$(packed "$lib")
+    [ -n "$lib" ] || continue
+    ! needed_by_any "$lib" || die "a packed file still needs $lib"
+    rm -f "$dest/lib/$lib"
+  done
 }
 
 # The packed library NAME.so.* (its soname), or nothing.
 packed() {
   ls "$dest/lib/" | grep "^$1\.so\." | head -1 || true
+}
+
+# True when a packed program or library lists SONAME as needed.
+needed_by_any() {
+  find "$dest/bin" "$dest/lib" -type f -exec readelf -d {} + 2>/dev/null |
+    grep -q "(NEEDED).*\[$1\]"
 }
 
 for p in "${programs[@]}" "$xvfb" "$xkbcomp" ${glxinfo:+"$glxinfo"}; do
@@ -128,7 +147,9 @@ find "$dest/bin" "$dest/lib" -type f -exec objdump -T {} + 2>/dev/null |
 
 mkdir -p "$(dirname "$archive")"
 echo "gpu-bundle: $(du -sh "$dest" | cut -f1) unpacked, $(ls "$dest/lib" | wc -l) libraries; compressing"
-tar -C "$stage" -cf - sdftrace-gpu | xz -9 -T0 >"$archive.part"
+# One stream with a dictionary that spans the whole tar: the libraries share much, and the
+# unpacking needs 256 MiB of memory.
+tar -C "$stage" -cf - sdftrace-gpu | xz -T1 --lzma2=preset=9e,dict=256MiB >"$archive.part"
 mv "$archive.part" "$archive"
 bytes=$(stat -c %s "$archive")
 mib=$(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1048576}')
