@@ -57,6 +57,7 @@ set(private_headers
   vtkSDFErrorCatcher.h
   vtkSDFFoldDefinition.h
   vtkSDFJSON.h
+  vtkSDFLanes.h
   vtkSDFNodeJSONKind.h
   vtkSDFNodeReader.h
   vtkSDFNodeUtilities.h
@@ -92,7 +93,7 @@ set(private_sources
   vtkSDFText.cxx)
 vtk_module_add_module(SDFTrace::Core
   CLASSES ${classes}
-  NOWRAP_HEADERS vtkSDFAtomicFile.h vtkSDFClassMacros.h
+  NOWRAP_HEADERS vtkSDFAtomicFile.h vtkSDFClassMacros.h vtkSDFPointBatch.h
   SOURCES vtkSDFAtomicFile.cxx ${private_sources} ${shader_sources} ${scene_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers} ${scene_headers})
 # GLM is public (vtkSDFNode.h takes glm vectors): consumers find it through
@@ -103,6 +104,10 @@ vtk_module_include(SDFTrace::Core
 # Nothing in Core reads errno; without it sqrt is one instruction instead of a call for
 # negative arguments, in every distance formula. No distance depends on the sign of a zero
 # (GLSL does not keep it either); without it abs() is a mask instead of a branch that
-# random points mispredict.
-vtk_module_compile_options(SDFTrace::Core
-  PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-fno-signed-zeros>")
+# random points mispredict. Nothing traps on floating-point exceptions either; without
+# that assumption the compiler may not evaluate both sides of a select (max(q, 0) * q), and
+# the batch loops over lanes (vtkSDFLanes.h) keep branches that stop the vectoriser. None of
+# the three changes a value. Without contraction, the AVX2 copies of those loops never fuse
+# a multiply and an add into an FMA, so they compute the same bits as the scalar code.
+vtk_module_compile_options(SDFTrace::Core PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-fno-signed-zeros;-fno-trapping-math;-ffp-contract=off>")

@@ -57,10 +57,25 @@ void vtkSDFBend::ComputeDerivedValues(std::vector<float>& packed)
 //------------------------------------------------------------------------------
 vtkSDFUnaryRegionMapMacro(vtkSDFBend, LoAt, HiAt, LipschitzAt, InverseAt);
 
+namespace
+{
+// Whether every angle of the bend, |k| times the X of a point clamped to the region, is
+// within LaneSinCos()'s range.
+bool PolynomialAngles(float k, const glm::vec3& lo, const glm::vec3& hi)
+{
+  return std::abs(k) * std::max(std::abs(lo.x), std::abs(hi.x)) <= sdftrace::LaneSinCosLimit;
+}
+}
+
 glm::vec3 vtkSDFBend::MapPoint(const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
-  return sdfBendZ(clamp(p, this->PackedVec3(LoAt), this->PackedVec3(HiAt)), this->PackedFloat(0));
+  const glm::vec3 lo = this->PackedVec3(LoAt);
+  const glm::vec3 hi = this->PackedVec3(HiAt);
+  const float k = this->PackedFloat(0);
+  const glm::vec3 pc = clamp(p, lo, hi);
+  // The sine and cosine of EvaluateLanes(), so that both give the same bits.
+  return PolynomialAngles(k, lo, hi) ? sdftrace::LaneBendZ(pc, k) : sdfBendZ(pc, k);
 }
 
 std::string vtkSDFBend::PointGLSL(vtkSDFGLSLWriter* w, int o)
@@ -69,6 +84,28 @@ std::string vtkSDFBend::PointGLSL(vtkSDFGLSLWriter* w, int o)
     w->UniformVec3(o + HiAt) + "), " + w->Uniform(o) + ");\n";
 }
 
-vtkSDFUnaryPointBatchMacro(vtkSDFBend);
+void vtkSDFBend::MapPoints(const vtkSDFPointBatch& p, vtkSDFPointBatch& q, int n) const
+{
+  using namespace sdftrace::glsl;
+  const glm::vec3 lo = this->PackedVec3(LoAt);
+  const glm::vec3 hi = this->PackedVec3(HiAt);
+  const float k = this->PackedFloat(0);
+  if (!PolynomialAngles(k, lo, hi))
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      q.Set(i, this->vtkSDFBend::MapPoint(p.Get(i)));
+    }
+    return;
+  }
+  sdftrace::ForLanes(
+    [&]()
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        q.Set(i, sdftrace::LaneBendZ(clamp(p.Get(i), lo, hi), k));
+      }
+    });
+}
 
 vtkSDFUnaryDistanceBatchMacro(vtkSDFBend);

@@ -2,6 +2,7 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFLanes.h"
 #include "vtkSDFNodeJSONKind.h"
 #include "vtkSDFNodeReader.h"
 #include "vtkSDFNodeUtilities.h"
@@ -167,12 +168,42 @@ void vtkSDFBlobs::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFBlobs::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+void vtkSDFBlobs::EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const
 {
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = this->vtkSDFBlobs::Evaluate(p[i]);
-  }
+  // Evaluate() with the loops exchanged: each centre's term is added to every lane, in
+  // the same order as there, so each lane's sum has the same bits.
+  using namespace sdftrace::glsl;
+  const int count = this->NumberOfCenters;
+  const int r = 1 + 3 * count;
+  const vec3 lo = this->PackedVec3(r);
+  const vec3 hi = this->PackedVec3(r + 3);
+  const float offset = this->PackedFloat(0);
+  const float inverse = this->PackedFloat(r + 7);
+  alignas(32) float s[MaximumBatchSize];
+  vtkSDFPointBatch pc;
+  sdftrace::ForLanes(
+    [&]()
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        pc.Set(i, clamp(p.Get(i), lo, hi));
+        s[i] = 0.0f;
+      }
+      for (int c = 0; c < count; ++c)
+      {
+        const vec3 centre = this->PackedVec3(1 + 3 * c);
+        for (int i = 0; i < n; ++i)
+        {
+          s[i] += sdfBlobTerm(pc.Get(i), centre);
+        }
+      }
+      float* __restrict out = d;
+      for (int i = 0; i < n; ++i)
+      {
+        const float v = 1.0f / std::max(s[i], 1e-30f) + offset;
+        out[i] = sdfClampToRegion(v * inverse, p.Get(i), lo, hi, 1.0f);
+      }
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -47,7 +47,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
+  void EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const override;
 #endif
 
 protected:

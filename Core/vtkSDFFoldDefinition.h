@@ -6,13 +6,15 @@
  * `sdftrace::FoldOperators<vtkSDFSmoothBoolean, SharedFold<&sdfSmoothUnion,
  * &sdfSmoothUnionC>, ...>`; vtkSDFFoldDefinitionMacro then defines Evaluate(),
  * CombineColor(), CombineBatch() and CombineScattered() by one switch on the operation outside the
- * loops, each case calling its shared function by name so that it inlines. The GLSL side calls the
+ * loops, each case calling its shared function by name so that it inlines (and CombineBatch()
+ * vectorises, sdftrace::ForLanes). The GLSL side calls the
  * same functions by the names of the family's Operator table.
  */
 #ifndef vtkSDFFoldDefinition_h
 #define vtkSDFFoldDefinition_h
 
 #include "vtkSDFFoldNode.h"
+#include "vtkSDFLanes.h"
 #include "vtkSDFShared.h"
 
 #include <utility>
@@ -94,16 +96,22 @@ private:
     return operators::Visit(                                                                       \
       this->Operation, [&](auto op) { return decltype(op)::CombineColor(a, b, k); });              \
   }                                                                                                \
-  void thisClass::CombineBatch(float* __restrict a, const float* __restrict b, int n) const        \
+  void thisClass::CombineBatch(float* a, const float* b, int n) const                              \
   {                                                                                                \
     const float k = this->OperatorParameter();                                                     \
     operators::Visit(this->Operation,                                                              \
       [&](auto op)                                                                                 \
       {                                                                                            \
-        for (int i = 0; i < n; ++i)                                                                \
-        {                                                                                          \
-          a[i] = decltype(op)::Combine(a[i], b[i], k);                                             \
-        }                                                                                          \
+        sdftrace::ForLanes(                                                                        \
+          [&]()                                                                                    \
+          {                                                                                        \
+            float* __restrict x = a;                                                               \
+            const float* __restrict y = b;                                                         \
+            for (int i = 0; i < n; ++i)                                                            \
+            {                                                                                      \
+              x[i] = decltype(op)::Combine(x[i], y[i], k);                                         \
+            }                                                                                      \
+          });                                                                                      \
         return 0;                                                                                  \
       });                                                                                          \
   }                                                                                                \

@@ -2,6 +2,7 @@
 
 #include "vtkSDFChildBVH.h"
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFLanes.h"
 #include "vtkSDFNodeUtilities.h"
 #include "vtkSDFPrimitive.h"
 #include "vtkSDFShared.h"
@@ -86,50 +87,34 @@ bool vtkSDFFoldNode::MayChange(const glm::vec3& p, int box, float d) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFFoldNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+void vtkSDFFoldNode::EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const
 {
   if (this->Run)
   {
     for (int i = 0; i < n; ++i)
     {
-      d[i] = this->EvaluateWithRun(p[i]);
+      d[i] = this->EvaluateWithRun(p.Get(i));
     }
     return;
   }
-  // The points whose value a culled child may change are gathered, evaluated as one
+  // The lanes whose value a culled child may change are gathered, evaluated as one
   // smaller batch and combined back: the same decisions, so the same bits, as Evaluate().
-  this->Children[static_cast<size_t>(this->Order[0])]->EvaluateBatch(p, d, n);
+  this->Children[static_cast<size_t>(this->Order[0])]->EvaluateLanes(p, d, n);
   float other[MaximumBatchSize];
-  glm::vec3 near[MaximumBatchSize];
+  vtkSDFPointBatch near;
   unsigned char index[MaximumBatchSize];
   for (size_t j = 1; j < this->Children.size(); ++j)
   {
     const size_t c = static_cast<size_t>(this->Order[j]);
-    int m = n;
-    if (this->BoxAt[c] >= 0)
-    {
-      // The tests first, in a loop without stores that depend on them.
-      bool pass[MaximumBatchSize];
-      for (int i = 0; i < n; ++i)
-      {
-        pass[i] = this->MayChange(p[i], this->BoxAt[c], d[i]);
-      }
-      m = 0;
-      for (int i = 0; i < n; ++i)
-      {
-        index[m] = static_cast<unsigned char>(i);
-        near[m] = p[i];
-        m += pass[i] ? 1 : 0;
-      }
-    }
+    const int m = this->BoxAt[c] >= 0 ? this->GatherNear(p, d, n, this->BoxAt[c], near, index) : n;
     if (m == n)
     {
-      this->Children[c]->EvaluateBatch(p, other, n);
+      this->Children[c]->EvaluateLanes(p, other, n);
       this->CombineBatch(d, other, n);
     }
     else if (m > 0)
     {
-      this->Children[c]->EvaluateBatch(near, other, m);
+      this->Children[c]->EvaluateLanes(near, other, m);
       this->CombineScattered(d, other, index, m);
     }
   }
@@ -137,11 +122,60 @@ void vtkSDFFoldNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restr
   {
     const glm::vec3 lo = this->PackedVec3(this->RegionAt);
     const glm::vec3 hi = this->PackedVec3(this->RegionAt + 3);
-    for (int i = 0; i < n; ++i)
-    {
-      d[i] = sdftrace::glsl::sdfClampToRegion(d[i], p[i], lo, hi, 1.0f);
-    }
+    sdftrace::ForLanes(
+      [&]()
+      {
+        float* __restrict out = d;
+        for (int i = 0; i < n; ++i)
+        {
+          out[i] = sdftrace::glsl::sdfClampToRegion(out[i], p.Get(i), lo, hi, 1.0f);
+        }
+      });
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkSDFFoldNode::GatherNear(const vtkSDFPointBatch& p, const float* d, int n, int box,
+  vtkSDFPointBatch& near, unsigned char* index) const
+{
+  // MayChange() for every lane in a vectorised loop, then the passing lanes compacted.
+  // The reach is d or -d, plus k with slack: d * sign + add gives the same values (adding
+  // a zero changes no comparison).
+  const glm::vec3 centre = this->PackedVec3(box);
+  const glm::vec3 half = this->PackedVec3(box + 3);
+  const float sign = this->CullingSign > 0.0f ? 1.0f : -1.0f;
+  const float add = this->CullingSlack ? this->OperatorParameter() : 0.0f;
+  // The tests as floats (1 or 0): a bool stored as an integer stops the vectoriser.
+  float pass[MaximumBatchSize];
+  sdftrace::ForLanes(
+    [&p, d, &pass, n, centre, half, sign, add]()
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        pass[i] =
+          sdftrace::glsl::sdfBoxNearer(p.Get(i), centre, half, d[i] * sign + add) ? 1.0f : 0.0f;
+      }
+    });
+  // Spatially coherent batches (the filters' blocks) mostly pass all or none: no copies.
+  int count = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    count += pass[i] != 0.0f ? 1 : 0;
+  }
+  if (count == 0 || count == n)
+  {
+    return count;
+  }
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    index[m] = static_cast<unsigned char>(i);
+    near.X[m] = p.X[i];
+    near.Y[m] = p.Y[i];
+    near.Z[m] = p.Z[i];
+    m += pass[i] != 0.0f ? 1 : 0;
+  }
+  return m;
 }
 
 //------------------------------------------------------------------------------

@@ -118,7 +118,7 @@ public:
   void AppendGLSLData(std::vector<float>& texels) override;
 
 #ifndef __VTK_WRAP__
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
+  void EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const override;
 
   /** How the node's box follows from its children's. */
   enum BoundsRules{
@@ -212,6 +212,12 @@ protected:
   float EvaluateWithRun(const glm::vec3& p) const;
   /** Whether the child whose box is packed at `box` may change the value d so far at p. */
   bool MayChange(const glm::vec3& p, int box, float d) const;
+  /**
+   * The number of lanes of p where MayChange(p, box, d); when some but not all, copies
+   * them into near, lane i of p to lane j of near with index[j] = i.
+   */
+  int GatherNear(const vtkSDFPointBatch& p, const float* d, int n, int box, vtkSDFPointBatch& near,
+    unsigned char* index) const;
   /** The distance clamped to the node's region (RegionAt >= 0). */
   float ClampToRegion(float d, const glm::vec3& p) const;
   /** The operator's parameter (first packed value). */

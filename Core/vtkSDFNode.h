@@ -42,6 +42,8 @@
 #ifndef __VTK_WRAP__
 #include <glm/vec3.hpp> // glm::vec3
 #include <glm/vec4.hpp> // glm::vec4
+
+#include "vtkSDFPointBatch.h" // vtkSDFPointBatch
 #endif
 
 /**
@@ -244,18 +246,31 @@ public:
   /** Distance (bound) at p; thread-safe after Update(). */
   virtual float Evaluate(const glm::vec3& p) const = 0;
 
-  /** The most points one EvaluateBatch() call takes (its scratch buffers live on the stack). */
-  static constexpr int MaximumBatchSize = 256;
+  /** The most points one EvaluateLanes() or EvaluateBatch() call takes. */
+  static constexpr int MaximumBatchSize = vtkSDFPointBatch::Capacity;
 
   /**
-   * d[i] = Evaluate(p[i]) for 0 <= i < n <= MaximumBatchSize, bit for bit; thread-safe
-   * after Update(). A tree pays one virtual call per node per batch instead of per point,
-   * and each node's loop runs its formula back to back (the filters' and the CPU
-   * particles' inner loops). The default loops Evaluate().
+   * d[i] = Evaluate(p.Get(i)) for 0 <= i < n <= MaximumBatchSize; thread-safe after
+   * Update(). The points are in structure-of-arrays layout, and each node's override is
+   * a loop over the lanes that the compiler vectorises (8 lanes per instruction with
+   * AVX2, chosen at run time, else 4 with SSE2; vtkSDFLanes.h), with one virtual call per
+   * node per batch. Fold nodes keep their box culling: the lanes a far child may change
+   * are gathered into a smaller batch for it, and a child no lane needs is skipped.
+   * The values are those of Evaluate(), bit for bit, for every node kind (TestSDFLanes):
+   * the loops compute each lane with the scalar code's operations in its order, without
+   * FMA contraction. Twist and bend take the sine and cosine of their angles from a
+   * polynomial that vectorises, in Evaluate() as here (absolute error at most 2e-7
+   * against the exact values; std::sin and std::cos where the region allows an angle
+   * beyond 8192 radians). Grids, wrapped VTK implicit functions and a union's data-driven
+   * run evaluate their lanes one by one.
+   * The default loops Evaluate().
    */
-  virtual void EvaluateBatch(const glm::vec3* p, float* d, int n) const;
+  virtual void EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const;
 
-  /** EvaluateBatch() over any number of points, in batches. */
+  /** EvaluateLanes() of n <= MaximumBatchSize points stored one after the other. */
+  void EvaluateBatch(const glm::vec3* p, float* d, int n) const;
+
+  /** EvaluateLanes() over any number of points stored one after the other, in batches. */
   void EvaluateMany(const glm::vec3* p, float* d, size_t n) const;
   /**
    * (distance, r, g, b) for per-node colouring: a node with its own colour paints its

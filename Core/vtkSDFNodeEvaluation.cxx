@@ -98,20 +98,30 @@ glm::vec4 vtkSDFNode::EvaluateChildrenColor(const glm::vec3& p) const
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+void vtkSDFNode::EvaluateLanes(const vtkSDFPointBatch& p, float* __restrict d, int n) const
 {
   for (int i = 0; i < n; ++i)
   {
-    d[i] = this->Evaluate(p[i]);
+    d[i] = this->Evaluate(p.Get(i));
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkSDFNode::EvaluateBatch(const glm::vec3* p, float* d, int n) const
+{
+  vtkSDFPointBatch batch;
+  batch.Load(p, n);
+  this->EvaluateLanes(batch, d, n);
 }
 
 //------------------------------------------------------------------------------
 void vtkSDFNode::EvaluateMany(const glm::vec3* p, float* d, size_t n) const
 {
+  vtkSDFPointBatch batch;
   for (size_t i = 0; i < n; i += MaximumBatchSize)
   {
     const int m = static_cast<int>(std::min<size_t>(MaximumBatchSize, n - i));
-    this->EvaluateBatch(p + i, d + i, m);
+    batch.Load(p + i, m);
+    this->EvaluateLanes(batch, d + i, m);
   }
 }

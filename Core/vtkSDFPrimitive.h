@@ -53,7 +53,7 @@ struct vtkSDFPrimitiveDeclaration
 #else
 #define vtkSDFPrimitiveEvaluateMacro()                                                             \
   float Evaluate(const glm::vec3& p) const override;                                               \
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override
+  void EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const override
 #endif
 
 /**
@@ -125,25 +125,12 @@ protected:
                           : Shared::template Call<Function>(p, v);
   }
 
-  /** d[i] = Call(p[i]) over a batch, the centre test hoisted out of the loop. */
+  /**
+   * d[i] = Call(p.Get(i)) over a batch, the centre test hoisted out of the vectorised loop
+   * (defined in vtkSDFPrimitiveDefinition.h).
+   */
   template <typename Shared, typename Shared::Pointer Function>
-  void CallBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
-  {
-    const float* v = this->Packed.data();
-    if (this->Centered)
-    {
-      const glm::vec3 c(v[0], v[1], v[2]);
-      for (int i = 0; i < n; ++i)
-      {
-        d[i] = Shared::template Call<Function>(p[i] - c, v + 3);
-      }
-      return;
-    }
-    for (int i = 0; i < n; ++i)
-    {
-      d[i] = Shared::template Call<Function>(p[i], v);
-    }
-  }
+  void CallLanes(const vtkSDFPointBatch& p, float* d, int n) const;
 #endif
 
 private:

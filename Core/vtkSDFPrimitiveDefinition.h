@@ -4,7 +4,7 @@
  *
  * vtkSDFPrimitiveDefinitionMacro(vtkSDFTorus, sdfTorus, declaration) gives the class its
  * New(), its constructor (which declares the parameters) and its Evaluate() and
- * EvaluateBatch(), which call sdftrace::glsl::sdfTorus, the shared function compiled as
+ * EvaluateLanes(), which call sdftrace::glsl::sdfTorus, the shared function compiled as
  * C++, with the packed parameters unpacked in call order. The GLSL side calls the same
  * function by name (vtkSDFPrimitive::WriteGLSL), so one token names both.
  */
@@ -12,6 +12,7 @@
 #define vtkSDFPrimitiveDefinition_h
 
 #include "vtkObjectFactory.h"
+#include "vtkSDFLanes.h"
 #include "vtkSDFPrimitive.h"
 #include "vtkSDFShared.h"
 
@@ -79,6 +80,31 @@ struct SharedPrimitive<float (*)(glm::vec3, A...)>
 };
 }
 
+template <typename Shared, typename Shared::Pointer Function>
+void vtkSDFPrimitive::CallLanes(const vtkSDFPointBatch& p, float* d, int n) const
+{
+  const float* v = this->Packed.data();
+  const bool centered = this->Centered;
+  sdftrace::ForLanes(
+    [&]()
+    {
+      float* __restrict out = d;
+      if (centered)
+      {
+        const glm::vec3 c(v[0], v[1], v[2]);
+        for (int i = 0; i < n; ++i)
+        {
+          out[i] = Shared::template Call<Function>(p.Get(i) - c, v + 3);
+        }
+        return;
+      }
+      for (int i = 0; i < n; ++i)
+      {
+        out[i] = Shared::template Call<Function>(p.Get(i), v);
+      }
+    });
+}
+
 #define vtkSDFPrimitiveDefinitionMacro(thisClass, function, declaration)                           \
   vtkStandardNewMacro(thisClass);                                                                  \
   using thisClass##Shared = sdftrace::SharedPrimitive<decltype(&sdftrace::glsl::function)>;        \
@@ -90,9 +116,9 @@ struct SharedPrimitive<float (*)(glm::vec3, A...)>
   {                                                                                                \
     return this->Call<thisClass##Shared, &sdftrace::glsl::function>(p);                            \
   }                                                                                                \
-  void thisClass::EvaluateBatch(const glm::vec3* p, float* d, int n) const                         \
+  void thisClass::EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const                  \
   {                                                                                                \
-    this->CallBatch<thisClass##Shared, &sdftrace::glsl::function>(p, d, n);                        \
+    this->CallLanes<thisClass##Shared, &sdftrace::glsl::function>(p, d, n);                        \
   }
 
 #endif

@@ -85,16 +85,34 @@ void vtkSDFTwist::ComputeDerivedValues(std::vector<float>& packed)
 //------------------------------------------------------------------------------
 vtkSDFUnaryRegionMapMacro(vtkSDFTwist, LoAt, HiAt, LipschitzAt, InverseAt);
 
+namespace
+{
+// Whether every angle of the twist, |k| times a coordinate of a point clamped to the
+// region, is within LaneSinCos()'s range: its farthest corner bounds them.
+bool PolynomialAngles(float k, const glm::vec3& lo, const glm::vec3& hi, bool axisIsY)
+{
+  const float reach = axisIsY ? std::max(std::abs(lo.y), std::abs(hi.y))
+                              : glm::length(glm::max(glm::abs(lo), glm::abs(hi)));
+  return std::abs(k) * reach <= sdftrace::LaneSinCosLimit;
+}
+}
+
 glm::vec3 vtkSDFTwist::MapPoint(const glm::vec3& p) const
 {
   using namespace sdftrace::glsl;
-  const glm::vec3 pc = clamp(p, this->PackedVec3(LoAt), this->PackedVec3(HiAt));
+  const glm::vec3 lo = this->PackedVec3(LoAt);
+  const glm::vec3 hi = this->PackedVec3(HiAt);
+  const float k = this->PackedFloat(0);
+  const glm::vec3 pc = clamp(p, lo, hi);
+  // The sine and cosine of EvaluateLanes(), so that both give the same bits.
+  const bool polynomial = PolynomialAngles(k, lo, hi, this->AxisIsY);
   if (this->AxisIsY)
   {
-    return sdfTwistY(pc, this->PackedFloat(0));
+    return polynomial ? sdftrace::LaneTwistY(pc, k) : sdfTwistY(pc, k);
   }
   const glm::mat3 frame = sdftrace::ReadMat3(this->Packed, FrameAt);
-  return transpose(frame) * sdfTwistY(frame * pc, this->PackedFloat(0));
+  const glm::vec3 r = frame * pc;
+  return transpose(frame) * (polynomial ? sdftrace::LaneTwistY(r, k) : sdfTwistY(r, k));
 }
 
 std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
@@ -113,36 +131,43 @@ std::string vtkSDFTwist::PointGLSL(vtkSDFGLSLWriter* w, int o)
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFTwist::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+void vtkSDFTwist::MapPoints(const vtkSDFPointBatch& p, vtkSDFPointBatch& q, int n) const
 {
   using namespace sdftrace::glsl;
-  if (!this->AxisIsY)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      q[i] = this->vtkSDFTwist::MapPoint(p[i]);
-    }
-    return;
-  }
-  // MapPoint's +Y branch with the region and rate read once per batch.
   const glm::vec3 lo = this->PackedVec3(LoAt);
   const glm::vec3 hi = this->PackedVec3(HiAt);
   const float k = this->PackedFloat(0);
-  for (int i = 0; i < n; ++i)
+  if (!PolynomialAngles(k, lo, hi, this->AxisIsY))
   {
-    q[i] = sdfTwistY(clamp(p[i], lo, hi), k);
+    for (int i = 0; i < n; ++i)
+    {
+      q.Set(i, this->vtkSDFTwist::MapPoint(p.Get(i)));
+    }
+    return;
   }
+  if (this->AxisIsY)
+  {
+    sdftrace::ForLanes(
+      [&]()
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          q.Set(i, sdftrace::LaneTwistY(clamp(p.Get(i), lo, hi), k));
+        }
+      });
+    return;
+  }
+  const glm::mat3 frame = sdftrace::ReadMat3(this->Packed, FrameAt);
+  const glm::mat3 back = transpose(frame);
+  sdftrace::ForLanes(
+    [&]()
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        q.Set(i, back * sdftrace::LaneTwistY(frame * clamp(p.Get(i), lo, hi), k));
+      }
+    });
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFTwist::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
-{
-  using namespace sdftrace::glsl;
-  const glm::vec3 lo = this->PackedVec3(LoAt);
-  const glm::vec3 hi = this->PackedVec3(HiAt);
-  const float inverse = this->PackedFloat(InverseAt);
-  for (int i = 0; i < n; ++i)
-  {
-    d[i] = sdfClampToRegion(d[i] * inverse, p[i], lo, hi, 1.0f);
-  }
-}
+vtkSDFUnaryDistanceBatchMacro(vtkSDFTwist);

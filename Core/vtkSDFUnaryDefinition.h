@@ -3,8 +3,9 @@
  * @brief  Defines the parts a unary node subclass shares with the others (not installed).
  *
  * vtkSDFUnaryPointBatchMacro and vtkSDFUnaryDistanceBatchMacro define MapPoints() and
- * MapDistances() as loops of the class's own MapPoint() and MapDistance(), called by
- * name so that they inline. vtkSDFUnaryDistanceFunctionMacro defines the whole of a
+ * MapDistances() as loops over a batch's lanes of the class's own MapPoint() and
+ * MapDistance(), called by name so that they inline and the loops vectorise
+ * (sdftrace::ForLanes). vtkSDFUnaryDistanceFunctionMacro defines the whole of a
  * node whose map is a shared function f(d, k) of Shaders/sdf and of its one parameter k,
  * which moves the surface out by at most k (vtkSDFRound, vtkSDFOnion): MapDistance()
  * calls sdftrace::glsl::f, DistanceGLSL() calls f by name, so one token names both;
@@ -16,6 +17,7 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkSDFGLSLWriter.h"
+#include "vtkSDFLanes.h"
 #include "vtkSDFNodeUtilities.h"
 #include "vtkSDFShared.h"
 #include "vtkSDFUnaryNode.h"
@@ -36,21 +38,30 @@ inline bool ComputeChildBounds(vtkSDFUnaryNode* node, double b[6])
 }
 
 #define vtkSDFUnaryPointBatchMacro(thisClass)                                                      \
-  void thisClass::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const   \
+  void thisClass::MapPoints(const vtkSDFPointBatch& p, vtkSDFPointBatch& q, int n) const           \
   {                                                                                                \
-    for (int i = 0; i < n; ++i)                                                                    \
-    {                                                                                              \
-      q[i] = this->thisClass::MapPoint(p[i]);                                                      \
-    }                                                                                              \
+    sdftrace::ForLanes(                                                                            \
+      [&]()                                                                                        \
+      {                                                                                            \
+        for (int i = 0; i < n; ++i)                                                                \
+        {                                                                                          \
+          q.Set(i, this->thisClass::MapPoint(p.Get(i)));                                           \
+        }                                                                                          \
+      });                                                                                          \
   }
 
 #define vtkSDFUnaryDistanceBatchMacro(thisClass)                                                   \
-  void thisClass::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const    \
+  void thisClass::MapDistances(float* d, const vtkSDFPointBatch& p, int n) const                   \
   {                                                                                                \
-    for (int i = 0; i < n; ++i)                                                                    \
-    {                                                                                              \
-      d[i] = this->thisClass::MapDistance(d[i], p[i]);                                             \
-    }                                                                                              \
+    sdftrace::ForLanes(                                                                            \
+      [&]()                                                                                        \
+      {                                                                                            \
+        float* __restrict out = d;                                                                 \
+        for (int i = 0; i < n; ++i)                                                                \
+        {                                                                                          \
+          out[i] = this->thisClass::MapDistance(out[i], p.Get(i));                                 \
+        }                                                                                          \
+      });                                                                                          \
   }
 
 #define vtkSDFUnaryDistanceFunctionMacro(thisClass, function)                                      \

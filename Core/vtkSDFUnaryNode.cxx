@@ -10,27 +10,27 @@ float vtkSDFUnaryNode::Evaluate(const glm::vec3& p) const
   return this->MapDistance(this->Children[0]->Evaluate(this->MapPoint(p)), p);
 }
 
-void vtkSDFUnaryNode::EvaluateBatch(const glm::vec3* __restrict p, float* __restrict d, int n) const
+void vtkSDFUnaryNode::EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const
 {
-  glm::vec3 q[MaximumBatchSize];
+  vtkSDFPointBatch q;
   this->MapPoints(p, q, n);
-  this->Children[0]->EvaluateBatch(q, d, n);
+  this->Children[0]->EvaluateLanes(q, d, n);
   this->MapDistances(d, p, n);
 }
 
-void vtkSDFUnaryNode::MapPoints(const glm::vec3* __restrict p, glm::vec3* __restrict q, int n) const
+void vtkSDFUnaryNode::MapPoints(const vtkSDFPointBatch& p, vtkSDFPointBatch& q, int n) const
 {
   for (int i = 0; i < n; ++i)
   {
-    q[i] = this->MapPoint(p[i]);
+    q.Set(i, this->MapPoint(p.Get(i)));
   }
 }
 
-void vtkSDFUnaryNode::MapDistances(float* __restrict d, const glm::vec3* __restrict p, int n) const
+void vtkSDFUnaryNode::MapDistances(float* __restrict d, const vtkSDFPointBatch& p, int n) const
 {
   for (int i = 0; i < n; ++i)
   {
-    d[i] = this->MapDistance(d[i], p[i]);
+    d[i] = this->MapDistance(d[i], p.Get(i));
   }
 }
 

@@ -57,7 +57,7 @@ protected:                                                                      
 #define vtkSDFUnaryPointMapMacro()                                                                 \
 protected:                                                                                         \
   glm::vec3 MapPoint(const glm::vec3& p) const override;                                           \
-  void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const override;                          \
+  void MapPoints(const vtkSDFPointBatch& p, vtkSDFPointBatch& q, int n) const override;            \
   std::string PointGLSL(vtkSDFGLSLWriter* w, int o) override
 #endif
 
@@ -70,7 +70,7 @@ protected:                                                                      
 #define vtkSDFUnaryDistanceMapMacro()                                                              \
 protected:                                                                                         \
   float MapDistance(float d, const glm::vec3& p) const override;                                   \
-  void MapDistances(float* d, const glm::vec3* p, int n) const override;                           \
+  void MapDistances(float* d, const vtkSDFPointBatch& p, int n) const override;                    \
   std::string DistanceGLSL(vtkSDFGLSLWriter* w, int o) override
 #endif
 
@@ -88,7 +88,7 @@ public:
 
 #ifndef __VTK_WRAP__
   float Evaluate(const glm::vec3& p) const override;
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override;
+  void EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const override;
 #endif
 
 protected:
@@ -107,11 +107,12 @@ protected:
   }
   glm::vec4 EvaluateChildrenColor(const glm::vec3& p) const override;
   /**
-   * MapPoint() and MapDistance() over a batch. The defaults loop the virtual scalar
-   * versions; subclasses override them with loops of their own non-virtual calls.
+   * MapPoint() and MapDistance() over a batch's lanes. The defaults loop the virtual
+   * scalar versions; subclasses override them with vectorised loops of their own
+   * non-virtual calls (vtkSDFUnaryDefinition.h).
    */
-  virtual void MapPoints(const glm::vec3* p, glm::vec3* q, int n) const;
-  virtual void MapDistances(float* d, const glm::vec3* p, int n) const;
+  virtual void MapPoints(const vtkSDFPointBatch& p, vtkSDFPointBatch& q, int n) const;
+  virtual void MapDistances(float* d, const vtkSDFPointBatch& p, int n) const;
 #endif
 
   /** GLSL statements defining `vec3 q` from `p`; default q = p. */

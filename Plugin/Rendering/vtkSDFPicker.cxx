@@ -114,11 +114,11 @@ public:
     this->Seen = true;
     return d;
   }
-  void EvaluateBatch(const glm::vec3* p, float* d, int n) const override
+  void EvaluateLanes(const vtkSDFPointBatch& p, float* d, int n) const override
   {
     for (int i = 0; i < n; ++i)
     {
-      d[i] = this->Evaluate(p[i]);
+      d[i] = this->Evaluate(p.Get(i));
     }
   }
 

@@ -508,11 +508,32 @@ int main(int argc, char** argv)
       });
     const double batchNs =
       perPoint([&]() { sdf->EvaluateMany(points.data(), values.data(), points.size()); });
+    // The lanes themselves: the points already in structure-of-arrays batches, as the
+    // filters fill them.
+    const int lanes = vtkSDFNode::MaximumBatchSize;
+    std::vector<vtkSDFPointBatch> batches((points.size() + lanes - 1) / lanes);
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      batches[i / lanes].Set(static_cast<int>(i % lanes), points[i]);
+    }
+    const double lanesNs = perPoint(
+      [&]()
+      {
+        for (size_t b = 0; b < batches.size(); ++b)
+        {
+          const int m = static_cast<int>(std::min<size_t>(lanes, points.size() - b * lanes));
+          sdf->EvaluateLanes(batches[b], values.data() + b * lanes, m);
+        }
+      });
     evaluateNs = scalarNs;
+    const char* lanesEnv = std::getenv("SDFTRACE_LANES");
+    const bool base = lanesEnv && std::string(lanesEnv) == "base";
     std::printf("Evaluation of the SDF, one thread, ns of CPU per point: vtkImplicitFunction::"
-                "FunctionValue %.1f, Evaluate %.1f, EvaluateMany (batches of %d) %.1f "
-                "(checksum %g)\n\n",
-      virtualNs, scalarNs, batchNs, vtkSDFNode::MaximumBatchSize, sum);
+                "FunctionValue %.1f, Evaluate %.1f, EvaluateMany (points one after the other, "
+                "batches of %d) %.1f, EvaluateLanes (structure-of-arrays batches) %.1f; "
+                "Evaluate / EvaluateLanes %.1fx; lanes: %s (checksum %g)\n\n",
+      virtualNs, scalarNs, lanes, batchNs, lanesNs, scalarNs / lanesNs,
+      base ? "base (SDFTRACE_LANES=base)" : "AVX2 where the processor has it", sum);
   }
 
   std::printf("| task | grid | method | wall ms | speed-up | CPU ms | CPU speed-up | peak MiB | "
