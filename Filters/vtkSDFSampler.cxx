@@ -64,12 +64,43 @@ struct SampleBlocks
     return ((k - this->Extent[4]) * ny + (j - this->Extent[2])) * nx + (i - this->Extent[0]);
   }
 
+  // values[n] for the n-th point of the box [clo, chi] (x fastest): the points go through
+  // the tree in structure-of-arrays batches, one virtual call per node per batch and the
+  // nodes' loops vectorised over the lanes.
+  void EvaluateBlock(const int clo[3], const int chi[3], std::vector<float>& values) const
+  {
+    values.resize(
+      static_cast<size_t>(chi[0] - clo[0] + 1) * (chi[1] - clo[1] + 1) * (chi[2] - clo[2] + 1));
+    vtkSDFPointBatch batch;
+    int lanes = 0;
+    size_t done = 0;
+    for (int k = clo[2]; k <= chi[2]; ++k)
+    {
+      for (int j = clo[1]; j <= chi[1]; ++j)
+      {
+        for (int i = clo[0]; i <= chi[0]; ++i)
+        {
+          batch.Set(lanes++, GridPoint(this->G, i, j, k));
+          if (lanes == vtkSDFPointBatch::Capacity)
+          {
+            this->SDF->EvaluateLanes(batch, values.data() + done, lanes);
+            done += static_cast<size_t>(lanes);
+            lanes = 0;
+          }
+        }
+      }
+    }
+    if (lanes > 0)
+    {
+      this->SDF->EvaluateLanes(batch, values.data() + done, lanes);
+    }
+  }
+
   void operator()(vtkIdType first, vtkIdType last)
   {
     const vtkIdType nbx = this->Count(0);
     const vtkIdType nby = this->Count(1);
     const int B = this->Layout.Size;
-    std::vector<glm::vec3> points;
     std::vector<float> values;
     for (vtkIdType b = first; b < last; ++b)
     {
@@ -106,21 +137,7 @@ struct SampleBlocks
         ++this->Skipped;
         continue;
       }
-      // The block's points go through the tree in batches: one virtual call per node
-      // per batch instead of per point.
-      points.clear();
-      for (int k = clo[2]; k <= chi[2]; ++k)
-      {
-        for (int j = clo[1]; j <= chi[1]; ++j)
-        {
-          for (int i = clo[0]; i <= chi[0]; ++i)
-          {
-            points.push_back(GridPoint(this->G, i, j, k));
-          }
-        }
-      }
-      values.resize(points.size());
-      this->SDF->EvaluateMany(points.data(), values.data(), points.size());
+      this->EvaluateBlock(clo, chi, values);
       size_t at = 0;
       for (int k = clo[2]; k <= chi[2]; ++k)
       {
@@ -129,7 +146,7 @@ struct SampleBlocks
           vtkIdType id = this->Index(clo[0], j, k);
           for (int i = clo[0]; i <= chi[0]; ++i, ++id, ++at)
           {
-            const glm::vec3& p = points[at];
+            const glm::vec3 p = GridPoint(this->G, i, j, k);
             float v = values[at];
             const bool clamped = this->Band && std::abs(v) >= this->Width;
             if (this->Band)
