@@ -83,7 +83,38 @@ void vtkSDFTwist::ComputeDerivedValues(std::vector<float>& packed)
 }
 
 //------------------------------------------------------------------------------
-vtkSDFUnaryRegionMapMacro(vtkSDFTwist, LoAt, HiAt, LipschitzAt, InverseAt);
+vtkSDFUnaryRegionBoundsMacro(vtkSDFTwist, LoAt, HiAt, LipschitzAt);
+
+float vtkSDFTwist::AxisRadius(const glm::vec3& p) const
+{
+  if (this->AxisIsY)
+  {
+    return std::sqrt(p.x * p.x + p.z * p.z);
+  }
+  const glm::vec3 f = sdftrace::ReadMat3(this->Packed, FrameAt) * p;
+  return std::sqrt(f.x * f.x + f.z * f.z);
+}
+
+float vtkSDFTwist::MapDistance(float d, const glm::vec3& p) const
+{
+  using namespace sdftrace::glsl;
+  const float bound = sdfClampToRegion(
+    d * this->PackedFloat(InverseAt), p, this->PackedVec3(LoAt), this->PackedVec3(HiAt), 1.0f);
+  return sdfTwistBound(bound, d, this->AxisRadius(p), std::abs(this->PackedFloat(0)));
+}
+
+std::string vtkSDFTwist::DistanceGLSL(vtkSDFGLSLWriter* w, int o)
+{
+  std::string radius = "length(vec2(p.x, p.z))";
+  if (!this->AxisIsY || this->IsParameterTimeDependent(1))
+  {
+    const std::string f = "(" + w->UniformMat3(o + FrameAt) + " * p)";
+    radius = "length(vec2(" + f + ".x, " + f + ".z))";
+  }
+  return "sdfTwistBound(sdfClampToRegion(d * " + w->Uniform(o + InverseAt) + ", p, " +
+    w->UniformVec3(o + LoAt) + ", " + w->UniformVec3(o + HiAt) + ", 1.0f), d, " + radius +
+    ", abs(" + w->Uniform(o) + "))";
+}
 
 glm::vec3 vtkSDFTwist::MapPoint(const glm::vec3& p) const
 {
@@ -141,8 +172,10 @@ void vtkSDFTwist::MapDistances(float* __restrict d, const glm::vec3* __restrict 
   const glm::vec3 lo = this->PackedVec3(LoAt);
   const glm::vec3 hi = this->PackedVec3(HiAt);
   const float inverse = this->PackedFloat(InverseAt);
+  const float k = std::abs(this->PackedFloat(0));
   for (int i = 0; i < n; ++i)
   {
-    d[i] = sdfClampToRegion(d[i] * inverse, p[i], lo, hi, 1.0f);
+    const float bound = sdfClampToRegion(d[i] * inverse, p[i], lo, hi, 1.0f);
+    d[i] = sdfTwistBound(bound, d[i], this->AxisRadius(p[i]), k);
   }
 }

@@ -78,28 +78,16 @@ inline bool ComputeChildBounds(vtkSDFUnaryNode* node, double b[6])
   vtkSDFUnaryDistanceBatchMacro(thisClass)
 
 /**
- * The distance side of a deformation bounded by a region (vtkSDFBend, vtkSDFTwist): its
- * packed block holds the region's min and max at loAt and hiAt, the map's Lipschitz
- * constant at lipschitzAt and its inverse at inverseAt. Defines GetLocalLipschitz(),
- * MapDistance() and DistanceGLSL() (sdfClampToRegion of the divided distance, so that
- * outside the region the value is the child's bound there), ComputeBounds() (the region,
- * when there is a child) and PrintSelf().
+ * The bounds side of a deformation bounded by a region (vtkSDFBend, vtkSDFTwist): its
+ * packed block holds the region's min and max at loAt and hiAt and the map's Lipschitz
+ * constant over the region at lipschitzAt. Defines GetLocalLipschitz(), ComputeBounds()
+ * (the region, when there is a child) and PrintSelf().
  */
-#define vtkSDFUnaryRegionMapMacro(thisClass, loAt, hiAt, lipschitzAt, inverseAt)                   \
+#define vtkSDFUnaryRegionBoundsMacro(thisClass, loAt, hiAt, lipschitzAt)                           \
   double thisClass::GetLocalLipschitz()                                                            \
   {                                                                                                \
     this->Update();                                                                                \
     return this->PackedFloat(lipschitzAt);                                                         \
-  }                                                                                                \
-  float thisClass::MapDistance(float d, const glm::vec3& p) const                                  \
-  {                                                                                                \
-    return sdftrace::glsl::sdfClampToRegion(                                                       \
-      d * this->PackedFloat(inverseAt), p, this->PackedVec3(loAt), this->PackedVec3(hiAt), 1.0f);  \
-  }                                                                                                \
-  std::string thisClass::DistanceGLSL(vtkSDFGLSLWriter* w, int o)                                  \
-  {                                                                                                \
-    return "sdfClampToRegion(d * " + w->Uniform(o + inverseAt) + ", p, " +                         \
-      w->UniformVec3(o + loAt) + ", " + w->UniformVec3(o + hiAt) + ", 1.0f)";                      \
   }                                                                                                \
   bool thisClass::ComputeBounds(double b[6])                                                       \
   {                                                                                                \
@@ -115,6 +103,24 @@ inline bool ComputeChildBounds(vtkSDFUnaryNode* node, double b[6])
   {                                                                                                \
     this->Superclass::PrintSelf(os, indent);                                                       \
     os << indent << "LocalLipschitz: " << this->GetLocalLipschitz() << "\n";                       \
+  }
+
+/**
+ * The whole distance side of such a deformation (vtkSDFBend): the bounds side and, with the
+ * inverse of the constant at inverseAt, MapDistance() and DistanceGLSL() (sdfClampToRegion
+ * of the divided distance, so that outside the region the value is the child's bound there).
+ */
+#define vtkSDFUnaryRegionMapMacro(thisClass, loAt, hiAt, lipschitzAt, inverseAt)                   \
+  vtkSDFUnaryRegionBoundsMacro(thisClass, loAt, hiAt, lipschitzAt) float thisClass::MapDistance(   \
+    float d, const glm::vec3& p) const                                                             \
+  {                                                                                                \
+    return sdftrace::glsl::sdfClampToRegion(                                                       \
+      d * this->PackedFloat(inverseAt), p, this->PackedVec3(loAt), this->PackedVec3(hiAt), 1.0f);  \
+  }                                                                                                \
+  std::string thisClass::DistanceGLSL(vtkSDFGLSLWriter* w, int o)                                  \
+  {                                                                                                \
+    return "sdfClampToRegion(d * " + w->Uniform(o + inverseAt) + ", p, " +                         \
+      w->UniformVec3(o + loAt) + ", " + w->UniformVec3(o + hiAt) + ", 1.0f)";                      \
   }
 
 #endif

@@ -278,6 +278,42 @@ TEST(SDFLipschitz, TimeDependentTwist)
 }
 
 //------------------------------------------------------------------------------
+// The twist's value follows the shear's constant at the point's own radius: beside a
+// column on the axis (half-width 3.5) it is over 0.65 of the child's value, though the
+// region (a torus of radius 8 shares it) reaches radius 16 where the constant is 2.08. The catalogue's
+// twists check that the value stays 1-Lipschitz and a distance bound.
+TEST(SDFLipschitz, TwistBoundFollowsTheRadius)
+{
+  auto column = RoundedBox(dvec3(0.0), dvec3(3, 20, 3), 0.5);
+  auto child = With<vtkSDFBoolean>({ column, Torus(dvec3(0.0), 5.0, 3.0) });
+  auto twist = Param(With<vtkSDFTwist>({ child }), "rate", 0.1);
+  twist->Update();
+  EXPECT_GT(twist->GetLocalLipschitz(), 1.9);
+  Sampler s(31);
+  int checked = 0;
+  for (int i = 0; i < 500; ++i)
+  {
+    // Beside the column, above the torus: radius 5.5 to 6.5, height 4 to 9.
+    const double a = s.Uniform(0.0, 6.283185307179586);
+    const double r = s.Uniform(5.5, 6.5);
+    const dvec3 p(r * std::cos(a), s.Uniform(4.0, 9.0), r * std::sin(a));
+    // The child's point: p rotated about Y by -0.1 y (sdfTwistY).
+    const double c = std::cos(-0.1 * p.y);
+    const double sn = std::sin(-0.1 * p.y);
+    const dvec3 q(c * p.x + sn * p.z, p.y, c * p.z - sn * p.x);
+    const double childValue = Fast(child, q);
+    ASSERT_GT(childValue, 0.0);
+    const double value = Fast(twist, p);
+    // The constant at radius r + value: (s + sqrt(s^2 + 4)) / 2 with s = 0.1 (r + value).
+    const double shear = 0.1 * (r + value);
+    EXPECT_GE(value, childValue / (0.5 * (shear + std::sqrt(shear * shear + 4.0))) - 1e-5);
+    EXPECT_GT(value, 0.65 * childValue) << p.x << " " << p.y << " " << p.z;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 500);
+}
+
+//------------------------------------------------------------------------------
 // A large non-uniform scale, a strong bend and a twist nested: the composed constants
 // still hold far outside the bounds too.
 TEST(SDFLipschitz, FarOutsideTheBounds)

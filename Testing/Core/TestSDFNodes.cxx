@@ -447,6 +447,29 @@ TEST(SDFNodes, TransformsMatchTransformedClosedForms)
 // The twist rotates each slice of its child about the axis by rate * height, in the same
 // (right-handed) sense as vtkSDFRotate and vtkSDFBend do; the child's value is divided by
 // the twist's own constant.
+namespace
+{
+// The twist's value from the child's value d at the twisted point, at distance r from the
+// axis (sdfTwistBound, solved here by bisection): d / L, raised outside the child to the x with
+// x * L(r + x) = d, L(rho) = (k rho + sqrt(k^2 rho^2 + 4)) / 2.
+double TwistValue(double d, double L, double r, double k)
+{
+  if (d <= 0.0)
+  {
+    return d / L;
+  }
+  double lo = 0.0;
+  double hi = d;
+  for (int i = 0; i < 60; ++i)
+  {
+    const double x = 0.5 * (lo + hi);
+    const double s = k * (r + x);
+    (x * 0.5 * (s + std::sqrt(s * s + 4.0)) < d ? lo : hi) = x;
+  }
+  return std::max(d / L, 0.5 * (lo + hi));
+}
+}
+
 TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
 {
   const dvec3 h(0.8, 1.5, 0.3);
@@ -469,7 +492,9 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
       const double angle = k * glm::dot(p, a) * 180.0 / Pi;
       // The child evaluated in the frame rotated back by the slice's angle.
       const dvec3 q = glm::transpose(Rotation(a, angle)) * p;
-      ASSERT_NEAR(Eval(twist, p), BoxDistance(q, dvec3(0.0), h) / L, Tolerance(p, 1.0))
+      const double r = glm::length(p - a * glm::dot(p, a));
+      ASSERT_NEAR(
+        Eval(twist, p), TwistValue(BoxDistance(q, dvec3(0.0), h), L, r, k), Tolerance(p, 1.0))
         << p.x << " " << p.y << " " << p.z;
     }
     // And the slice at height 1 along the axis equals a vtkSDFRotate by k radians there.
@@ -485,7 +510,8 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
       {
         continue; // outside its region the twist is clamped to a bound
       }
-      ASSERT_NEAR(Eval(twist, p) * L, Eval(rot, p), 2e-4);
+      const double r = glm::length(p - a * glm::dot(p, a));
+      ASSERT_NEAR(Eval(twist, p), TwistValue(Eval(rot, p), L, r, k), 2e-4);
     }
   }
   // Rate 0 leaves the child unchanged.
