@@ -6,8 +6,10 @@
  * front faces culled (so the camera may be inside it); the fragment shader builds the
  * ray in view coordinates (perspective or parallel), clips it to the box and the near
  * plane, sphere-traces the scene's emitted GLSL with a step divided by the Lipschitz
- * constant, and discards misses. Far from the surface the steps are over-relaxed (1.3
- * times the value, undone when the spheres at a step's ends leave a gap).
+ * constant, and discards misses. Away from the surface the steps are over-relaxed by a
+ * factor from the slope of the last two values (1.7 / (1 + beta), between 1 and 2, beta
+ * the fall of the value per unit along the ray), each undone when the spheres at its ends
+ * leave a gap; the first step and the one after the probes near the surface are plain.
  *
  * Hits: the tolerance is a distance in the scene, PixelTolerance (0.5) times the pixel
  * footprint at the point, and only says where to look closely. Within it the tracer

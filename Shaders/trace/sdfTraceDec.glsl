@@ -185,10 +185,14 @@ bool sdfMarch(vec3 sdfO, vec3 sdfDir, inout float sdfT, float sdfTEnd, float sdf
   sdfFOut = 1.0;
   sdfTIn = -1.0;
   sdfFIn = 0.0;
-  // Over-relaxed steps (enhanced sphere tracing, Keinert et al. 2014): far from the
-  // surface a step of sdfOmega times the value, kept only if the spheres at its two ends
-  // still overlap; otherwise it is undone and plain steps follow.
-  float sdfOmega = 1.3;
+  // Over-relaxed steps (enhanced sphere tracing, Keinert et al. 2014), the factor from
+  // the slope of the last two values (Balint and Valasek 2018): where the value falls by
+  // beta per unit along the ray, a step of 2 / (1 + beta) times the value is the longest
+  // whose end sphere still meets the start's over a plane; 0.85 of that, between 1 and 2.
+  // A step is kept only if the spheres at its two ends overlap; otherwise it is undone
+  // (sdfRelaxed) and the plain step taken from where it started.
+  bool sdfRelaxed = false;
+  bool sdfHavePrev = false;
   // A uniform bound keeps the compiler from unrolling the loop.
   for (int sdfI = 0; sdfI < sdfMaxSteps; ++sdfI)
   {
@@ -196,9 +200,9 @@ bool sdfMarch(vec3 sdfO, vec3 sdfDir, inout float sdfT, float sdfTEnd, float sdf
     // The tolerance follows the pixel footprint at this distance.
     sdfEpsMC = sdfEpsAt(sdfT, sdfMCPerVC);
     sdfSteps = sdfI + 1;
-    if (sdfOmega > 1.0 && abs(sdfD) + sdfFOut < sdfT - sdfTOut)
+    if (sdfRelaxed && abs(sdfD) + sdfFOut < sdfT - sdfTOut)
     {
-      sdfOmega = 1.0;
+      sdfRelaxed = false;
       sdfT = sdfTOut + sdfFOut;
       continue;
     }
@@ -217,12 +221,22 @@ bool sdfMarch(vec3 sdfO, vec3 sdfDir, inout float sdfT, float sdfTEnd, float sdf
       sdfHit = true;
       break;
     }
+    float sdfOmega = 1.0;
+    if (sdfHavePrev && sdfT > sdfTOut)
+    {
+      float sdfBeta = max((sdfFOut - sdfD) / (sdfT - sdfTOut), -0.9);
+      sdfOmega = clamp(1.7 / (1.0 + sdfBeta), 1.0, 2.0);
+    }
     sdfTOut = sdfT;
     sdfFOut = sdfD;
+    sdfHavePrev = true;
     float sdfNext = sdfT + sdfOmega * sdfD;
+    sdfRelaxed = sdfOmega > 1.0;
     if (sdfD < sdfEpsMC)
     {
-      sdfOmega = 1.0;
+      // The next slope would span the probes: the step after them is plain.
+      sdfRelaxed = false;
+      sdfHavePrev = false;
       // Near the surface: probe one tolerance ahead, and where the value falls, at the
       // secant's crossing when that lies within two more tolerances (a grazing ray along
       // a face). A sign change within those few tolerances is the hit; a ray brushing a
@@ -281,6 +295,7 @@ bool sdfMarch(vec3 sdfO, vec3 sdfDir, inout float sdfT, float sdfTEnd, float sdf
       }
     }
     // A relaxed step past the exit is not checked: take the plain one there.
+    sdfRelaxed = sdfRelaxed && sdfNext <= sdfTEnd;
     sdfT = sdfNext > sdfTEnd ? sdfT + sdfD : sdfNext;
     if (sdfT > sdfTEnd)
     {

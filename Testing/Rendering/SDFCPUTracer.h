@@ -240,8 +240,10 @@ public:
   };
 
   /**
-   * The shader's loop (Shaders/trace/sdfTraceImpl.glsl): over-relaxed sphere steps
-   * (undone when the spheres at a step's ends leave a gap), then plain ones; within the
+   * The shader's loop (Shaders/trace/sdfTraceDec.glsl, sdfMarch): sphere steps over-relaxed
+   * by 1.7 / (1 + beta) (between 1 and 2), beta the fall of the value per unit along the
+   * ray between the last two points, undone when the spheres at a step's ends leave a
+   * gap; plain at the first point and after the probes; within the
    * tolerance a probe one tolerance ahead (and its middle and quarters where the spheres
    * leave a gap) and a secant point at most two more ahead look for a sign change; a bracketed
    * crossing is refined by regula falsi (Illinois).
@@ -252,15 +254,16 @@ public:
   {
     RayResult r;
     double tOut = t, fOut = 1.0, tIn = -1.0, fIn = 0.0;
-    double omega = 1.3;
+    bool relaxed = false;
+    bool havePrev = false;
     for (int s = 0; s < maximumSteps; ++s)
     {
       const double d = eval(t);
       const double eps = epsAt(t);
       r.Steps = s + 1;
-      if (omega > 1.0 && std::abs(d) + fOut < t - tOut)
+      if (relaxed && std::abs(d) + fOut < t - tOut)
       {
-        omega = 1.0;
+        relaxed = false;
         t = tOut + fOut;
         continue;
       }
@@ -276,12 +279,21 @@ public:
         r.Hit = true;
         break;
       }
+      double omega = 1.0;
+      if (havePrev && t > tOut)
+      {
+        const double beta = std::max((fOut - d) / (t - tOut), -0.9);
+        omega = std::min(std::max(1.7 / (1.0 + beta), 1.0), 2.0);
+      }
       tOut = t;
       fOut = d;
+      havePrev = true;
       double next = t + omega * d;
+      relaxed = omega > 1.0;
       if (d < eps)
       {
-        omega = 1.0;
+        relaxed = false;
+        havePrev = false;
         const double tb = t + eps;
         const double b = eval(tb);
         if (b <= 0.0)
@@ -330,6 +342,7 @@ public:
           }
         }
       }
+      relaxed = relaxed && next <= tExit;
       t = next > tExit ? t + d : next;
       if (t > tExit)
       {
