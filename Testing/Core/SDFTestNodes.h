@@ -25,6 +25,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <random>
 #include <utility>
@@ -59,6 +61,29 @@ vtkSmartPointer<T> WithParameters(std::initializer_list<std::pair<const char*, d
     n->SetParameter(v.first, v.second);
   }
   return n;
+}
+
+/**
+ * The twist's value from its child's value d at the twisted point, at distance r from the
+ * axis, for rate k and region constant L (sdfTwistBound, solved here by bisection): d / L,
+ * raised outside the child to the x with x * L(r + x) = d, L(rho) = (k rho + sqrt(k^2
+ * rho^2 + 4)) / 2.
+ */
+inline double TwistValue(double d, double L, double r, double k)
+{
+  if (d <= 0.0)
+  {
+    return d / L;
+  }
+  double lo = 0.0;
+  double hi = d;
+  for (int i = 0; i < 60; ++i)
+  {
+    const double x = 0.5 * (lo + hi);
+    const double s = std::abs(k) * (r + x);
+    (x * 0.5 * (s + std::sqrt(s * s + 4.0)) < d ? lo : hi) = x;
+  }
+  return std::max(d / L, 0.5 * (lo + hi));
 }
 
 inline vtkSmartPointer<vtkSDFSphere> Sphere(dvec3 c, double r)

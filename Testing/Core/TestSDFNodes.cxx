@@ -447,29 +447,6 @@ TEST(SDFNodes, TransformsMatchTransformedClosedForms)
 // The twist rotates each slice of its child about the axis by rate * height, in the same
 // (right-handed) sense as vtkSDFRotate and vtkSDFBend do; the child's value is divided by
 // the twist's own constant.
-namespace
-{
-// The twist's value from the child's value d at the twisted point, at distance r from the
-// axis (sdfTwistBound, solved here by bisection): d / L, raised outside the child to the x with
-// x * L(r + x) = d, L(rho) = (k rho + sqrt(k^2 rho^2 + 4)) / 2.
-double TwistValue(double d, double L, double r, double k)
-{
-  if (d <= 0.0)
-  {
-    return d / L;
-  }
-  double lo = 0.0;
-  double hi = d;
-  for (int i = 0; i < 60; ++i)
-  {
-    const double x = 0.5 * (lo + hi);
-    const double s = k * (r + x);
-    (x * 0.5 * (s + std::sqrt(s * s + 4.0)) < d ? lo : hi) = x;
-  }
-  return std::max(d / L, 0.5 * (lo + hi));
-}
-}
-
 TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
 {
   const dvec3 h(0.8, 1.5, 0.3);

@@ -1,6 +1,7 @@
 // Tests of the JSON scene format: vtkSDFSceneIO (node trees), vtkSDFScene (whole scenes:
 // trees, time and sections) and vtkSDFDefaultScene (the embedded default scene). Expected values
 // are worked out by hand from the closed-form distances where they are simple.
+#include "SDFTestNodes.h"
 #include "SDFTestOutput.h"
 
 #include "vtkLogger.h"
@@ -330,10 +331,12 @@ TEST(SDFSceneIO, ExpressionsSurviveRoundTrip)
     EXPECT_NEAR(sphere->GetParameter("radius"), 1 + 0.25 * std::sin(t), 1e-12);
     EXPECT_NEAR(sphere->GetParameter("center", 0), 2 * std::cos(t), 1e-12);
     // On the twist axis the twist does nothing: the distance to the sphere's surface,
-    // divided by the twist's own Lipschitz constant (the twist's value is a bound).
+    // made a bound by the twist's constants (TwistValue at radius 0).
     const double cx = 2 * std::cos(t);
     const double expected = std::sqrt(cx * cx + 0.25) - (1 + 0.25 * std::sin(t));
-    EXPECT_NEAR(Eval(back, 0, 0, 0), expected / back->GetLocalLipschitz(), 1e-5) << "t = " << t;
+    EXPECT_NEAR(Eval(back, 0, 0, 0),
+      sdftest::TwistValue(expected, back->GetLocalLipschitz(), 0.0, std::sin(4 * t) / 10), 1e-5)
+      << "t = " << t;
   }
 
   // Blobs: an expression in one centre component; two centres melt together as t
@@ -801,9 +804,12 @@ TEST(SDFDefaultScene, ParsesAndMatchesTheSeed)
   // box x - 6.5, torus x - 8, factor f = sin(0.5)/2 + 1/2.
   scene->SetTime(0.5);
   const double f = std::sin(0.5) * 0.5 + 0.5;
-  // The twist divides its value by its own Lipschitz constant.
+  // The twist makes its child's value a bound by its own constants (TwistValue), here at
+  // radius 9 from its axis.
   const double twistL = twist->GetLocalLipschitz();
-  EXPECT_NEAR(Eval(sdf, 9, 0, 0), ((1 - f) * 2.5 + f * 1.0) / twistL, 1e-4);
+  const double rate = std::sin(2.0) / 10;
+  EXPECT_NEAR(
+    Eval(sdf, 9, 0, 0), sdftest::TwistValue((1 - f) * 2.5 + f * 1.0, twistL, 9.0, rate), 1e-4);
   // The twist turns the child right-handedly about Y by rate * y, so a child point
   // (x, y, z) lands at (x cos a + z sin a, y, -x sin a + z cos a) with a = rate * y. At
   // y = 10 and t = 0.5, a = 10 * sin(2)/10: there is the centre line of the column's +X
@@ -815,8 +821,9 @@ TEST(SDFDefaultScene, ParsesAndMatchesTheSeed)
   // child point (9, 2, 0) has box 9 - 6.5 and torus sqrt(4^2 + 2^2) - 3.
   const double a2 = 2 * std::sin(2.0) / 10;
   const double blendValue = (1 - f) * 2.5 + f * (std::sqrt(20.0) - 3);
-  EXPECT_NEAR(Eval(sdf, 9 * std::cos(a2), 2, -9 * std::sin(a2)), blendValue / twistL, 1e-4);
-  EXPECT_GT(std::fabs(Eval(sdf, 9, 2, 0) - blendValue / twistL), 1e-3);
+  const double twisted = sdftest::TwistValue(blendValue, twistL, 9.0, rate);
+  EXPECT_NEAR(Eval(sdf, 9 * std::cos(a2), 2, -9 * std::sin(a2)), twisted, 1e-4);
+  EXPECT_GT(std::fabs(Eval(sdf, 9, 2, 0) - twisted), 1e-3);
 
   // Its ground plane (a prop) is where the column stands; the props, camera and lights
   // are the importer's (Testing/Rendering/TestSDFSceneImporter.cxx).

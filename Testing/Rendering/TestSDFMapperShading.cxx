@@ -261,9 +261,10 @@ TEST_F(SDFMapperShading, SelfShadowOfATwistedColumnHasNoStriations)
   size_t checked = 0;
   const double ridges = RidgeFraction(on, off, 0.04, &checked);
   EXPECT_GT(checked, 3000u);
-  // llvmpipe: 0.36 % (a few pixels along the penumbra); 1.36 % when the shadow ray's steps
-  // are not capped relative to its length.
-  EXPECT_LT(ridges, 6e-3) << "striations: " << 100.0 * ridges << " % of " << checked
+  // llvmpipe: 0.62 % (a few pixels along the penumbra; 0.36 % while the twist divided its
+  // value by its region's constant: its larger values now lengthen the shadow ray's
+  // steps); 1.36 % when the shadow ray's steps are not capped relative to its length.
+  EXPECT_LT(ridges, 8e-3) << "striations: " << 100.0 * ridges << " % of " << checked
                           << " interior pixels are one-pixel ridges of the shadow factor";
 }
 
