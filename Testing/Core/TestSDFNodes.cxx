@@ -469,7 +469,9 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
       const double angle = k * glm::dot(p, a) * 180.0 / Pi;
       // The child evaluated in the frame rotated back by the slice's angle.
       const dvec3 q = glm::transpose(Rotation(a, angle)) * p;
-      ASSERT_NEAR(Eval(twist, p), BoxDistance(q, dvec3(0.0), h) / L, Tolerance(p, 1.0))
+      const double r = glm::length(p - a * glm::dot(p, a));
+      ASSERT_NEAR(
+        Eval(twist, p), TwistValue(BoxDistance(q, dvec3(0.0), h), L, r, k), Tolerance(p, 1.0))
         << p.x << " " << p.y << " " << p.z;
     }
     // And the slice at height 1 along the axis equals a vtkSDFRotate by k radians there.
@@ -485,7 +487,8 @@ TEST(SDFNodes, TwistRotatesSlicesLikeRotate)
       {
         continue; // outside its region the twist is clamped to a bound
       }
-      ASSERT_NEAR(Eval(twist, p) * L, Eval(rot, p), 2e-4);
+      const double r = glm::length(p - a * glm::dot(p, a));
+      ASSERT_NEAR(Eval(twist, p), TwistValue(Eval(rot, p), L, r, k), 2e-4);
     }
   }
   // Rate 0 leaves the child unchanged.
