@@ -6,7 +6,9 @@ set(classes
 
 set(private_classes
   vtkSDFParticleCPUSimulator
+  vtkSDFParticleCollisions
   vtkSDFParticleEmitter
+  vtkSDFParticleGPUCollisions
   vtkSDFParticleGPUSimulator
   vtkSDFParticleSimulator)
 
@@ -16,7 +18,9 @@ set(private_headers
 
 sdftrace_embed_shaders(shader FILES
   "${PROJECT_SOURCE_DIR}/Shaders/particles/sdfParticleStep.glsl"
-  "${PROJECT_SOURCE_DIR}/Shaders/particles/sdfParticlePassFS.glsl")
+  "${PROJECT_SOURCE_DIR}/Shaders/particles/sdfParticleCollide.glsl"
+  "${PROJECT_SOURCE_DIR}/Shaders/particles/sdfParticlePassFS.glsl"
+  "${PROJECT_SOURCE_DIR}/Shaders/particles/sdfParticleCollideFS.glsl")
 
 vtk_module_add_module(SDFTrace::Particles
   CLASSES ${classes}

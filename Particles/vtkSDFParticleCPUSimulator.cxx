@@ -160,8 +160,8 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
             {
               float* x = pr + 4 * i;
               float* u = vs + 4 * i;
-              const SDFParticle b = sdfParticleStepFrom(
-                LoadBall(x, u), k, known[i - chunk], centre[i - chunk]);
+              const SDFParticle b =
+                sdfParticleStepFrom(LoadBall(x, u), k, known[i - chunk], centre[i - chunk]);
               x[0] = b.Position.x;
               x[1] = b.Position.y;
               x[2] = b.Position.z;
@@ -173,6 +173,10 @@ bool vtkSDFParticleCPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
             }
           }
         });
+      if (s.BallCollisions)
+      {
+        this->Collisions.Resolve(this->Balls, node, k.InvLipschitz, s);
+      }
     });
   return true;
 }

@@ -6,12 +6,14 @@
  *
  * Private to SDFTrace::Particles (vtkSDFParticleFilter with UseGPU off). Input: a State
  * and, per step, the SDF (Update()d at the step's time) and the Settings. Output: the
- * advanced State. Debian's VTK defaults to the Sequential SMP backend; the loop runs on
- * STDThread unless VTK_SMP_BACKEND_IN_USE or the caller chose a backend.
+ * advanced State, with the ball-ball collisions of vtkSDFParticleCollisions after the step
+ * when the Settings ask for them. Debian's VTK defaults to the Sequential SMP backend; the loop
+ * runs on STDThread unless VTK_SMP_BACKEND_IN_USE or the caller chose a backend.
  */
 #ifndef vtkSDFParticleCPUSimulator_h
 #define vtkSDFParticleCPUSimulator_h
 
+#include "vtkSDFParticleCollisions.h" // the ball-ball pass
 #include "vtkSDFParticleSimulator.h"
 
 class vtkSDFParticleCPUSimulator : public vtkSDFParticleSimulator
@@ -33,6 +35,7 @@ protected:
   ~vtkSDFParticleCPUSimulator() override;
 
   sdftrace::particles::State Balls;
+  vtkSDFParticleCollisions Collisions;
 
 private:
   vtkSDFParticleCPUSimulator(const vtkSDFParticleCPUSimulator&) = delete;

@@ -71,9 +71,10 @@ struct RestoreTime
 };
 
 // One point and one vertex per ball, with "Velocity", "Radius" (the active scalars) and "Id".
-void FillOutput(const State& state, vtkIdType firstId, vtkPolyData* output)
+// The n balls of state from index first on, numbered from firstId.
+void FillOutput(
+  const State& state, vtkIdType first, vtkIdType n, vtkIdType firstId, vtkPolyData* output)
 {
-  const vtkIdType n = state.GetNumberOfBalls();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(n);
@@ -97,8 +98,8 @@ void FillOutput(const State& state, vtkIdType firstId, vtkPolyData* output)
   vtkIdType* id = ids->GetPointer(0);
   vtkIdType* off = offsets->GetPointer(0);
   vtkIdType* conn = connectivity->GetPointer(0);
-  const float* pr = state.PositionRadius.data();
-  const float* vs = state.VelocitySpare.data();
+  const float* pr = state.PositionRadius.data() + 4 * first;
+  const float* vs = state.VelocitySpare.data() + 4 * first;
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -140,15 +141,16 @@ struct vtkSDFParticleFilter::Internals
   vtkSmartPointer<vtkSDFNode> InputSDF; // the SDF read from port 0
   std::string InputSDFText;
   int LastRequestedStep = 0;
-  std::vector<float> LastPackedValues; // the SDF of the last step computed
-  vtkSDFNode* LastSDF = nullptr;       // (compared, never dereferenced)
-  vtkIdType FirstBall = 0;             // the global index of this piece's first ball
+  std::vector<float> LastPackedValues;      // the SDF of the last step computed
+  vtkSDFNode* LastSDF = nullptr;            // (compared, never dereferenced)
+  vtkIdType FirstBall = 0;                  // the global index of this piece's first ball
+  vtkIdType ShareOffset = 0, ShareSize = 0; // where in the state, how many balls
 
   /** The piece outInfo asks for (piece, pieces); 0 of 1 without a request. */
   static void RequestedPiece(vtkInformation* outInfo, int& piece, int& pieces);
 
   /** Keeps this piece's share of the balls of state: a contiguous run of about n / pieces. */
-  void KeepShare(State& state, int piece, int pieces);
+  void KeepShare(State& state, int piece, int pieces, bool trim);
 
   /** The SDF port 0 carries (nullptr when none); false with an error when it is invalid. */
   bool ReadInputSDF(vtkSDFParticleFilter* self, vtkInformationVector* port, vtkSDFNode*& sdf);
@@ -370,16 +372,18 @@ void vtkSDFParticleFilter::Internals::RequestedPiece(
 }
 
 //------------------------------------------------------------------------------
-void vtkSDFParticleFilter::Internals::KeepShare(State& state, int piece, int pieces)
+void vtkSDFParticleFilter::Internals::KeepShare(State& state, int piece, int pieces, bool trim)
 {
-  // Balls do not interact, so a piece simulates its run of the initial order (the
+  // Balls that do not interact: a piece simulates its run of the initial order (the
   // emitter's Z curve: neighbours in space) and gives the same balls, bit for bit, as
-  // the whole simulation does.
+  // the whole simulation does. Colliding balls (no trim): it simulates all, outputs its run.
   const vtkIdType n = state.GetNumberOfBalls();
   const vtkIdType first = n * piece / pieces;
   const vtkIdType last = n * (piece + 1) / pieces;
   this->FirstBall = first;
-  if (pieces == 1)
+  this->ShareOffset = trim ? 0 : first;
+  this->ShareSize = last - first;
+  if (pieces == 1 || !trim)
   {
     return;
   }
@@ -467,6 +471,14 @@ std::string vtkSDFParticleFilter::Internals::CheckParameters(vtkSDFParticleFilte
   {
     bad << "PushOutIterations must be >= 0, got " << self->PushOutIterations;
   }
+  else if (!(self->BallRestitution >= 0.0 && self->BallRestitution <= 1.0))
+  {
+    bad << "BallRestitution must be in [0, 1], got " << self->BallRestitution;
+  }
+  else if (self->BallCollisionIterations < 1)
+  {
+    bad << "BallCollisionIterations must be >= 1, got " << self->BallCollisionIterations;
+  }
   return bad.str();
 }
 
@@ -482,7 +494,8 @@ std::string vtkSDFParticleFilter::Internals::MakeSignature(
       << self->Gravity[1] << ' ' << self->Gravity[2] << ' ' << self->Restitution << ' '
       << self->Friction << ' ' << self->Damping << ' ' << self->PushOutIterations << ' '
       << self->UseGPU << ' ' << self->AnimateSDF << ' ' << self->SDFTimeOffset << ' '
-      << self->NumberOfParticles << ' ' << self->EmitterShape << ' ';
+      << self->NumberOfParticles << ' ' << self->EmitterShape << ' ' << self->BallCollisions << ' '
+      << self->BallRestitution << ' ' << self->BallCollisionIterations << ' ';
   for (double b : self->EmitterBounds)
   {
     sig << b << ' ';
@@ -598,6 +611,9 @@ bool vtkSDFParticleFilter::Internals::Advance(vtkSDFParticleFilter* self,
   settings.Friction = static_cast<float>(self->Friction);
   settings.Damping = static_cast<float>(self->Damping);
   settings.PushOutIterations = self->PushOutIterations;
+  settings.BallCollisions = self->BallCollisions;
+  settings.BallRestitution = static_cast<float>(self->BallRestitution);
+  settings.BallCollisionIterations = self->BallCollisionIterations;
 
   const double limit = self->CheckpointMemoryLimit * 1024.0 * 1024.0;
   bool haveCurrent = false;
@@ -704,14 +720,14 @@ int vtkSDFParticleFilter::RequestData(
     {
       return 0;
     }
-    in.KeepShare(initial, piece, pieces);
+    in.KeepShare(initial, piece, pieces, !this->BallCollisions);
     in.Checkpoints[0] = std::move(initial);
     in.Signature = signature;
     this->CurrentStep = 0;
     in.Loaded = nullptr;
   }
 
-  if (pieces > 1 && in.Checkpoints[0].GetNumberOfBalls() == 0)
+  if (pieces > 1 && in.ShareSize == 0)
   {
     output->Initialize(); // more pieces than balls
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), 0.0);
@@ -722,7 +738,7 @@ int vtkSDFParticleFilter::RequestData(
   {
     return 0;
   }
-  FillOutput(in.Current, in.FirstBall, output);
+  FillOutput(in.Current, in.ShareOffset, in.ShareSize, in.FirstBall, output);
   output->GetInformation()->Set(
     vtkDataObject::DATA_TIME_STEP(), static_cast<double>(this->CurrentStep) * this->TimeStep);
   return 1;
@@ -742,6 +758,8 @@ void vtkSDFParticleFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Friction: " << this->Friction << "\n";
   os << indent << "Damping: " << this->Damping << "\n";
   os << indent << "PushOutIterations: " << this->PushOutIterations << "\n";
+  os << indent << "BallCollisions: " << this->BallCollisions << " (restitution "
+     << this->BallRestitution << ", " << this->BallCollisionIterations << " passes)\n";
   os << indent << "UseGPU: " << this->UseGPU << "\n";
   os << indent << "AnimateSDF: " << this->AnimateSDF << "\n";
   os << indent << "SDFTimeOffset: " << this->SDFTimeOffset << "\n";

@@ -8,8 +8,8 @@
  * the centre, velocity reflected with Restitution and Coulomb Friction, the ball pushed
  * out along the normal (PushOutIterations times, for concave corners). The motion of
  * each sub-step is sphere traced from the old to the new centre, so fast balls do not
- * tunnel through thin walls, and resting contact does not jitter. Balls do not collide
- * with each other. The step is written once, in Shaders/particles/sdfParticleStep.glsl,
+ * tunnel through thin walls, and resting contact does not jitter. Balls collide with each
+ * other only with BallCollisions on. The step is written once, in Shaders/particles/sdfParticleStep.glsl,
  * which the GPU pass and the CPU reference both compile.
  *
  * Inputs:
@@ -40,13 +40,16 @@
  * itself. At most GL_MAX_TEXTURE_SIZE^2 balls (MaximumTextureSize lowers the limit).
  * UseGPU off: the CPU reference, multithreaded with vtkSMPTools.
  *
- * Pieces (MPI ranks under pvbatch or pvserver): balls do not interact, so each of N
- * pieces builds the whole initial state from the seeds or the emitter and simulates its
- * own contiguous run of about 1/N of the balls (in the emitter's order, which follows a
- * Z curve through space); its "Id"s are the balls' global indices. The union of the
- * pieces is the one-piece output, on the CPU path bit for bit
+ * Pieces (MPI ranks under pvbatch or pvserver): without BallCollisions balls do not
+ * interact, so each of N pieces builds the whole initial state from the seeds or the
+ * emitter and simulates its own contiguous run of about 1/N of the balls (in the emitter's
+ * order, which follows a Z curve through space); its "Id"s are the balls' global indices.
+ * The union of the pieces is the one-piece output, on the CPU path bit for bit
  * (TestSDFParticleFilter.PiecesTogetherAreTheWholeRun, Testing/ParaView/test_particles.py
- * under mpiexec -np 2 and 4). A piece beyond the number of balls is empty.
+ * under mpiexec -np 2 and 4). A piece beyond the number of balls is empty. With
+ * BallCollisions on, every ball can touch every other: each piece simulates all the balls
+ * and outputs the same run of them as without (no speed-up; the union is still the
+ * one-piece output, TestSDFBallCollisions.PiecesSimulateEveryBall).
  *
  * Bad input (no balls, non-finite positions or velocities, non-positive radii, time step
  * or sub-steps, too many balls) makes RequestData fail with an error naming it.
@@ -144,6 +147,24 @@ public:
   /** Push-out passes per sub-step (>= 0): one per face of a concave corner. */
   vtkSetMacro(PushOutIterations, int);
   vtkGetMacro(PushOutIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Ball-ball collisions (off by default): after each step's SDF collisions, a cell-list
+   * pass resolves the overlaps between balls and exchanges their approach velocities
+   * (equal masses) with BallRestitution in [0, 1], in BallCollisionIterations (>= 1)
+   * Jacobi passes. The pass does not see the SDF: a ball its neighbours push into a wall
+   * is pushed out by the next step. Both paths run the same passes
+   * (Shaders/particles/sdfParticleCollide.glsl); on the GPU at most 2^24 texels.
+   */
+  vtkSetMacro(BallCollisions, bool);
+  vtkGetMacro(BallCollisions, bool);
+  vtkBooleanMacro(BallCollisions, bool);
+  vtkSetMacro(BallRestitution, double);
+  vtkGetMacro(BallRestitution, double);
+  vtkSetMacro(BallCollisionIterations, int);
+  vtkGetMacro(BallCollisionIterations, int);
   ///@}
 
   ///@{
@@ -253,6 +274,9 @@ protected:
   double Friction = 0.3;
   double Damping = 0.0;
   int PushOutIterations = 8;
+  bool BallCollisions = false;
+  double BallRestitution = 0.5;
+  int BallCollisionIterations = 4;
   bool UseGPU = true;
   bool AnimateSDF = true;
   double SDFTimeOffset = 0.0;

@@ -9,6 +9,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkRenderWindow.h"
 #include "vtkSDFNode.h"
+#include "vtkSDFParticleGPUCollisions.h"
 #include "vtkSDFSceneShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -78,6 +79,7 @@ void ComputeTexels(
 
 //------------------------------------------------------------------------------
 vtkSDFParticleGPUSimulator::vtkSDFParticleGPUSimulator()
+  : Collisions(new vtkSDFParticleGPUCollisions)
 {
   this->SceneShader = vtkSDFSceneShader::New();
   // The step runs every frame and the scene is edited rarely: constants folded into the
@@ -250,6 +252,11 @@ bool vtkSDFParticleGPUSimulator::SetState(const sdftrace::particles::State& stat
   // Balls close in space go to the same 4 x 4 texel blocks (see ComputeTexels).
   const size_t texels = static_cast<size_t>(w) * static_cast<size_t>(h);
   ComputeTexels(state, w, h, this->Texels);
+  this->LargestRadius = 0.0f;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    this->LargestRadius = std::max(this->LargestRadius, state.PositionRadius[4 * i + 3]);
+  }
   std::vector<float> pr(texels * 4, 0.0f);
   std::vector<float> vs(texels * 4, 0.0f);
   for (vtkIdType i = 0; i < n; ++i)
@@ -471,7 +478,7 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   ostate->vtkglEnable(GL_DEPTH_TEST);
 
   const int src = this->Current;
-  const int dst = 1 - src;
+  int dst = 1 - src;
   ostate->PushFramebufferBindings();
   this->Framebuffers[dst]->Bind();
   this->Framebuffers[dst]->ActivateDrawBuffers(2);
@@ -514,10 +521,25 @@ bool vtkSDFParticleGPUSimulator::Step(vtkSDFNode* sdf, const sdftrace::particles
   this->SceneShader->Deactivate();
   this->Textures[src][0]->Deactivate();
   this->Textures[src][1]->Deactivate();
-  ostate->PopFramebufferBindings();
-  if (!texturesOK)
+  std::string error = texturesOK ? std::string() : this->SceneShader->GetLastError();
+  bool ok = texturesOK;
+  if (ok && s.BallCollisions && this->NumberOfBalls > 1 && this->LargestRadius > 0.0f)
   {
-    return this->Fail(this->SceneShader->GetLastError());
+    // Ball-ball collisions: from the set the step wrote, ending in the set they wrote last.
+    const vtkSDFParticleGPUCollisions::Sets sets = {
+      { { this->Textures[0][0], this->Textures[0][1] },
+        { this->Textures[1][0], this->Textures[1][1] } },
+      { this->Framebuffers[0], this->Framebuffers[1] }, this->Width, this->Height
+    };
+    const vtkSDFParticleGPUCollisions::Parameters p = { 1.0f / (2.0f * this->LargestRadius),
+      s.BallRestitution, s.BallCollisionIterations, static_cast<float>(1.0 / lipschitz),
+      s.PushOutIterations, this->SceneShader };
+    ok = this->Collisions->Run(win, sets, dst, p, error);
+  }
+  ostate->PopFramebufferBindings();
+  if (!ok)
+  {
+    return this->Fail(error);
   }
   this->Current = dst;
   return true;
@@ -533,6 +555,7 @@ void vtkSDFParticleGPUSimulator::ReleaseGraphicsResources()
     win->MakeCurrent();
   }
   this->ReleasePrograms();
+  this->Collisions->ReleaseGraphicsResources(live ? win : nullptr);
   for (auto& fbo : this->Framebuffers)
   {
     if (fbo)

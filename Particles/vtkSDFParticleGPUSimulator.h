@@ -20,8 +20,9 @@
  * Input: SetState() uploads balls, in Morton order of their centres over 4 x 4 texel blocks
  * (neighbours share SIMD lanes on a CPU rasterizer); Step() runs two passes: the free one
  * over every ball (one SDF evaluation), then the full step where the depth buffer says
- * it did not finish; GetState() reads both colour attachments of the current set back with
- * glReadPixels, in the balls' order.
+ * it did not finish, then, with Settings::BallCollisions, the passes of
+ * vtkSDFParticleGPUCollisions; GetState() reads both colour attachments of the current set back
+ * with glReadPixels, in the balls' order.
  */
 #ifndef vtkSDFParticleGPUSimulator_h
 #define vtkSDFParticleGPUSimulator_h
@@ -36,6 +37,7 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
+class vtkSDFParticleGPUCollisions;
 class vtkSDFSceneShader;
 class vtkTextureObject;
 
@@ -108,6 +110,9 @@ protected:
   vtkSDFSceneShader* SceneShader = nullptr;
   unsigned long BuiltSourceVersion = 0;
   int BuiltSubSteps = 0;
+  // The ball-ball collisions (Settings::BallCollisions), with cells of the largest diameter.
+  std::unique_ptr<vtkSDFParticleGPUCollisions> Collisions;
+  float LargestRadius = 0.0f;
 
 private:
   vtkSDFParticleGPUSimulator(const vtkSDFParticleGPUSimulator&) = delete;

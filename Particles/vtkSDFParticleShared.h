@@ -3,7 +3,8 @@
  * @brief  The shared particle step (Shaders/particles/sdfParticleStep.glsl) compiled as
  *         C++ with GLM, with `sdfMap` bound to a node's Evaluate().
  *
- * Included by vtkSDFParticleCPUSimulator.cxx only (not installed). The GLSL calls
+ * Included by vtkSDFParticleCPUSimulator.cxx and vtkSDFParticleCollisions.cxx (not
+ * installed). The GLSL calls
  * `sdfMap(p)`; here it evaluates the node that the calling thread set with
  * SetCurrentNode(): vtkSDFNode::Evaluate is thread-safe after Update(), and a
  * thread-local pointer keeps two simulations on different threads apart.

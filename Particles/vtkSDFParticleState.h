@@ -84,6 +84,10 @@ struct Settings
   int PushOutIterations = 8;
   /** The SDF differs from the last step's: the clearance bounds cached per ball are void. */
   bool SDFChanged = true;
+  /** Ball-ball collisions after the step (sdfParticleCollide.glsl): on or off. */
+  bool BallCollisions = false;
+  float BallRestitution = 0.5f;
+  int BallCollisionIterations = 4; // Jacobi passes per step
 };
 
 }

@@ -82,6 +82,9 @@ struct SimulateOptions
   double Restitution = 0.5;
   double Friction = 0.3;
   double Damping = 0.0;
+  bool Collisions = false;
+  double BallRestitution = 0.5;
+  long long CollisionPasses = 4;
   std::vector<double> Emitter; // empty: above the scene
   bool GPU = true;
   bool Ground = true;
@@ -111,6 +114,13 @@ bool ParseSimulateOptions(int argc, char** argv, SimulateOptions& o, int& status
   p.Number("--friction", "MU", &o.Friction, "Coulomb friction coefficient (default 0.3)")
     .AtLeast(0.0);
   p.Number("--damping", "C", &o.Damping, "velocity damping per second (default 0)").AtLeast(0.0);
+  p.Switch("--collisions", &o.Collisions, "balls collide with each other too (default off)");
+  p.Number("--ball-restitution", "E", &o.BallRestitution,
+     "with --collisions: normal velocity two balls keep (default 0.5)")
+    .Range(0.0, 1.0);
+  p.Integer("--collision-passes", "N", &o.CollisionPasses,
+     "with --collisions: Jacobi passes per step (default 4)")
+    .Range(1, 1000);
   p.Integer("--seed", "N", &o.Seed, "random seed of the start positions and radii (default 1)")
     .Range(0, 2147483647);
   p.Numbers("--emitter", "X0 X1 Y0 Y1 Z0 Z1", { 6 }, &o.Emitter,
@@ -239,6 +249,9 @@ void ConfigureFilter(
   filter->SetRestitution(o.Restitution);
   filter->SetFriction(o.Friction);
   filter->SetDamping(o.Damping);
+  filter->SetBallCollisions(o.Collisions);
+  filter->SetBallRestitution(o.BallRestitution);
+  filter->SetBallCollisionIterations(static_cast<int>(o.CollisionPasses));
   filter->SetSDFTimeOffset(sceneTime);
   filter->SetCheckpointInterval(0); // only forward: no checkpoints needed
 }

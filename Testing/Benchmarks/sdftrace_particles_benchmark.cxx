@@ -3,7 +3,7 @@
 //
 //   sdftrace_particles_benchmark [--counts 1024,16384,262144,1048576] [--seconds S]
 //                                [--substeps N] [--max-steps M] [--paths gpu,cpu]
-//                                [--animate on|off]
+//                                [--animate on|off] [--collisions off|on|both]
 //
 // Balls (radius 0.1 .. 0.2) are emitted in and around the default scene's SDF (outside
 // it), so they fall onto, bounce off and roll on the sphere, the twisted column and the
@@ -14,6 +14,8 @@
 // time step of N sub-steps (default 1). With --animate off the scene's time-dependent
 // parameters stay put, so the balls' cached clearance bounds survive from step to step
 // (conservative advancement); on (the default) the scene moves and voids them each step.
+// --collisions on adds the ball-ball pass (BallCollisions, its default restitution and
+// passes); both measures every count without it (the anchor row) and with it, in one run.
 // Every measurement runs in a child process of its own (its own scene and, for the GPU,
 // its own window): in one process the CPU path measured after the GPU one ran 10-20%
 // slower per CPU-second. Prints a Markdown table. Not a test: numbers
@@ -68,7 +70,7 @@ struct Result
 };
 
 Result Run(vtkSDFNode* sdf, vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps,
-  bool animate, vtkRenderWindow* win)
+  bool animate, bool collisions, vtkRenderWindow* win)
 {
   Result res;
   vtkNew<vtkSDFParticleFilter> f;
@@ -89,6 +91,7 @@ Result Run(vtkSDFNode* sdf, vtkIdType n, bool gpu, int substeps, double seconds,
   f->SetCheckpointInterval(0);
   f->SetNumberOfTimeSteps(100000);
   f->SetAnimateSDF(animate);
+  f->SetBallCollisions(collisions);
   // Warm-up: emission, shader build, upload and one step.
   if (!f->UpdateTimeStep(f->GetTimeStep()))
   {
@@ -150,7 +153,7 @@ struct ChildResult
 
 // Run() in a forked child with its own default scene and, for the GPU, its own window.
 ChildResult RunIsolated(
-  vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps, bool animate)
+  vtkIdType n, bool gpu, int substeps, double seconds, int maxSteps, bool animate, bool collisions)
 {
   ChildResult out;
   int fds[2];
@@ -174,7 +177,8 @@ ChildResult RunIsolated(
       win->SetSize(1, 1);
       std::snprintf(cr.Renderer, sizeof(cr.Renderer), "%s", RendererName(win).c_str());
     }
-    cr.Measured = Run(scene->GetSDF(), n, gpu, substeps, seconds, maxSteps, animate, win);
+    cr.Measured =
+      Run(scene->GetSDF(), n, gpu, substeps, seconds, maxSteps, animate, collisions, win);
     const ssize_t written = write(fds[1], &cr, sizeof(cr));
     _exit(written == static_cast<ssize_t>(sizeof(cr)) ? 0 : 1);
   }
@@ -226,6 +230,7 @@ int main(int argc, char** argv)
   bool runGPU = true;
   bool runCPU = true;
   bool animate = true;
+  std::vector<bool> collisions = { false };
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i];
@@ -255,6 +260,10 @@ int main(int argc, char** argv)
     else if (a == "--animate")
     {
       animate = v == "on";
+    }
+    else if (a == "--collisions" && (v == "off" || v == "on" || v == "both"))
+    {
+      collisions = v == "both" ? std::vector<bool>{ false, true } : std::vector<bool>{ v == "on" };
     }
     else if (a == "--paths")
     {
@@ -304,10 +313,13 @@ int main(int argc, char** argv)
     // The GPU rows first, so that the header can name the renderer.
     for (long long c : counts)
     {
-      gpuRuns.push_back(RunIsolated(c, true, substeps, seconds, maxSteps, animate));
-      if (gpuRuns.back().Measured.OK)
+      for (bool on : collisions)
       {
-        renderer = gpuRuns.back().Renderer;
+        gpuRuns.push_back(RunIsolated(c, true, substeps, seconds, maxSteps, animate, on));
+        if (gpuRuns.back().Measured.OK)
+        {
+          renderer = gpuRuns.back().Renderer;
+        }
       }
     }
   }
@@ -324,18 +336,20 @@ int main(int argc, char** argv)
               "CPU ball-steps/s | CPU ball-steps/CPU-s | CPU ms/step | GPU/CPU |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
-  for (size_t i = 0; i < counts.size(); ++i)
+  for (size_t i = 0; i < counts.size() * collisions.size(); ++i)
   {
-    const long long c = counts[i];
+    const long long c = counts[i / collisions.size()];
+    const bool on = collisions[i % collisions.size()];
     const Result g = runGPU ? gpuRuns[i].Measured : Result();
     const Result p =
-      runCPU ? RunIsolated(c, false, substeps, seconds, maxSteps, animate).Measured : Result();
+      runCPU ? RunIsolated(c, false, substeps, seconds, maxSteps, animate, on).Measured : Result();
     char ratio[32] = "-";
     if (g.OK && p.OK)
     {
       std::snprintf(ratio, sizeof(ratio), "%.2f", g.BallSteps / p.BallSteps);
     }
-    std::printf("| %lld | %s | %s | %s |\n", c, Format(g).c_str(), Format(p).c_str(), ratio);
+    std::printf("| %lld%s | %s | %s | %s |\n", c, on ? " + ball collisions" : "", Format(g).c_str(),
+      Format(p).c_str(), ratio);
     std::fflush(stdout);
   }
   return 0;

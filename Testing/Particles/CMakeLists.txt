@@ -12,6 +12,7 @@ set(_sdftrace_particle_libs
   sdftrace_test_xdisplay) # Testing/Rendering/SDFXDisplay.h
 
 foreach (_test
+    TestSDFBallCollisions
     TestSDFParticleFilter
     TestSDFParticlePhysics
     TestSDFParticleRender)
