@@ -125,16 +125,20 @@ void vtkSDFParticleCollisions::ForEachPair(
   const vec3 p = Centre(pr + 4 * i);
   const vec3 v = Centre(vs + 4 * i);
   const vec3 cell = sdfParticleCell(p, invCell);
-  // The 27 cells in the order of the GPU pass, each cell's balls by index.
+  // The 27 cells in the order of the GPU pass (rows of three along x), each cell's balls
+  // by index.
   for (int dz = -1; dz <= 1; ++dz)
   {
     for (int dy = -1; dy <= 1; ++dy)
     {
-      for (int dx = -1; dx <= 1; ++dx)
+      // The row's three cells, as one run of keys unless the row wraps.
+      const float first = sdfParticleCellKey(cell + vec3(-1, dy, dz));
+      const bool joined = sdfParticleCellKey(cell + vec3(1, dy, dz)) == first + 2.0f;
+      for (int dx = -1; dx <= (joined ? -1 : 1); ++dx)
       {
-        const float key = sdfParticleCellKey(cell + vec3(dx, dy, dz));
-        for (const float* s = std::lower_bound(keys, keys + n, key); s != keys + n && *s == key;
-             ++s)
+        const float lo = joined ? first : sdfParticleCellKey(cell + vec3(dx, dy, dz));
+        const float hi = joined ? first + 2.0f : lo;
+        for (const float* s = std::lower_bound(keys, keys + n, lo); s != keys + n && *s <= hi; ++s)
         {
           const vtkIdType j = this->Order[s - keys];
           if (j != i)
@@ -175,9 +179,6 @@ void vtkSDFParticleCollisions::Pass(const State& from, State& to, float invCell)
   const float* vs = from.VelocitySpare.data();
   float* prOut = to.PositionRadius.data();
   float* vsOut = to.VelocitySpare.data();
-  SDFParticleParameters k{}; // what the push-out reads
-  k.InvLipschitz = this->InvLipschitz;
-  k.PushOutIterations = this->PushOutIterations;
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -193,7 +194,7 @@ void vtkSDFParticleCollisions::Pass(const State& from, State& to, float invCell)
         b.Radius = pr[4 * i + 3];
         b.Velocity = Centre(vs + 4 * i);
         b.Spare = vs[4 * i + 3];
-        b = sdfParticleBallApply(b, c, k);
+        b = sdfParticleBallApply(b, c, this->InvLipschitz, this->PushOutIterations);
         prOut[4 * i] = b.Position.x;
         prOut[4 * i + 1] = b.Position.y;
         prOut[4 * i + 2] = b.Position.z;

@@ -120,8 +120,18 @@ SDFParticleBallResponse sdfParticleBallNone()
 // is kept a bound). Without this, the balls that a pile presses against a wall would sink
 // into it until the next step's push-out, which would press them back into the pile.
 SDFParticle sdfParticleBallApply(
-  SDFParticle b, SDFParticleBallResponse c, SDFParticleParameters k)
+  SDFParticle b, SDFParticleBallResponse c, float invLipschitz, int pushOutIterations)
 {
+  SDFParticleParameters k; // what the push-out reads, and no motion
+  k.Gravity = vec3(0.0f);
+  k.TimeStep = 0.0f;
+  k.Restitution = 0.0f;
+  k.Friction = 0.0f;
+  k.Damping = 0.0f;
+  k.InvLipschitz = invLipschitz;
+  k.PushOutIterations = pushOutIterations;
+  k.SubSteps = 1;
+  k.SDFChanged = 0;
   float sum = length(c.Push);
   float moved = min(sum, c.Largest);
   b.Position = b.Position + (sum > moved ? c.Push * (moved / sum) : c.Push);

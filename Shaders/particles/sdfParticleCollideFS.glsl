@@ -11,7 +11,7 @@
 //   a bitonic sort of the pairs by (key, texel): after all of them the pairs are in the
 //   order of the CPU reference's counting sort (by key, then by index);
 // - SDF_PARTICLE_COUNT: the first half of a Jacobi pass: each ball walks the 27 cells
-//   around it (a binary search for each cell's first pair) and writes the number of its
+//   around it (a binary search for the first pair of each row of three) and writes the number of its
 //   approaching pairs (sdfParticleBallCount) into sdfParticleCounts' texel;
 // - otherwise, the second half: the same walk sums sdfParticleBallRespond over the balls
 //   there, all read from the "read" set with their counts, and writes the ball's
@@ -122,19 +122,23 @@ void main()
 #endif
   if (pr.w > 0.0)
   {
-    // The 27 cells around the ball, in the order of the CPU reference.
+    // The 27 cells around the ball, in the order of the CPU reference (rows along x).
     vec3 cell = sdfParticleCell(pr.xyz, sdfParticleInvCell);
     for (int dz = -1; dz <= 1; ++dz)
     {
       for (int dy = -1; dy <= 1; ++dy)
       {
-        for (int dx = -1; dx <= 1; ++dx)
+        // The row's three cells, as one run of keys unless the row wraps.
+        float first = sdfParticleCellKey(cell + vec3(-1.0, float(dy), float(dz)));
+        bool joined = sdfParticleCellKey(cell + vec3(1.0, float(dy), float(dz))) == first + 2.0;
+        for (int dx = -1; dx <= (joined ? -1 : 1); ++dx)
         {
-          float key = sdfParticleCellKey(cell + vec3(float(dx), float(dy), float(dz)));
-          for (int s = sdfParticleFirstPair(key); s < sdfParticleCellCount; ++s)
+          float lo = joined ? first : sdfParticleCellKey(cell + vec3(float(dx), float(dy), float(dz)));
+          float hi = joined ? first + 2.0 : lo;
+          for (int s = sdfParticleFirstPair(lo); s < sdfParticleCellCount; ++s)
           {
             vec2 entry = sdfParticleEntry(s);
-            if (entry.x != key)
+            if (entry.x > hi)
             {
               break;
             }
@@ -166,19 +170,9 @@ void main()
   b.Radius = pr.w;
   b.Velocity = vs.xyz;
   b.Spare = vs.w;
-  SDFParticleParameters k;
-  k.Gravity = vec3(0.0);
-  k.TimeStep = 0.0;
-  k.Restitution = 0.0;
-  k.Friction = 0.0;
-  k.Damping = 0.0;
-  k.InvLipschitz = sdfParticleInvLipschitz;
-  k.PushOutIterations = sdfParticlePushOutIterations;
-  k.SubSteps = 1;
-  k.SDFChanged = 0;
   if (pr.w > 0.0)
   {
-    b = sdfParticleBallApply(b, c, k);
+    b = sdfParticleBallApply(b, c, sdfParticleInvLipschitz, sdfParticlePushOutIterations);
   }
   gl_FragData[0] = vec4(b.Position, b.Radius);
   gl_FragData[1] = vec4(b.Velocity, b.Spare);

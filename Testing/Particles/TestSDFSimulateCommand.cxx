@@ -7,11 +7,14 @@
 #include "sdftraceCommands.h"
 
 #include "vtkFieldData.h"
+#include "vtkMath.h"
+#include "vtkPoints.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -183,6 +186,44 @@ TEST(SimulateCommand, LongRunsReportProgress)
     EXPECT_NE(err.find(line), std::string::npos) << line << " in\n" << err;
   }
   EXPECT_EQ(err.find("step 13 of"), std::string::npos) << err;
+}
+
+// --collisions on: the balls of the last step overlap each other less than without; the
+// ball options are checked.
+TEST(SimulateCommand, CollisionsSeparateTheBalls)
+{
+  const std::string scene = std::string(SDFTRACE_SCENES_DIR) + "/csg.json";
+  double overlap[2] = { 0.0, 0.0 };
+  for (int on = 0; on < 2; ++on)
+  {
+    const std::string dir = OutDir(on ? "simulate-collisions" : "simulate-no-collisions");
+    ASSERT_EQ(0,
+      Simulate({ scene, "--count", "300", "--steps", "40", "--gpu", "off", "--radius", "0.08",
+        "--collisions", on ? "on" : "off", "--ball-restitution", "0.3", "--collision-passes", "6",
+        "--out-dir", dir }));
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((dir + "/particles_000040.vtp").c_str());
+    reader->Update();
+    vtkPoints* points = reader->GetOutput()->GetPoints();
+    ASSERT_TRUE(points);
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      for (vtkIdType j = i + 1; j < points->GetNumberOfPoints(); ++j)
+      {
+        const double d2 = vtkMath::Distance2BetweenPoints(points->GetPoint(i), points->GetPoint(j));
+        overlap[on] = std::max(overlap[on], 0.16 - std::sqrt(d2));
+      }
+    }
+  }
+  std::cout << "largest overlap after 40 steps: " << overlap[0] / 0.08 << " r without, "
+            << overlap[1] / 0.08 << " r with --collisions\n";
+  EXPECT_GT(overlap[0], 0.5 * 0.08);
+  EXPECT_LT(overlap[1], 0.1 * overlap[0]);
+  const std::string dir = OutDir("simulate-collisions-bad");
+  EXPECT_NE(0, Simulate({ "--ball-restitution", "1.5", "--out-dir", dir }));
+  EXPECT_NE(0, Simulate({ "--collision-passes", "0", "--out-dir", dir }));
+  EXPECT_NE(0, Simulate({ "--collisions", "sometimes", "--out-dir", dir }));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/particles.pvd"));
 }
 
 TEST(SimulateCommand, BadArgumentsFail)
