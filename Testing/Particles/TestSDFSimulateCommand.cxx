@@ -210,7 +210,11 @@ TEST(SimulateCommand, CollisionsSeparateTheBalls)
     {
       for (vtkIdType j = i + 1; j < points->GetNumberOfPoints(); ++j)
       {
-        const double d2 = vtkMath::Distance2BetweenPoints(points->GetPoint(i), points->GetPoint(j));
+        double a[3];
+        double b[3];
+        points->GetPoint(i, a);
+        points->GetPoint(j, b);
+        const double d2 = vtkMath::Distance2BetweenPoints(a, b);
         overlap[on] = std::max(overlap[on], 0.16 - std::sqrt(d2));
       }
     }
