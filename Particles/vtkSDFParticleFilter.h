@@ -9,8 +9,9 @@
  * out along the normal (PushOutIterations times, for concave corners). The motion of
  * each sub-step is sphere traced from the old to the new centre, so fast balls do not
  * tunnel through thin walls, and resting contact does not jitter. Balls collide with each
- * other only with BallCollisions on. The step is written once, in Shaders/particles/sdfParticleStep.glsl,
- * which the GPU pass and the CPU reference both compile.
+ * other only with BallCollisions on. The step is written once, in
+ * Shaders/particles/sdfParticleStep.glsl, which the GPU pass and the CPU reference both
+ * compile.
  *
  * Inputs:
  * - the SDF: SetSDF(node), or port 0 (optional): any data object carrying the SDF in its
